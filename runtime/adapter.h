@@ -1,0 +1,102 @@
+#pragma once
+// Vulkan instance, physical-device probing and the device-selection policy.
+//
+// Capabilities is the one place that decides which kernel variants run: the tier (portable GPU
+// kernels, or kernels written for CPU Vulkan drivers such as lavapipe) and fp16 storage.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace odam::rt {
+
+enum class Tier {
+  Portable,   // SSBO kernels with shared-memory tiling: discrete, integrated and mobile GPUs
+  CpuDriver,  // texel-buffer loads and subgroup-shuffle register blocking: lavapipe/llvmpipe
+};
+const char* tier_name(Tier t);
+
+struct Capabilities {
+  uint32_t index = 0;
+  std::string name;
+  VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+  std::string driver_name;
+  std::string driver_info;
+  uint32_t api_version = 0;
+  uint32_t vendor_id = 0, device_id = 0, driver_version = 0;
+  std::array<uint8_t, VK_UUID_SIZE> pipeline_cache_uuid{};
+
+  uint32_t subgroup_size = 1;
+  bool subgroup_shuffle = false;     // in compute shaders
+  bool subgroup_arithmetic = false;  // in compute shaders
+  uint32_t shared_memory_bytes = 0;
+  uint32_t max_workgroup_invocations = 0;
+  std::array<uint32_t, 3> max_workgroup_size{};
+  std::array<uint32_t, 3> max_workgroup_count{};
+
+  bool fp16_storage = false, fp16_arithmetic = false;
+  bool int8_storage = false, int8_arithmetic = false;
+
+  uint64_t max_storage_buffer_range = 0;
+  uint32_t max_texel_buffer_elements = 0;
+  VkDeviceSize storage_offset_alignment = 1;
+  VkDeviceSize texel_offset_alignment = 1;
+  bool texel_rgba32f = false, texel_r32f = false;  // storage texel buffer formats
+
+  bool timestamps = false;
+  uint32_t timestamp_valid_bits = 0;
+  float timestamp_period_ns = 1.0f;
+
+  bool is_cpu() const { return type == VK_PHYSICAL_DEVICE_TYPE_CPU; }
+  bool supports_cpu_tier() const { return subgroup_shuffle && texel_rgba32f && texel_r32f; }
+  // The tier a device gets unless the user forces one.
+  Tier preferred_tier() const { return is_cpu() && supports_cpu_tier() ? Tier::CpuDriver : Tier::Portable; }
+};
+
+const char* device_type_name(VkPhysicalDeviceType t);
+std::string version_string(uint32_t api_version);
+
+// Owns VkInstance and, when asked, the Khronos validation layer with a messenger that prints
+// and counts every warning and error.
+class Instance {
+ public:
+  explicit Instance(bool validation);
+  ~Instance();
+  Instance(const Instance&) = delete;
+  Instance& operator=(const Instance&) = delete;
+
+  VkInstance vk() const { return instance_; }
+  bool validation() const { return messenger_ != VK_NULL_HANDLE; }
+  uint64_t validation_messages() const { return messages_.load(); }
+  const std::vector<VkPhysicalDevice>& physical_devices() const { return physical_; }
+  const std::vector<Capabilities>& devices() const { return caps_; }
+
+ private:
+  void finish_setup(bool validation, const VkDebugUtilsMessengerCreateInfoEXT& dbg);
+  void release();
+  static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                   VkDebugUtilsMessageTypeFlagsEXT,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT*,
+                                                   void* self);
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  std::atomic<uint64_t> messages_{0};
+  std::vector<VkPhysicalDevice> physical_;
+  std::vector<Capabilities> caps_;
+};
+
+Capabilities probe_capabilities(VkPhysicalDevice pd, uint32_t index);
+
+// Picks a device: `request` (or $ODAM_DEVICE when request is empty) is an index or a
+// case-insensitive substring of the name; otherwise discrete > integrated > virtual > CPU.
+// Throws Error listing what was found when nothing matches.
+uint32_t select_device(const std::vector<Capabilities>& devices, std::string_view request);
+
+// True if $ODAM_VALIDATION is set to something other than 0/empty.
+bool validation_requested_by_env();
+
+}  // namespace odam::rt

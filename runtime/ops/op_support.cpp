@@ -1,0 +1,39 @@
+#include "runtime/ops/op_support.h"
+
+#include "runtime/error.h"
+
+namespace odam::rt::ops {
+
+std::string variant(const Stream& s, const std::string& family, bool has_f16) {
+  if (s.device().tier() == Tier::CpuDriver) return family + "_cpu";
+  return family + (storage_type(s, has_f16) == DType::F16 ? "_portable_f16" : "_portable");
+}
+
+DType storage_type(const Stream& s, bool has_f16) {
+  return has_f16 && s.device().fp16() && s.device().tier() == Tier::Portable ? DType::F16 : DType::F32;
+}
+
+BindingKind input_kind(const Stream& s) {
+  return s.device().tier() == Tier::CpuDriver ? BindingKind::TexelR32F : BindingKind::Storage;
+}
+
+std::array<uint32_t, 3> grid_1d(const Stream& s, uint64_t items, uint32_t local) {
+  const uint64_t groups = (items + local - 1) / local;
+  const uint64_t max_x = s.device().caps().max_workgroup_count[0];
+  if (groups <= max_x) return {static_cast<uint32_t>(groups), 1, 1};
+  return {static_cast<uint32_t>(max_x), static_cast<uint32_t>((groups + max_x - 1) / max_x), 1};
+}
+
+void expect_numel(const char* op, const Tensor& t, int64_t expected) {
+  if (t.numel() != expected)
+    throw Error(std::string(op) + ": tensor '" + t.name() + "' " + shape_string(t.shape()) + " has " +
+                std::to_string(t.numel()) + " elements, expected " + std::to_string(expected));
+}
+
+void expect_dtype(const char* op, const Tensor& t, DType want) {
+  if (t.dtype() != want)
+    throw Error(std::string(op) + ": tensor '" + t.name() + "' is stored as " +
+                (t.dtype() == DType::F16 ? "fp16" : "fp32") + ", expected " + (want == DType::F16 ? "fp16" : "fp32"));
+}
+
+}  // namespace odam::rt::ops

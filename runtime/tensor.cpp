@@ -1,0 +1,74 @@
+#include "runtime/tensor.h"
+
+#include <utility>
+
+#include "runtime/error.h"
+#include "runtime/half.h"
+
+namespace odam::rt {
+
+std::string shape_string(const std::vector<int64_t>& shape) {
+  std::string s = "[";
+  for (size_t i = 0; i < shape.size(); ++i) s += (i ? "," : "") + std::to_string(shape[i]);
+  return s + "]";
+}
+
+Tensor::Tensor(Device& device, std::vector<int64_t> shape, DType dtype, std::string name)
+    : device_(&device), shape_(std::move(shape)), dtype_(dtype), name_(std::move(name)) {
+  numel_ = 1;
+  for (auto d : shape_) {
+    if (d < 0) throw Error("tensor " + name_ + ": negative dimension in shape " + shape_string(shape_));
+    numel_ *= d;
+  }
+  slice_ = device.memory().allocate(bytes());
+}
+
+Tensor::~Tensor() { reset(); }
+
+void Tensor::reset() {
+  if (device_) device_->memory().release(slice_);
+  device_ = nullptr;
+  slice_ = {};
+}
+
+Tensor::Tensor(Tensor&& o) noexcept { *this = std::move(o); }
+
+Tensor& Tensor::operator=(Tensor&& o) noexcept {
+  if (this != &o) {
+    reset();
+    device_ = std::exchange(o.device_, nullptr);
+    slice_ = std::exchange(o.slice_, {});
+    shape_ = std::move(o.shape_);
+    numel_ = o.numel_;
+    dtype_ = o.dtype_;
+    name_ = std::move(o.name_);
+  }
+  return *this;
+}
+
+void Tensor::upload(std::span<const float> values) {
+  if (static_cast<int64_t>(values.size()) != numel_)
+    throw Error("tensor " + name_ + " " + shape_string(shape_) + ": upload of " + std::to_string(values.size()) +
+                " values, expected " + std::to_string(numel_));
+  if (dtype_ == DType::F32) {
+    device_->upload(slice_, values.data(), bytes());
+    return;
+  }
+  std::vector<uint16_t> h(values.size());
+  for (size_t i = 0; i < h.size(); ++i) h[i] = float_to_half(values[i]);
+  device_->upload(slice_, h.data(), bytes());
+}
+
+std::vector<float> Tensor::download() const {
+  std::vector<float> out(static_cast<size_t>(numel_));
+  if (dtype_ == DType::F32) {
+    device_->download(slice_, out.data(), bytes());
+    return out;
+  }
+  std::vector<uint16_t> h(out.size());
+  device_->download(slice_, h.data(), bytes());
+  for (size_t i = 0; i < h.size(); ++i) out[i] = half_to_float(h[i]);
+  return out;
+}
+
+}  // namespace odam::rt

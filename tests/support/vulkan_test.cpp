@@ -1,0 +1,102 @@
+#include "tests/support/vulkan_test.h"
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+
+#include "runtime/half.h"
+
+namespace odam::test {
+
+std::string config_name(const ::testing::TestParamInfo<KernelConfig>& info) {
+  const auto& c = info.param;
+  return std::string(c.tier == rt::Tier::CpuDriver ? "cpu" : "portable") +
+         (c.shapes == rt::ShapeMode::Specialize ? "_spec" : "_push") + (c.fp16 ? "_f16" : "_f32");
+}
+
+std::vector<KernelConfig> fp32_configs() {
+  std::vector<KernelConfig> v;
+  for (auto tier : {rt::Tier::CpuDriver, rt::Tier::Portable})
+    for (auto shapes : {rt::ShapeMode::Specialize, rt::ShapeMode::Push}) v.push_back({tier, shapes, false});
+  return v;
+}
+
+std::vector<KernelConfig> all_configs() {
+  auto v = fp32_configs();
+  for (auto shapes : {rt::ShapeMode::Specialize, rt::ShapeMode::Push}) v.push_back({rt::Tier::Portable, shapes, true});
+  return v;
+}
+
+rt::Device& test_device(rt::Tier tier, bool fp16) {
+  static std::map<std::pair<int, bool>, std::unique_ptr<rt::Device>> devices;
+  auto& d = devices[{static_cast<int>(tier), fp16}];
+  if (!d) {
+    rt::DeviceOptions o;
+    o.validation = rt::validation_requested_by_env();
+    o.tier = tier;
+    o.fp16 = fp16;
+    o.persistent_pipeline_cache = false;
+    d = std::make_unique<rt::Device>(o);
+  }
+  return *d;
+}
+
+void KernelTest::SetUp() {
+  const auto& c = GetParam();
+  device_ = &test_device(c.tier, c.fp16);
+  if (device_->tier() != c.tier) GTEST_SKIP() << "device cannot run the " << rt::tier_name(c.tier) << " tier";
+  if (c.fp16 && !device_->fp16()) GTEST_SKIP() << "device has no fp16 storage";
+  messages_before_ = device_->validation_messages();
+}
+
+void KernelTest::TearDown() {
+  if (device_) {
+    EXPECT_EQ(device_->validation_messages(), messages_before_) << "Vulkan validation reported problems";
+  }
+}
+
+rt::Tensor KernelTest::tensor(const std::vector<float>& values, std::vector<int64_t> shape, const std::string& name,
+                              bool storage_dtype) {
+  rt::Tensor t(*device_, std::move(shape), storage_dtype ? dtype() : rt::DType::F32, name);
+  t.upload(values);
+  return t;
+}
+
+rt::Tensor KernelTest::zeros(std::vector<int64_t> shape, const std::string& name, bool storage_dtype) {
+  rt::Tensor t(*device_, std::move(shape), storage_dtype ? dtype() : rt::DType::F32, name);
+  t.upload(std::vector<float>(static_cast<size_t>(t.numel()), 0.0f));
+  return t;
+}
+
+std::vector<float> as_stored(std::vector<float> values, rt::DType dtype) {
+  if (dtype == rt::DType::F16)
+    for (auto& v : values) v = rt::half_to_float(rt::float_to_half(v));
+  return values;
+}
+
+std::vector<float> random_values(size_t n, uint32_t seed, float lo, float hi) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(lo, hi);
+  std::vector<float> v(n);
+  for (auto& x : v) x = u(rng);
+  return v;
+}
+
+double relative_max_error(const std::vector<float>& got, const std::vector<double>& want) {
+  double scale = 1e-30, err = 0;
+  for (size_t i = 0; i < want.size(); ++i) {
+    scale = std::max(scale, std::abs(want[i]));
+    err = std::max(err, std::abs(static_cast<double>(got[i]) - want[i]));
+  }
+  return err / scale;
+}
+
+void expect_close(const std::vector<float>& got, const std::vector<double>& want, double tol, const std::string& what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  for (size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(std::isfinite(got[i])) << what << ": non-finite at " << i;
+  const double e = relative_max_error(got, want);
+  EXPECT_LE(e, tol) << what << ": relative max error " << e << " above " << tol;
+}
+
+}  // namespace odam::test

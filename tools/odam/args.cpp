@@ -1,0 +1,61 @@
+#include <algorithm>
+#include <stdexcept>
+
+#include "tools/odam/cli.h"
+
+namespace odam::cli {
+
+std::string Args::get(const std::string& k, const std::string& fallback) const {
+  auto it = options.find(k);
+  return it == options.end() ? fallback : it->second;
+}
+
+int Args::get_int(const std::string& k, int fallback) const {
+  if (!has(k)) return fallback;
+  const std::string& v = options.at(k);
+  size_t used = 0;
+  int n = 0;
+  try {
+    n = std::stoi(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != v.size() || v.empty()) throw std::invalid_argument("--" + k + " expects an integer, got '" + v + "'");
+  return n;
+}
+
+Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,
+           const std::vector<std::string>& valued) {
+  Args a;
+  auto known = [](const std::vector<std::string>& set, const std::string& k) {
+    return std::find(set.begin(), set.end(), k) != set.end();
+  };
+  for (size_t i = 0; i < argv.size(); ++i) {
+    const std::string& s = argv[i];
+    if (s.rfind("--", 0) != 0 || s.size() == 2) {
+      a.positional.push_back(s);
+      continue;
+    }
+    std::string key = s.substr(2), value;
+    const auto eq = key.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = key.substr(eq + 1);
+      key = key.substr(0, eq);
+    }
+    if (known(flags, key) && !inline_value) {
+      a.options[key] = "1";
+    } else if (known(valued, key)) {
+      if (!inline_value) {
+        if (i + 1 >= argv.size()) throw std::invalid_argument("--" + key + " expects a value");
+        value = argv[++i];
+      }
+      a.options[key] = value;
+    } else {
+      throw std::invalid_argument("unknown option --" + key + " (see --help)");
+    }
+  }
+  return a;
+}
+
+}  // namespace odam::cli

@@ -1,0 +1,31 @@
+#pragma once
+// The odam command line: one function per verb, a shared option parser, and the exit codes of
+// DESIGN.md (0 success, 2 bad input or unavailable device, 1 an internal failure).
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace odam::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+// --name value / --flag options and positional arguments, checked against what a verb knows.
+struct Args {
+  std::map<std::string, std::string> options;
+  std::vector<std::string> positional;
+  bool has(const std::string& k) const { return options.count(k) != 0; }
+  std::string get(const std::string& k, const std::string& fallback = "") const;
+  int get_int(const std::string& k, int fallback) const;
+};
+// `flags` take no value; `valued` take one. Throws std::invalid_argument on anything else.
+Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,
+           const std::vector<std::string>& valued);
+
+int cmd_devices(const std::vector<std::string>& argv);
+int cmd_demo(const std::vector<std::string>& argv);
+int cmd_bench(const std::vector<std::string>& argv);
+
+}  // namespace odam::cli

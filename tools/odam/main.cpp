@@ -1,0 +1,57 @@
+// odam: posed RGB video in, object map out. See README.md and docs/.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "runtime/error.h"
+#include "tools/odam/cli.h"
+
+namespace {
+
+struct Verb {
+  const char* name;
+  int (*run)(const std::vector<std::string>&);
+  const char* summary;
+};
+
+const Verb kVerbs[] = {
+    {"devices", odam::cli::cmd_devices, "list Vulkan devices and their capabilities"},
+    {"demo", odam::cli::cmd_demo, "run a small conv + attention network on the device and check it against the CPU"},
+    {"bench", odam::cli::cmd_bench, "benchmarks: odam bench kernels (GFLOP/s beside an Eigen baseline)"},
+};
+
+void usage(FILE* f) {
+  std::fprintf(f, "usage: odam VERB [options]   (odam VERB --help for its options)\n\nverbs:\n");
+  for (const auto& v : kVerbs) std::fprintf(f, "  %-10s %s\n", v.name, v.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? odam::cli::kExitBadInput : odam::cli::kExitOk;
+  }
+  const std::vector<std::string> rest(argv + 2, argv + argc);
+  for (const auto& v : kVerbs) {
+    if (std::strcmp(argv[1], v.name) != 0) continue;
+    try {
+      return v.run(rest);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "odam %s: %s\n", v.name, e.what());
+      return odam::cli::kExitBadInput;
+    } catch (const odam::rt::Error& e) {
+      std::fprintf(stderr, "odam %s: %s\n", v.name, e.what());
+      return odam::cli::kExitBadInput;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "odam %s: internal error: %s\n", v.name, e.what());
+      return odam::cli::kExitFailure;
+    }
+  }
+  std::fprintf(stderr, "odam: unknown verb '%s'\n", argv[1]);
+  usage(stderr);
+  return odam::cli::kExitBadInput;
+}
