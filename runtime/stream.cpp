@@ -125,7 +125,10 @@ void Stream::dispatch(const Kernel& k, std::span<const Arg> args, std::span<cons
     } else {
       const bool vec4 = k.bindings[i] == BindingKind::TexelRGBA32F;
       const VkDeviceSize texel = vec4 ? 16 : 4;
-      const VkDeviceSize elements = range / texel;
+      // A view that reaches the end of its slice may cover the slice's alignment padding, so a
+      // tensor of any length can be read as vec4s.
+      const bool to_end = a.offset + range == a.slice.size;
+      const VkDeviceSize elements = to_end ? (range + texel - 1) / texel : range / texel;
       if (elements == 0) throw Error(where + ": smaller than one texel");
       if (elements > caps.max_texel_buffer_elements)
         throw Error(where + ": " + std::to_string(elements) + " texels exceed maxTexelBufferElements " +

@@ -1,4 +1,157 @@
+// odam bench kernels: GFLOP/s of the kernels at DETR-R50 shapes (800x1071 input) on the active
+// device, beside an Eigen baseline on 2 threads measured in the same run, plus the cost of one
+// dispatch. A benchmark, not a test: it checks nothing beyond printing a max error.
+#include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <stdexcept>
+
+#include "runtime/device.h"
+#include "runtime/ops/conv2d.h"
+#include "runtime/ops/eltwise.h"
+#include "runtime/ops/gemm.h"
+#include "runtime/stream.h"
 #include "tools/odam/cli.h"
+
 namespace odam::cli {
-int cmd_bench(const std::vector<std::string>&) { return kExitFailure; }
+
+namespace {
+
+using MatF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+double median_ms(int repeats, const std::function<void()>& f) {
+  f();  // warm-up: pipeline creation, first touch of memory
+  std::vector<double> t;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
 }
+
+std::vector<float> random_vec(size_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1, 1);
+  std::vector<float> v(n);
+  for (auto& x : v) x = u(rng);
+  return v;
+}
+
+double max_rel_err(const std::vector<float>& got, const float* want, size_t n) {
+  double e = 0, s = 1e-30;
+  for (size_t i = 0; i < n; ++i) {
+    e = std::max(e, double(std::abs(got[i] - want[i])));
+    s = std::max(s, double(std::abs(want[i])));
+  }
+  return e / s;
+}
+
+void row(const char* what, double flops, double dev_ms, double gpu_ms, double eigen_ms, double err) {
+  std::printf("%-34s %9.2f ms %8.2f GFLOP/s %9.2f ms(gpu) | eigen %8.2f ms %8.2f GFLOP/s | x%.2f of eigen | err %.1e\n",
+              what, dev_ms, flops / dev_ms * 1e-6, gpu_ms, eigen_ms, flops / eigen_ms * 1e-6, eigen_ms / dev_ms, err);
+}
+
+// Runs one recorded stream `repeats` times; returns {median wall ms, GPU ms of the last run}.
+std::pair<double, double> time_stream(rt::Stream& s, int repeats) {
+  const double wall = median_ms(repeats, [&] { s.run(); });
+  return {wall, s.gpu_ms()};
+}
+
+void bench_gemm(rt::Device& dev, const char* what, uint32_t M, uint32_t N, uint32_t K, int repeats) {
+  const auto a = random_vec(size_t(M) * K, 1), b = random_vec(size_t(N) * K, 2);
+  rt::Tensor ta(dev, {M, K}, rt::DType::F32, "A"), tb(dev, {N, K}, rt::DType::F32, "B"), tc(dev, {M, N});
+  ta.upload(a);
+  tb.upload(b);
+  rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
+  rt::ops::gemm(s, ta, tb, tc, {M, N, K});
+  const auto [ms, gpu] = time_stream(s, repeats);
+
+  const Eigen::Map<const MatF> A(a.data(), M, K), B(b.data(), N, K);
+  MatF C(M, N);
+  const double eig = median_ms(repeats, [&] { C.noalias() = A * B.transpose(); });
+  row(what, 2.0 * M * N * K, ms, gpu, eig, max_rel_err(tc.download(), C.data(), C.size()));
+}
+
+void bench_conv(rt::Device& dev, const char* what, uint32_t H, uint32_t W, uint32_t cin, uint32_t cout, uint32_t k,
+                uint32_t stride, int repeats) {
+  const uint32_t pad = k / 2;
+  const rt::ops::Conv2dShape c{1, H, W, cin, cout, k, k, stride, pad};
+  const uint32_t oh = c.out_height(), ow = c.out_width(), K = k * k * cin;
+  const auto x = random_vec(size_t(H) * W * cin, 3), w = random_vec(size_t(cout) * K, 4);
+  rt::Tensor tx(dev, {1, H, W, cin}), tw(dev, {cout, k, k, cin}), to(dev, {1, oh, ow, cout});
+  tx.upload(x);
+  tw.upload(w);
+  rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
+  rt::ops::conv2d(s, tx, tw, to, c);
+  const auto [ms, gpu] = time_stream(s, repeats);
+
+  // Baseline: im2col into a buffer, then one Eigen product (timed together).
+  MatF cols(size_t(oh) * ow, K), out;
+  const Eigen::Map<const MatF> Wm(w.data(), cout, K);
+  const double eig = median_ms(repeats, [&] {
+    for (uint32_t y = 0; y < oh; ++y)
+      for (uint32_t xo = 0; xo < ow; ++xo)
+        for (uint32_t ky = 0; ky < k; ++ky)
+          for (uint32_t kx = 0; kx < k; ++kx) {
+            const int iy = int(y * stride + ky) - int(pad), ix = int(xo * stride + kx) - int(pad);
+            float* dst = &cols(y * ow + xo, (ky * k + kx) * cin);
+            if (iy < 0 || ix < 0 || iy >= int(H) || ix >= int(W))
+              std::fill(dst, dst + cin, 0.0f);
+            else
+              std::copy_n(&x[(size_t(iy) * W + ix) * cin], cin, dst);
+          }
+    out.noalias() = cols * Wm.transpose();
+  });
+  row(what, 2.0 * oh * ow * cout * K, ms, gpu, eig, max_rel_err(to.download(), out.data(), out.size()));
+}
+
+void bench_dispatch(rt::Device& dev, int repeats) {
+  constexpr int kDispatches = 200;
+  rt::Tensor a(dev, {64}), b(dev, {64});
+  a.upload(std::vector<float>(64, 1.0f));
+  b.upload(std::vector<float>(64, 0.0f));
+  rt::Stream chain(dev);  // each step reads the previous one's output: a barrier between all
+  for (int i = 0; i < kDispatches; ++i) rt::ops::eltwise(chain, rt::ops::EltOp::Add, (i % 2) ? b : a, &a, (i % 2) ? a : b);
+  rt::Stream empty(dev);
+  rt::ops::eltwise(empty, rt::ops::EltOp::Add, a, &a, b);
+  const double one = median_ms(repeats, [&] { empty.run(); });
+  const double many = median_ms(repeats, [&] { chain.run(); });
+  std::printf("%-34s %9.1f us per dispatch (%d dependent dispatches: %.2f ms; a 1-dispatch submission: %.3f ms)\n",
+              "dispatch overhead", (many - one) / (kDispatches - 1) * 1e3, kDispatches, many, one);
+}
+
+}  // namespace
+
+int cmd_bench(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, {"help", "quick"}, {"device", "repeat"});
+  if (a.has("help") || a.positional.size() != 1 || a.positional[0] != "kernels") {
+    std::printf("usage: odam bench kernels [--device NAME|INDEX] [--repeat N] [--quick]\n"
+                "GFLOP/s of gemm, conv and attention at DETR-R50 shapes (800x1071 input) on the device, beside\n"
+                "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes.\n");
+    return a.has("help") ? kExitOk : kExitBadInput;
+  }
+  const int repeats = a.get_int("repeat", 5);
+  if (repeats < 1) throw std::invalid_argument("--repeat expects a positive integer");
+  Eigen::setNbThreads(2);
+  rt::DeviceOptions o;
+  o.device = a.get("device");
+  rt::Device dev(o);
+  std::printf("device: %s (%s tier), eigen threads: %d\n", dev.caps().name.c_str(), rt::tier_name(dev.tier()),
+              Eigen::nbThreads());
+  bench_gemm(dev, "gemm 1000x256x2048 (FFN down)", 1000, 256, 2048, repeats);
+  bench_gemm(dev, "gemm 1000x2048x256 (FFN up)", 1000, 2048, 256, repeats);
+  if (!a.has("quick")) bench_gemm(dev, "gemm 850x768x256 (in_proj)", 850, 768, 256, repeats);
+  bench_conv(dev, "conv3x3 256->256 @50x67 (layer3)", 50, 67, 256, 256, 3, 1, repeats);
+  bench_conv(dev, "conv1x1 1024->256 @50x67 (layer3)", 50, 67, 1024, 256, 1, 1, repeats);
+  if (!a.has("quick")) bench_conv(dev, "conv1x1 2048->256 @25x34 (input_proj)", 25, 34, 2048, 256, 1, 1, repeats);
+  bench_dispatch(dev, repeats);
+  return kExitOk;
+}
+
+}  // namespace odam::cli

@@ -1,0 +1,68 @@
+#include "runtime/ops/matmul.h"
+
+#include <algorithm>
+
+#include "runtime/error.h"
+#include "runtime/ops/op_support.h"
+
+namespace odam::rt::ops::detail {
+
+namespace {
+constexpr uint32_t F_TRANS_A = 1, F_TRANS_B = 2, F_BIAS = 4, F_RESIDUAL = 8, F_RELU = 16, F_VEC_A = 32, F_VEC_B = 64;
+constexpr uint32_t kPortableLocal = 16, kPortableK = 16;
+constexpr uint32_t kCpuRows = 8;
+}  // namespace
+
+void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const Tensor& b, Tensor& c,
+                     const Epilogue& epi, const std::string& name) {
+  const MatmulPush& p = call.p;
+  if (p.M == 0 || p.N == 0) return;
+  const DType dt = storage_type(s, true);
+  const char* op = call.conv ? "conv2d" : "gemm";
+  for (const Tensor* t : {&a, &b, static_cast<const Tensor*>(&c), epi.bias, epi.residual})
+    if (t) expect_dtype(op, *t, dt);
+  if (a.slice().buffer == c.slice().buffer && a.slice().offset == c.slice().offset)
+    throw Error(name + ": the output must not alias the input '" + a.name() + "'");
+  if (epi.bias) expect_numel(op, *epi.bias, p.N);
+  if (epi.residual && epi.residual->numel() < c.numel())
+    throw Error(name + ": residual '" + epi.residual->name() + "' is smaller than the output");
+
+  const bool cpu = s.device().tier() == Tier::CpuDriver;
+  uint32_t flags = (call.trans_a ? F_TRANS_A : 0) | (call.trans_b ? F_TRANS_B : 0) | (epi.bias ? F_BIAS : 0) |
+                   (epi.residual ? F_RESIDUAL : 0) | (epi.relu ? F_RELU : 0);
+  if (cpu) flags |= (call.vec_a ? F_VEC_A : 0) | (call.vec_b ? F_VEC_B : 0);
+
+  const uint32_t sg = s.device().caps().subgroup_size;
+  const uint32_t tile = cpu ? std::min(kCpuRows, sg) : kPortableK;
+  const std::array<uint32_t, 3> local = cpu ? std::array<uint32_t, 3>{sg, 1, 1}
+                                            : std::array<uint32_t, 3>{kPortableLocal, kPortableLocal, 1};
+  auto sc = [&](uint32_t v) { return shape_constant(s, v); };
+  std::vector<uint32_t> constants = {sc(p.M),  sc(p.N),   sc(p.K),  sc(p.lda), sc(p.ldb),  sc(p.ldc),
+                                     sc(p.sa), sc(p.sb),  sc(p.sc), flags,     spec_float(epi.alpha), tile,
+                                     sc(p.H),  sc(p.W),   sc(p.cin), sc(p.oh), sc(p.ow),   sc(p.kh),
+                                     sc(p.kw), sc(p.stride), sc(p.pad)};
+
+  const Tensor& bias = epi.bias ? *epi.bias : b;
+  const Tensor& res = epi.residual ? *epi.residual : a;
+  const Access c_access = epi.residual == &c ? Access::ReadWrite : Access::Write;
+  const std::string family = call.conv ? "conv2d" : "gemm";
+  if (cpu) {
+    const Kernel& k = s.device().pipelines().get(
+        {variant(s, family), {BindingKind::TexelRGBA32F, BindingKind::TexelR32F, BindingKind::TexelRGBA32F,
+                              BindingKind::TexelR32F, BindingKind::TexelR32F, BindingKind::TexelR32F, BindingKind::Storage},
+         sizeof(MatmulPush), local, constants});
+    s.dispatch(k,
+               {Arg(a, Access::Read), Arg(a, Access::Read), Arg(b, Access::Read), Arg(b, Access::Read),
+                Arg(bias, Access::Read), Arg(res, Access::Read), Arg(c, c_access)},
+               p, {ceil_div(p.N, 4ull * sg), ceil_div(p.M, tile), call.batch}, name);
+  } else {
+    const Kernel& k = s.device().pipelines().get(
+        {variant(s, family, true), std::vector<BindingKind>(5, BindingKind::Storage), sizeof(MatmulPush), local,
+         constants});
+    s.dispatch(k, {Arg(a, Access::Read), Arg(b, Access::Read), Arg(bias, Access::Read), Arg(res, Access::Read),
+                   Arg(c, c_access)},
+               p, {ceil_div(p.N, 4ull * kPortableLocal), ceil_div(p.M, 4ull * kPortableLocal), call.batch}, name);
+  }
+}
+
+}  // namespace odam::rt::ops::detail

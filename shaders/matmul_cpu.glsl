@@ -1,0 +1,132 @@
+// The cpu-driver tier of gemm/conv2d, shaped for llvmpipe: one subgroup per workgroup, each
+// lane owns 4 adjacent output columns of TILE rows. Lane r loads row r's next 4 K values
+// and the others take them with subgroupShuffle at a constant index, so A is read once per
+// workgroup; B is read as vec4 texels. No shared memory.
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_shuffle : require
+
+layout(binding = 0, rgba32f) uniform readonly imageBuffer A4;
+layout(binding = 1, r32f) uniform readonly imageBuffer A1;
+layout(binding = 2, rgba32f) uniform readonly imageBuffer B4;
+layout(binding = 3, r32f) uniform readonly imageBuffer B1;
+layout(binding = 4, r32f) uniform readonly imageBuffer BIAS;
+layout(binding = 5, r32f) uniform readonly imageBuffer RES;
+layout(std430, binding = 6) writeonly buffer C_ssbo { float C[]; };
+
+vec4 acc[TILE];
+uint col0, a_base, b_base;
+
+float a1(uint i) { return imageLoad(A1, int(i)).x; }
+float b1(uint i) { return imageLoad(B1, int(i)).x; }
+
+// B's values at K index k..k+3 for this lane's 4 columns, as bk[j] = 4 columns at k+j.
+void load_b(uint k, out vec4 bk[4]) {
+  const uint N = P_N, K = P_K, ldb = P_LDB;
+  if (TRANS_B) {
+    vec4 bc[4];  // bc[c] = column c's K values k..k+3
+    for (uint c = 0u; c < 4u; ++c) {
+      const uint n = col0 + c;
+      if (n >= N) {
+        bc[c] = vec4(0.0);
+      } else if (VEC_B) {
+        bc[c] = imageLoad(B4, int((b_base + n * ldb + k) >> 2));
+      } else {
+        const uint base = b_base + n * ldb + k;
+        bc[c] = vec4(b1(base), k + 1u < K ? b1(base + 1u) : 0.0, k + 2u < K ? b1(base + 2u) : 0.0,
+                     k + 3u < K ? b1(base + 3u) : 0.0);
+        if (k >= K) bc[c].x = 0.0;
+      }
+    }
+    for (uint j = 0u; j < 4u; ++j) bk[j] = vec4(bc[0][j], bc[1][j], bc[2][j], bc[3][j]);
+  } else {
+    for (uint j = 0u; j < 4u; ++j) {
+      const uint kk = k + j;
+      if (kk >= K) {
+        bk[j] = vec4(0.0);
+      } else if (VEC_B) {
+        bk[j] = col0 < N ? imageLoad(B4, int((b_base + kk * ldb + col0) >> 2)) : vec4(0.0);
+      } else {
+        const uint base = b_base + kk * ldb + col0;
+        bk[j] = vec4(col0 < N ? b1(base) : 0.0, col0 + 1u < N ? b1(base + 1u) : 0.0,
+                     col0 + 2u < N ? b1(base + 2u) : 0.0, col0 + 3u < N ? b1(base + 3u) : 0.0);
+      }
+    }
+  }
+}
+
+// acc[r] += A[row r][k..k+3] . B[k..k+3][cols]; `a` holds this lane's row's 4 values.
+void step(vec4 a, uint k) {
+  vec4 bk[4];
+  load_b(k, bk);
+  for (uint r = 0u; r < TILE; ++r) {
+    const vec4 ar = subgroupShuffle(a, r);
+    acc[r] += ar.x * bk[0] + ar.y * bk[1] + ar.z * bk[2] + ar.w * bk[3];
+  }
+}
+
+#ifdef CONV
+float conv_a(Pixel p, uint k) {  // any K index: decode the tap and channel
+  const uint cin = P_CIN, tap = k / cin, ci = k - tap * cin;
+  const int base = conv_input_index(p, tap / P_KW, tap - (tap / P_KW) * P_KW);
+  return base < 0 ? 0.0 : a1(uint(base) + ci);
+}
+#else
+float gemm_a(uint m, uint k) {
+  if (m >= P_M || k >= P_K) return 0.0;
+  return a1(a_base + (TRANS_A ? k * P_LDA + m : m * P_LDA + k));
+}
+#endif
+
+void main() {
+  const uint lane = gl_SubgroupInvocationID;
+  const uint M = P_M, N = P_N, K = P_K;
+  const uint batch = gl_WorkGroupID.z;
+  col0 = (gl_WorkGroupID.x * WG_X + lane) * 4u;
+  const uint row0 = gl_WorkGroupID.y * TILE;
+  const uint my_row = row0 + lane % TILE;
+  a_base = batch * P_SA;
+  b_base = batch * P_SB;
+  for (uint r = 0u; r < TILE; ++r) acc[r] = vec4(0.0);
+
+#ifdef CONV
+  const Pixel px = decode_pixel(my_row);
+  if (VEC_A) {  // CIN % 4 == 0: whole vec4s of channels per tap
+    const uint cin = P_CIN, kw = P_KW, taps = P_KH * kw;
+    for (uint tap = 0u; tap < taps; ++tap) {
+      const int base = conv_input_index(px, tap / kw, tap - (tap / kw) * kw);
+      for (uint ci = 0u; ci < cin; ci += 4u) {
+        const vec4 a = base < 0 ? vec4(0.0) : imageLoad(A4, (base + int(ci)) >> 2);
+        step(a, tap * cin + ci);
+      }
+    }
+  } else {
+    for (uint k = 0u; k < K; k += 4u)
+      step(vec4(conv_a(px, k), k + 1u < K ? conv_a(px, k + 1u) : 0.0, k + 2u < K ? conv_a(px, k + 2u) : 0.0,
+                k + 3u < K ? conv_a(px, k + 3u) : 0.0), k);
+  }
+#else
+  if (VEC_A) {  // row-major A, lda and the base 4-aligned, K % 4 == 0
+    const uint row_base = (a_base + min(my_row, M - 1u) * P_LDA) >> 2;
+    const bool row_ok = my_row < M;
+    for (uint k = 0u; k < K; k += 4u) step(row_ok ? imageLoad(A4, int(row_base + (k >> 2))) : vec4(0.0), k);
+  } else {
+    for (uint k = 0u; k < K; k += 4u)
+      step(vec4(gemm_a(my_row, k), gemm_a(my_row, k + 1u), gemm_a(my_row, k + 2u), gemm_a(my_row, k + 3u)), k);
+  }
+#endif
+
+  const uint ldc = P_LDC, c_base = batch * P_SC;
+  for (uint r = 0u; r < TILE; ++r) {
+    const uint m = row0 + r;
+    if (m >= M) break;
+    for (uint c = 0u; c < 4u; ++c) {
+      const uint n = col0 + c;
+      if (n >= N) break;
+      float v = ALPHA * acc[r][c];
+      if (HAS_BIAS) v += imageLoad(BIAS, int(n)).x;
+      if (HAS_RESIDUAL) v += imageLoad(RES, int(c_base + m * ldc + n)).x;
+      if (RELU) v = max(v, 0.0);
+      C[c_base + m * ldc + n] = v;
+    }
+  }
+}
