@@ -1,0 +1,23 @@
+#pragma once
+// Log-domain Sinkhorn with a dustbin row and column, as SuperGlue's log_optimal_transport that
+// ODAM's associator runs on its match scores. fp32 only.
+#include <cstdint>
+#include <string>
+
+#include "runtime/stream.h"
+#include "runtime/tensor.h"
+
+namespace odam::rt::ops {
+
+// Largest m or n: u and v (m + 1 and n + 1 values) live in fixed shared arrays.
+constexpr uint32_t kSinkhornMaxSide = 1023;
+
+// scores [batch, m, n]; bin_score 1 element (the learned dustbin score); out [batch, m + 1, n + 1]
+// = the log assignment. Z = [[scores, bin], [bin, bin]]; norm = -log(m + n);
+// log_mu = [norm] * m ++ [log(n) + norm], log_nu = [norm] * n ++ [log(m) + norm]; u = v = 0, then
+// `iters` times u = log_mu - logsumexp_j(Z + v), v = log_nu - logsumexp_i(Z + u); out = Z + u_i +
+// v_j - norm. Needs 1 <= m, n <= kSinkhornMaxSide.
+void log_sinkhorn(Stream& s, const Tensor& scores, const Tensor& bin_score, Tensor& out, uint32_t batch, uint32_t m,
+                  uint32_t n, uint32_t iters = 100, const std::string& name = "sinkhorn");
+
+}  // namespace odam::rt::ops
