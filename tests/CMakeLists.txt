@@ -13,3 +13,21 @@ include(GoogleTest)
 gtest_discover_tests(odam_runtime_tests
   PROPERTIES ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0"
   DISCOVERY_TIMEOUT 60)
+
+# Command-line behaviour on bad input: exit code 2 and one clear line on stderr.
+set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
+function(odam_cli_error_test name code regex)
+  add_test(NAME cli.${name} COMMAND ${expect_error} ${code} ${regex} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0")
+endfunction()
+odam_cli_error_test(no_vulkan_driver 2 "no Vulkan.*mesa-vulkan-drivers"
+  env ODAM_VALIDATION=0 VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json $<TARGET_FILE:odam> devices)
+odam_cli_error_test(unknown_device 2 "'no-such-gpu' matches no Vulkan device. found 0: "
+  $<TARGET_FILE:odam> devices --device no-such-gpu)
+odam_cli_error_test(unknown_verb 2 "unknown verb 'frobnicate'" $<TARGET_FILE:odam> frobnicate)
+odam_cli_error_test(unknown_option 2 "unknown option --bogus" $<TARGET_FILE:odam> devices --bogus)
+odam_cli_error_test(bad_integer 2 "--repeat expects an integer, got 'many'" $<TARGET_FILE:odam> bench kernels --repeat many)
+add_test(NAME cli.devices_lists_capabilities COMMAND $<TARGET_FILE:odam> devices)
+set_tests_properties(cli.devices_lists_capabilities PROPERTIES
+  ENVIRONMENT "ODAM_VALIDATION=1"
+  PASS_REGULAR_EXPRESSION "subgroup size.*maxStorageBufferRange.*timestamps")

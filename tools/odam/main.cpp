@@ -51,7 +51,6 @@ int main(int argc, char** argv) {
       return odam::cli::kExitFailure;
     }
   }
-  std::fprintf(stderr, "odam: unknown verb '%s'\n", argv[1]);
-  usage(stderr);
+  std::fprintf(stderr, "odam: unknown verb '%s' (odam --help lists the verbs)\n", argv[1]);
   return odam::cli::kExitBadInput;
 }
