@@ -25,6 +25,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 include(cmake/EmbedShaders.cmake)
 add_subdirectory(shaders)
 add_subdirectory(runtime)
+add_subdirectory(host)
 add_subdirectory(tools)
 
 include(CTest)

@@ -13,6 +13,7 @@ include(GoogleTest)
 gtest_discover_tests(odam_runtime_tests
   PROPERTIES ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0"
   DISCOVERY_TIMEOUT 60)
+add_subdirectory(host)
 
 # Command-line behaviour on bad input: exit code 2 and one clear line on stderr.
 set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
