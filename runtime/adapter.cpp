@@ -66,6 +66,14 @@ std::string version_string(uint32_t v) {
          "." + std::to_string(VK_API_VERSION_PATCH(v));
 }
 
+std::optional<Tier> tier_requested_by_env() {
+  const char* v = std::getenv("ODAM_TIER");
+  if (!v || !*v) return std::nullopt;
+  if (std::strcmp(v, tier_name(Tier::Portable)) == 0) return Tier::Portable;
+  if (std::strcmp(v, tier_name(Tier::CpuDriver)) == 0) return Tier::CpuDriver;
+  throw Error(std::string("$ODAM_TIER is '") + v + "', expected 'portable' or 'cpu-driver'");
+}
+
 bool validation_requested_by_env() {
   const char* v = std::getenv("ODAM_VALIDATION");
   return v && *v && std::strcmp(v, "0") != 0;

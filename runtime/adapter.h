@@ -6,6 +6,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -95,6 +96,10 @@ Capabilities probe_capabilities(VkPhysicalDevice pd, uint32_t index);
 // case-insensitive substring of the name; otherwise discrete > integrated > virtual > CPU.
 // Throws Error listing what was found when nothing matches.
 uint32_t select_device(const std::vector<Capabilities>& devices, std::string_view request);
+
+// $ODAM_TIER: "portable" or "cpu-driver" forces that kernel tier; unset or empty leaves the
+// choice to the device. Throws Error on any other value.
+std::optional<Tier> tier_requested_by_env();
 
 // True if $ODAM_VALIDATION is set to something other than 0/empty.
 bool validation_requested_by_env();

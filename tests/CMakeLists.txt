@@ -32,3 +32,11 @@ add_test(NAME cli.devices_lists_capabilities COMMAND $<TARGET_FILE:odam> devices
 set_tests_properties(cli.devices_lists_capabilities PROPERTIES
   ENVIRONMENT "ODAM_VALIDATION=1"
   PASS_REGULAR_EXPRESSION "subgroup size.*maxStorageBufferRange.*timestamps")
+
+# The demo network on the device against the CPU reference, in both kernel tiers.
+foreach(tier portable cpu-driver)
+  add_test(NAME cli.demo_matches_reference.${tier} COMMAND $<TARGET_FILE:odam> demo --repeat 1)
+  set_tests_properties(cli.demo_matches_reference.${tier} PROPERTIES
+    ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0;ODAM_TIER=${tier}")
+endforeach()
+odam_cli_error_test(bad_tier 2 "ODAM_TIER is 'gpu', expected" env ODAM_TIER=gpu $<TARGET_FILE:odam> demo)
