@@ -18,38 +18,43 @@ uint col0, a_base, b_base;
 
 float a1(uint i) { return imageLoad(A1, int(i)).x; }
 float b1(uint i) { return imageLoad(B1, int(i)).x; }
+uint b_kn(uint k, uint n) { return b_base + (n >> 2) * P_BBS + k * P_LDB + (n & 3u); }
+
+// Texel indices of this lane's 4 B columns at k = 0 (vec4 path). Columns past N are clamped
+// onto column N-1: their sums are garbage but never stored, which keeps the K loop free of
+// lane-divergent branches.
+int b_texel[4];
+void init_b_texels() {
+  const uint N = P_N, ldb = P_LDB;
+  for (uint c = 0u; c < 4u; ++c) {
+    const uint n = TRANS_B ? min(col0 + c, N - 1u) : min(col0, ((N + 3u) & ~3u) - 4u);
+    b_texel[c] = int((b_base + (TRANS_B ? n * ldb : (n >> 2) * P_BBS + c * ldb)) >> 2);
+  }
+}
 
 // B's values at K index k..k+3 for this lane's 4 columns, as bk[j] = 4 columns at k+j.
 void load_b(uint k, out vec4 bk[4]) {
   const uint N = P_N, K = P_K, ldb = P_LDB;
-  if (TRANS_B) {
+  if (VEC_B && TRANS_B) {
     vec4 bc[4];  // bc[c] = column c's K values k..k+3
+    for (uint c = 0u; c < 4u; ++c) bc[c] = imageLoad(B4, b_texel[c] + int(k >> 2));
+    for (uint j = 0u; j < 4u; ++j) bk[j] = vec4(bc[0][j], bc[1][j], bc[2][j], bc[3][j]);
+  } else if (VEC_B) {  // K x N, N % 4 == 0: 4 columns of row k + j in one texel
+    for (uint j = 0u; j < 4u; ++j) bk[j] = imageLoad(B4, b_texel[j] + int((k * ldb) >> 2));
+  } else if (TRANS_B) {
+    vec4 bc[4];
     for (uint c = 0u; c < 4u; ++c) {
-      const uint n = col0 + c;
-      if (n >= N) {
-        bc[c] = vec4(0.0);
-      } else if (VEC_B) {
-        bc[c] = imageLoad(B4, int((b_base + n * ldb + k) >> 2));
-      } else {
-        const uint base = b_base + n * ldb + k;
-        bc[c] = vec4(b1(base), k + 1u < K ? b1(base + 1u) : 0.0, k + 2u < K ? b1(base + 2u) : 0.0,
-                     k + 3u < K ? b1(base + 3u) : 0.0);
-        if (k >= K) bc[c].x = 0.0;
-      }
+      const uint base = b_base + min(col0 + c, N - 1u) * ldb + k;
+      bc[c] = vec4(k < K ? b1(base) : 0.0, k + 1u < K ? b1(base + 1u) : 0.0, k + 2u < K ? b1(base + 2u) : 0.0,
+                   k + 3u < K ? b1(base + 3u) : 0.0);
     }
     for (uint j = 0u; j < 4u; ++j) bk[j] = vec4(bc[0][j], bc[1][j], bc[2][j], bc[3][j]);
   } else {
     for (uint j = 0u; j < 4u; ++j) {
-      const uint kk = k + j;
-      if (kk >= K) {
-        bk[j] = vec4(0.0);
-      } else if (VEC_B) {
-        bk[j] = col0 < N ? imageLoad(B4, int((b_base + kk * ldb + col0) >> 2)) : vec4(0.0);
-      } else {
-        const uint base = b_base + kk * ldb + col0;
-        bk[j] = vec4(col0 < N ? b1(base) : 0.0, col0 + 1u < N ? b1(base + 1u) : 0.0,
-                     col0 + 2u < N ? b1(base + 2u) : 0.0, col0 + 3u < N ? b1(base + 3u) : 0.0);
-      }
+      const uint kk = min(k + j, K - 1u);
+      bk[j] = k + j < K ? vec4(b1(b_kn(kk, min(col0, N - 1u))), b1(b_kn(kk, min(col0 + 1u, N - 1u))),
+                               b1(b_kn(kk, min(col0 + 2u, N - 1u))), b1(b_kn(kk, min(col0 + 3u, N - 1u))))
+                        : vec4(0.0);
     }
   }
 }
@@ -87,6 +92,7 @@ void main() {
   a_base = batch * P_SA;
   b_base = batch * P_SB;
   for (uint r = 0u; r < TILE; ++r) acc[r] = vec4(0.0);
+  if (VEC_B) init_b_texels();
 
 #ifdef CONV
   const Pixel px = decode_pixel(my_row);
@@ -105,10 +111,10 @@ void main() {
                 k + 3u < K ? conv_a(px, k + 3u) : 0.0), k);
   }
 #else
-  if (VEC_A) {  // row-major A, lda and the base 4-aligned, K % 4 == 0
-    const uint row_base = (a_base + min(my_row, M - 1u) * P_LDA) >> 2;
-    const bool row_ok = my_row < M;
-    for (uint k = 0u; k < K; k += 4u) step(row_ok ? imageLoad(A4, int(row_base + (k >> 2))) : vec4(0.0), k);
+  if (VEC_A) {  // row-major A, lda and the base 4-aligned, K % 4 == 0; rows past M are
+                // clamped like B's columns: computed, never stored
+    const int row_texel = int((a_base + min(my_row, M - 1u) * P_LDA) >> 2);
+    for (uint k = 0u; k < K; k += 4u) step(imageLoad(A4, row_texel + int(k >> 2)), k);
   } else {
     for (uint k = 0u; k < K; k += 4u)
       step(vec4(gemm_a(my_row, k), gemm_a(my_row, k + 1u), gemm_a(my_row, k + 2u), gemm_a(my_row, k + 3u)), k);

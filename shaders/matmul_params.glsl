@@ -1,6 +1,8 @@
 // Parameters shared by gemm.comp and conv2d.comp (one push block, one set of constants).
 //   C[b] (M x N) = epilogue(alpha * op(A[b]) . op(B[b]))
-// A is M x K (K x M when TRANS_A); B is N x K when TRANS_B (nn.Linear weights), else K x N.
+// A is M x K (K x M when TRANS_A); B is N x K when TRANS_B (nn.Linear weights), else K x N
+// with element (k, n) at (n / 4) * BBS + k * LDB + n % 4: BBS = 4 for a plain row-major K x N
+// matrix, BBS = 4K with LDB = 4 for weights packed as [N/4][K][4] (see runtime/ops/gemm.h).
 // With CONV, A is the implicit im2col matrix of an NHWC input: M = batch*OH*OW output pixels,
 // K = KH*KW*CIN taps, and B the [COUT][KH][KW][CIN] weights (N = COUT, TRANS_B).
 layout(constant_id = 3) const uint SPEC_M = 0;
@@ -24,6 +26,7 @@ layout(constant_id = 20) const uint SPEC_KH = 0;
 layout(constant_id = 21) const uint SPEC_KW = 0;
 layout(constant_id = 22) const uint SPEC_STRIDE = 0;
 layout(constant_id = 23) const uint SPEC_PAD = 0;
+layout(constant_id = 24) const uint SPEC_BBS = 0;  // K x N B: elements between 4-column blocks
 
 const uint F_TRANS_A = 1u, F_TRANS_B = 2u, F_BIAS = 4u, F_RESIDUAL = 8u, F_RELU = 16u, F_VEC_A = 32u, F_VEC_B = 64u;
 const bool TRANS_A = (FLAGS & F_TRANS_A) != 0u;
@@ -37,6 +40,7 @@ const bool VEC_B = (FLAGS & F_VEC_B) != 0u;
 layout(push_constant) uniform Push {
   uint M, N, K, lda, ldb, ldc, sa, sb, sc;
   uint H, W, cin, oh, ow, kh, kw, stride, pad;
+  uint bbs;
 } pc;
 
 #define P_M SHAPE(SPEC_M, pc.M)
@@ -57,6 +61,7 @@ layout(push_constant) uniform Push {
 #define P_KW SHAPE(SPEC_KW, pc.kw)
 #define P_STRIDE SHAPE(SPEC_STRIDE, pc.stride)
 #define P_PAD SHAPE(SPEC_PAD, pc.pad)
+#define P_BBS SHAPE(SPEC_BBS, pc.bbs)
 
 // An output pixel of the convolution, decoded once per row.
 struct Pixel {

@@ -27,7 +27,7 @@ float load_a(uint m, uint k) {
 
 float load_b(uint n, uint k) {
   if (n >= P_N || k >= P_K) return 0.0;
-  return float(B[b_base + (TRANS_B ? n * P_LDB + k : k * P_LDB + n)]);
+  return float(B[b_base + (TRANS_B ? n * P_LDB + k : (n >> 2) * P_BBS + k * P_LDB + (n & 3u))]);
 }
 
 void main() {

@@ -8,7 +8,7 @@
 namespace odam::rt::ops {
 
 void conv2d(Stream& s, const Tensor& input, const Tensor& weight, Tensor& out, const Conv2dShape& c,
-            const Epilogue& epi, const std::string& name) {
+            const Epilogue& epi, const std::string& name, BLayout weight_layout) {
   if (c.batch == 0 || c.out_channels == 0) return;
   if (c.in_channels == 0 || c.kernel_h == 0 || c.kernel_w == 0 || c.stride == 0)
     throw Error(name + ": in_channels, kernel and stride must be at least 1");
@@ -17,17 +17,19 @@ void conv2d(Stream& s, const Tensor& input, const Tensor& weight, Tensor& out, c
   const uint32_t oh = c.out_height(), ow = c.out_width();
   const uint32_t K = c.kernel_h * c.kernel_w * c.in_channels;
   expect_numel("conv2d", input, int64_t(c.batch) * c.height * c.width * c.in_channels);
-  expect_numel("conv2d", weight, int64_t(c.out_channels) * K);
+  if (weight_layout == BLayout::KN) throw Error(name + ": conv weights are NK or Packed4, not KN");
+  const bool packed = weight_layout == BLayout::Packed4;
+  expect_numel("conv2d", weight, int64_t(packed ? (c.out_channels + 3) / 4 * 4 : c.out_channels) * K);
   expect_numel("conv2d", out, int64_t(c.batch) * oh * ow * c.out_channels);
   if (epi.residual) expect_numel("conv2d", *epi.residual, out.numel());
 
   detail::MatmulCall call;
   call.conv = true;
-  call.trans_b = true;
-  call.p = {c.batch * oh * ow, c.out_channels, K, 0, K, c.out_channels, 0, 0, 0,
-            c.height, c.width, c.in_channels, oh, ow, c.kernel_h, c.kernel_w, c.stride, c.pad};
+  call.b_layout = weight_layout;
+  call.p = {c.batch * oh * ow, c.out_channels, K, 0, packed ? 4 : K, c.out_channels, 0, 0, 0,
+            c.height, c.width, c.in_channels, oh, ow, c.kernel_h, c.kernel_w, c.stride, c.pad, packed ? 4 * K : 4};
   call.vec_a = c.in_channels % 4 == 0;
-  call.vec_b = K % 4 == 0;
+  call.vec_b = packed || K % 4 == 0;
   detail::dispatch_matmul(s, call, input, weight, out, epi, name);
 }
 

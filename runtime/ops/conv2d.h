@@ -17,10 +17,11 @@ struct Conv2dShape {
   uint32_t out_width() const { return (width + 2 * pad - kernel_w) / stride + 1; }
 };
 
-// input [batch, height, width, in_channels]; weight [out_channels, kernel_h, kernel_w, in_channels];
+// input [batch, height, width, in_channels]; weight [out_channels, kernel_h, kernel_w, in_channels]
+// (BLayout::NK), or that matrix packed with pack_b4 (BLayout::Packed4, fastest on the cpu tier);
 // out [batch, out_height, out_width, out_channels]; epi.bias [out_channels].
 void conv2d(Stream& s, const Tensor& input, const Tensor& weight, Tensor& out, const Conv2dShape& shape,
-            const Epilogue& epi = {}, const std::string& name = "conv2d");
+            const Epilogue& epi = {}, const std::string& name = "conv2d", BLayout weight_layout = BLayout::NK);
 
 // A convolution with its batch norm folded in, laid out for conv2d.
 struct FoldedConv {

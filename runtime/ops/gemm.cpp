@@ -24,7 +24,11 @@ void gemm(Stream& s, const Tensor& a, const Tensor& b, Tensor& c, const GemmShap
   if (g.M == 0 || g.N == 0 || g.batch == 0) return;
   if (g.K == 0) throw Error(name + ": K must be at least 1");
   const uint32_t a_rows = g.trans_a ? g.K : g.M, a_cols = g.trans_a ? g.M : g.K;
-  const uint32_t b_rows = g.trans_b ? g.N : g.K, b_cols = g.trans_b ? g.K : g.N;
+  const bool packed = g.b_layout == BLayout::Packed4;
+  const bool nk = g.b_layout == BLayout::NK;
+  if (packed && g.ldb) throw Error(name + ": a packed B has no row stride");
+  // A packed B is addressed as K rows of 4 inside blocks of 4K elements.
+  const uint32_t b_rows = packed ? (g.N + 3) / 4 * g.K : nk ? g.N : g.K, b_cols = packed ? 4 : nk ? g.K : g.N;
   const uint32_t lda = g.lda ? g.lda : a_cols, ldb = g.ldb ? g.ldb : b_cols, ldc = g.ldc ? g.ldc : g.N;
   if (lda < a_cols || ldb < b_cols || ldc < g.N) throw Error(name + ": a row stride is shorter than its row");
   const int64_t sa = g.stride_a >= 0 ? g.stride_a : int64_t(a_rows) * lda;
@@ -37,11 +41,12 @@ void gemm(Stream& s, const Tensor& a, const Tensor& b, Tensor& c, const GemmShap
 
   detail::MatmulCall call;
   call.trans_a = g.trans_a;
-  call.trans_b = g.trans_b;
+  call.b_layout = g.b_layout;
   call.batch = g.batch;
-  call.p = {g.M, g.N, g.K, lda, ldb, ldc, to_u32(sa, name), to_u32(sb, name), to_u32(sc, name), 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  call.p = {g.M, g.N, g.K, lda, ldb, ldc, to_u32(sa, name), to_u32(sb, name), to_u32(sc, name), 0, 0, 0, 0, 0, 0, 0, 0, 0,
+            packed ? 4 * g.K : 4};
   call.vec_a = !g.trans_a && g.K % 4 == 0 && lda % 4 == 0 && sa % 4 == 0;
-  call.vec_b = (g.trans_b ? g.K % 4 == 0 : g.N % 4 == 0) && ldb % 4 == 0 && sb % 4 == 0;
+  call.vec_b = packed || ((nk ? g.K % 4 == 0 : g.N % 4 == 0) && ldb % 4 == 0 && sb % 4 == 0);
   detail::dispatch_matmul(s, call, a, b, c, epi, name);
 }
 

@@ -5,6 +5,20 @@
 #include "runtime/error.h"
 #include "runtime/ops/op_support.h"
 
+namespace odam::rt::ops {
+
+std::vector<float> pack_b4(std::span<const float> nk, uint32_t N, uint32_t K) {
+  if (nk.size() != size_t(N) * K)
+    throw Error("pack_b4: " + std::to_string(nk.size()) + " values, expected " + std::to_string(size_t(N) * K));
+  const uint32_t blocks = (N + 3) / 4;
+  std::vector<float> packed(size_t(blocks) * K * 4, 0.0f);
+  for (uint32_t n = 0; n < N; ++n)
+    for (uint32_t k = 0; k < K; ++k) packed[(size_t(n / 4) * K + k) * 4 + n % 4] = nk[size_t(n) * K + k];
+  return packed;
+}
+
+}  // namespace odam::rt::ops
+
 namespace odam::rt::ops::detail {
 
 namespace {
@@ -28,7 +42,7 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
     throw Error(name + ": residual '" + epi.residual->name() + "' is smaller than the output");
 
   const bool cpu = s.device().tier() == Tier::CpuDriver;
-  uint32_t flags = (call.trans_a ? F_TRANS_A : 0) | (call.trans_b ? F_TRANS_B : 0) | (epi.bias ? F_BIAS : 0) |
+  uint32_t flags = (call.trans_a ? F_TRANS_A : 0) | (call.b_layout == BLayout::NK ? F_TRANS_B : 0) | (epi.bias ? F_BIAS : 0) |
                    (epi.residual ? F_RESIDUAL : 0) | (epi.relu ? F_RELU : 0);
   if (cpu) flags |= (call.vec_a ? F_VEC_A : 0) | (call.vec_b ? F_VEC_B : 0);
 
@@ -40,7 +54,7 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
   std::vector<uint32_t> constants = {sc(p.M),  sc(p.N),   sc(p.K),  sc(p.lda), sc(p.ldb),  sc(p.ldc),
                                      sc(p.sa), sc(p.sb),  sc(p.sc), flags,     spec_float(epi.alpha), tile,
                                      sc(p.H),  sc(p.W),   sc(p.cin), sc(p.oh), sc(p.ow),   sc(p.kh),
-                                     sc(p.kw), sc(p.stride), sc(p.pad)};
+                                     sc(p.kw), sc(p.stride), sc(p.pad), sc(p.bbs)};
 
   const Tensor& bias = epi.bias ? *epi.bias : b;
   const Tensor& res = epi.residual ? *epi.residual : a;

@@ -1,7 +1,9 @@
 #pragma once
 // gemm and conv2d share one kernel body (shaders/matmul_*.glsl) and so one set of arguments.
 #include <cstdint>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "runtime/stream.h"
 #include "runtime/tensor.h"
@@ -17,6 +19,17 @@ struct Epilogue {
   float alpha = 1.0f;
 };
 
+// How the B operand (the weights) is stored.
+enum class BLayout {
+  NK,       // N rows of K: nn.Linear's weight, and conv weights [out][kh][kw][in]
+  KN,       // K rows of N
+  Packed4,  // [ceil(N/4)][K][4]: four output columns interleaved at each K step, so the four
+            // values a cpu-tier lane reads per step are adjacent (pack at load with pack_b4)
+};
+
+// Packs an N x K (BLayout::NK) matrix into BLayout::Packed4, zero-padding N to a multiple of 4.
+std::vector<float> pack_b4(std::span<const float> nk, uint32_t N, uint32_t K);
+
 namespace detail {
 
 // The kernel's push constants; shapes also go in as specialization constants when the stream
@@ -24,11 +37,13 @@ namespace detail {
 struct MatmulPush {
   uint32_t M, N, K, lda, ldb, ldc, sa, sb, sc;
   uint32_t H, W, cin, oh, ow, kh, kw, stride, pad;
+  uint32_t bbs;
 };
 
 struct MatmulCall {
   bool conv = false;
-  bool trans_a = false, trans_b = true;
+  bool trans_a = false;
+  BLayout b_layout = BLayout::NK;
   bool vec_a = false, vec_b = false;  // cpu tier: operands readable as aligned vec4s
   uint32_t batch = 1;
   MatmulPush p{};

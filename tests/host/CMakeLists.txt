@@ -3,7 +3,13 @@ file(GLOB_RECURSE host_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tes
 if(host_tests)
   add_executable(odam_host_tests ${host_tests} ${PROJECT_SOURCE_DIR}/tests/support/vulkan_test.cpp)
   target_link_libraries(odam_host_tests PRIVATE odam_host odam_reference GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(odam_host_tests
-    PROPERTIES ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0"
-    DISCOVERY_TIMEOUT 60)
+
+  # Checkpoints written by PyTorch itself (Debian's python3-torch), for the io tests.
+  set(ODAM_TORCH_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with torch, to write the test checkpoints")
+  set(io_fixtures ${CMAKE_CURRENT_BINARY_DIR}/io_fixtures)
+  add_test(NAME io.checkpoint_fixtures
+    COMMAND ${ODAM_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/make_checkpoint_fixtures.py ${io_fixtures})
+  set_tests_properties(io.checkpoint_fixtures PROPERTIES FIXTURES_SETUP io_fixtures)
+
+  odam_discover_tests(odam_host_tests FIXTURES io_fixtures ENVIRONMENT ODAM_IO_FIXTURES=${io_fixtures})
 endif()

@@ -134,9 +134,10 @@ TEST_P(AttentionTest, RejectsBadArguments) {
 }
 
 // The DETR encoder's self-attention (850 tokens, 8 heads x 32), once, on the cpu tier.
-TEST_P(AttentionTest, DetrEncoderShape) {
-  if (GetParam().tier != rt::Tier::CpuDriver || GetParam().shapes != rt::ShapeMode::Specialize)
-    GTEST_SKIP() << "run once, on the cpu tier";
+// The full-size DETR encoder shape, once: on the cpu tier with specialized shapes.
+class AttentionFullSizeTest : public AttentionTest {};
+
+TEST_P(AttentionFullSizeTest, DetrEncoderShape) {
   const Case c{1, 850, 850, 8, 32, HeadLayout::Contiguous};
   const int64_t ch = c.heads * c.head_dim;
   const auto q = random_values(c.q_len * ch, 90, -2, 2), k = random_values(c.kv_len * ch, 91, -2, 2),
@@ -155,6 +156,9 @@ TEST_P(AttentionTest, DetrEncoderShape) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, AttentionTest, ::testing::ValuesIn(fp32_configs()), config_name);
+INSTANTIATE_TEST_SUITE_P(CpuTier, AttentionFullSizeTest,
+                         ::testing::Values(KernelConfig{rt::Tier::CpuDriver, rt::ShapeMode::Specialize, false}),
+                         config_name);
 
 }  // namespace
 }  // namespace odam::test

@@ -13,7 +13,7 @@ class Conv2dTest : public KernelTest {
  protected:
   double tol() const { return dtype() == rt::DType::F16 ? 1e-3 : 1e-5; }
 
-  void check(const ref::ConvProblem& p, bool bias, bool residual, uint32_t seed) {
+  void check(const ref::ConvProblem& p, bool bias, bool residual, uint32_t seed, bool packed = false) {
     const int64_t n_in = int64_t(p.batch) * p.height * p.width * p.cin;
     const int64_t n_w = int64_t(p.cout) * p.kh * p.kw * p.cin;
     const int64_t n_out = int64_t(p.batch) * p.out_height() * p.out_width() * p.cout;
@@ -22,13 +22,16 @@ class Conv2dTest : public KernelTest {
     const auto bv = bias ? as_stored(random_values(p.cout, seed + 2), dtype()) : std::vector<float>{};
     const auto rv = residual ? as_stored(random_values(n_out, seed + 3), dtype()) : std::vector<float>{};
     auto tx = tensor(x, {p.batch, p.height, p.width, p.cin}, "x");
-    auto tw = tensor(w, {p.cout, p.kh, p.kw, p.cin}, "w");
+    const uint32_t K = p.kh * p.kw * p.cin;
+    auto tw = packed ? tensor(rt::ops::pack_b4(w, p.cout, K), {(p.cout + 3) / 4 * 4, K}, "w")
+                     : tensor(w, {p.cout, p.kh, p.kw, p.cin}, "w");
     auto tb = tensor(bias ? bv : std::vector<float>{0}, {bias ? int64_t(p.cout) : 1}, "bias");
     auto tr = tensor(residual ? rv : std::vector<float>{0}, {residual ? n_out : 1}, "residual");
     auto out = zeros({p.batch, p.out_height(), p.out_width(), p.cout});
     rt::ops::Conv2dShape c{p.batch, p.height, p.width, p.cin, p.cout, p.kh, p.kw, p.stride, p.pad};
     rt::Stream s(device(), stream_options());
-    rt::ops::conv2d(s, tx, tw, out, c, {bias ? &tb : nullptr, residual ? &tr : nullptr, p.relu});
+    rt::ops::conv2d(s, tx, tw, out, c, {bias ? &tb : nullptr, residual ? &tr : nullptr, p.relu}, "conv",
+                    packed ? rt::ops::BLayout::Packed4 : rt::ops::BLayout::NK);
     s.run();
     expect_close(out.download(), ref::conv2d_nhwc(p, x, w, bv, rv), tol(),
                  "conv " + std::to_string(p.kh) + "x" + std::to_string(p.kw) + " s" + std::to_string(p.stride) +
@@ -48,6 +51,14 @@ TEST_P(Conv2dTest, KernelsStridesAndPadding) {
     p.height = c[0], p.width = c[1], p.cin = c[2], p.cout = c[3], p.kh = p.kw = c[4], p.stride = c[5], p.pad = c[6];
     check(p, false, false, seed += 4);
   }
+}
+
+TEST_P(Conv2dTest, PackedWeights) {
+  ref::ConvProblem p;
+  p.height = 9, p.width = 7, p.cin = 8, p.cout = 13, p.kh = p.kw = 3, p.pad = 1;
+  check(p, true, false, 70, true);
+  p.cin = 3, p.cout = 6, p.kh = p.kw = 7, p.stride = 2, p.pad = 3, p.height = 13;
+  check(p, false, false, 80, true);
 }
 
 TEST_P(Conv2dTest, BatchBiasResidualRelu) {

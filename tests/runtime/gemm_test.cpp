@@ -13,7 +13,8 @@ class GemmTest : public KernelTest {
   // fp32: a few roundings of a K-long fp32 sum; fp16: one fp16 rounding of the output.
   double tol() const { return dtype() == rt::DType::F16 ? 1e-3 : 1e-5; }
 
-  void check(const ref::GemmProblem& p, bool bias, bool residual, uint32_t seed) {
+  // packed: B is passed packed with pack_b4 (p.trans_b must be set: the pack starts from N x K).
+  void check(const ref::GemmProblem& p, bool bias, bool residual, uint32_t seed, bool packed = false) {
     const size_t na = size_t(p.batch) * p.M * p.K, nb = size_t(p.shared_b ? 1 : p.batch) * p.N * p.K;
     const size_t nc = size_t(p.batch) * p.M * p.N;
     const auto a = as_stored(random_values(na, seed), dtype());
@@ -21,11 +22,13 @@ class GemmTest : public KernelTest {
     const auto bv = bias ? as_stored(random_values(p.N, seed + 2), dtype()) : std::vector<float>{};
     const auto rv = residual ? as_stored(random_values(nc, seed + 3), dtype()) : std::vector<float>{};
     auto ta = tensor(a, {int64_t(na)}, "A");
-    auto tb = tensor(b, {int64_t(nb)}, "B");
+    auto tb = packed ? tensor(rt::ops::pack_b4(b, p.N, p.K), {(p.N + 3) / 4 * 4 * int64_t(p.K)}, "B")
+                     : tensor(b, {int64_t(nb)}, "B");
     auto tbias = tensor(bias ? bv : std::vector<float>{0}, {bias ? int64_t(p.N) : 1}, "bias");
     auto tres = tensor(residual ? rv : std::vector<float>{0}, {residual ? int64_t(nc) : 1}, "residual");
     auto tc = zeros({int64_t(nc)}, "C");
-    rt::ops::GemmShape g{p.M, p.N, p.K, p.batch, p.trans_a, p.trans_b};
+    rt::ops::GemmShape g{p.M, p.N, p.K, p.batch, p.trans_a,
+                         packed ? rt::ops::BLayout::Packed4 : p.trans_b ? rt::ops::BLayout::NK : rt::ops::BLayout::KN};
     if (p.shared_b) g.stride_b = 0;
     rt::ops::Epilogue e{bias ? &tbias : nullptr, residual ? &tres : nullptr, p.relu, p.alpha};
     rt::Stream s(device(), stream_options());
@@ -33,7 +36,7 @@ class GemmTest : public KernelTest {
     s.run();
     expect_close(tc.download(), ref::gemm(p, a, b, bv, rv), tol(),
                  "gemm " + std::to_string(p.batch) + "x" + std::to_string(p.M) + "x" + std::to_string(p.N) + "x" +
-                     std::to_string(p.K) + (p.trans_a ? " tA" : "") + (p.trans_b ? " tB" : ""));
+                     std::to_string(p.K) + (p.trans_a ? " tA" : "") + (p.trans_b ? " tB" : "") + (packed ? " packed" : ""));
   }
 };
 
@@ -47,6 +50,16 @@ TEST_P(GemmTest, ShapesAndTransposes) {
         p.M = sh[0], p.N = sh[1], p.K = sh[2], p.trans_a = ta, p.trans_b = tb;
         check(p, false, false, seed += 4);
       }
+}
+
+TEST_P(GemmTest, PackedWeights) {
+  const uint32_t shapes[][3] = {{1, 1, 1}, {7, 5, 3}, {33, 13, 40}, {40, 64, 256}, {9, 250, 18}};
+  uint32_t seed = 800;
+  for (const auto& sh : shapes) {
+    ref::GemmProblem p;
+    p.M = sh[0], p.N = sh[1], p.K = sh[2];
+    check(p, true, false, seed += 4, true);
+  }
 }
 
 TEST_P(GemmTest, FusedEpilogue) {

@@ -9,11 +9,16 @@
 
 namespace odam::test {
 
-std::string config_name(const ::testing::TestParamInfo<KernelConfig>& info) {
-  const auto& c = info.param;
+namespace {
+std::string name_of(const KernelConfig& c) {
   return std::string(c.tier == rt::Tier::CpuDriver ? "cpu" : "portable") +
          (c.shapes == rt::ShapeMode::Specialize ? "_spec" : "_push") + (c.fp16 ? "_f16" : "_f32");
 }
+}  // namespace
+
+std::string config_name(const ::testing::TestParamInfo<KernelConfig>& info) { return name_of(info.param); }
+
+void PrintTo(const KernelConfig& c, std::ostream* os) { *os << name_of(c); }
 
 std::vector<KernelConfig> fp32_configs() {
   std::vector<KernelConfig> v;

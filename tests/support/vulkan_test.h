@@ -4,6 +4,7 @@
 // reference. Devices are created with the Khronos validation layer, and a test fails if the
 // layer printed anything while it ran.
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct KernelConfig {
   bool fp16;
 };
 std::string config_name(const ::testing::TestParamInfo<KernelConfig>& info);
+// How gtest (and so ctest's test list) prints a configuration.
+void PrintTo(const KernelConfig& c, std::ostream* os);
 
 // fp32 configurations: both tiers, both shape paths.
 std::vector<KernelConfig> fp32_configs();
