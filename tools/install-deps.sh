@@ -5,7 +5,8 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools vulkan-tools
   libeigen3-dev nlohmann-json3-dev libgtest-dev
-  python3 python3-torch
+  libopencv-dev
+  python3 python3-torch python3-torchvision
 )
 missing=()
 for p in "${packages[@]}"; do

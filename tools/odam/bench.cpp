@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "runtime/device.h"
+#include "runtime/ops/attention.h"
 #include "runtime/ops/conv2d.h"
 #include "runtime/ops/eltwise.h"
 #include "runtime/ops/gemm.h"
@@ -53,7 +54,7 @@ double max_rel_err(const std::vector<float>& got, const float* want, size_t n) {
 }
 
 void row(const char* what, double flops, double dev_ms, double gpu_ms, double eigen_ms, double err) {
-  std::printf("%-34s %9.2f ms %8.2f GFLOP/s %9.2f ms(gpu) | eigen %8.2f ms %8.2f GFLOP/s | x%.2f of eigen | err %.1e\n",
+  std::printf("%-38s %8.2f ms %8.2f GFLOP/s %9.2f ms(gpu) | eigen %8.2f ms %8.2f GFLOP/s | x%.2f of eigen | err %.1e\n",
               what, dev_ms, flops / dev_ms * 1e-6, gpu_ms, eigen_ms, flops / eigen_ms * 1e-6, eigen_ms / dev_ms, err);
 }
 
@@ -63,13 +64,20 @@ std::pair<double, double> time_stream(rt::Stream& s, int repeats) {
   return {wall, s.gpu_ms()};
 }
 
-void bench_gemm(rt::Device& dev, const char* what, uint32_t M, uint32_t N, uint32_t K, int repeats) {
+// Weights as nn.Linear stores them (NK), or packed at load time (Packed4, what networks use).
+void bench_gemm(rt::Device& dev, const char* what, uint32_t M, uint32_t N, uint32_t K, rt::ops::BLayout layout,
+                int repeats) {
   const auto a = random_vec(size_t(M) * K, 1), b = random_vec(size_t(N) * K, 2);
-  rt::Tensor ta(dev, {M, K}, rt::DType::F32, "A"), tb(dev, {N, K}, rt::DType::F32, "B"), tc(dev, {M, N});
+  const bool packed = layout == rt::ops::BLayout::Packed4;
+  const auto b_dev = packed ? rt::ops::pack_b4(b, N, K) : b;
+  rt::Tensor ta(dev, {M, K}, rt::DType::F32, "A"), tb(dev, {int64_t(b_dev.size())}, rt::DType::F32, "B"),
+      tc(dev, {M, N});
   ta.upload(a);
-  tb.upload(b);
+  tb.upload(b_dev);
   rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
-  rt::ops::gemm(s, ta, tb, tc, {M, N, K});
+  rt::ops::GemmShape g{M, N, K};
+  g.b_layout = layout;
+  rt::ops::gemm(s, ta, tb, tc, g);
   const auto [ms, gpu] = time_stream(s, repeats);
 
   const Eigen::Map<const MatF> A(a.data(), M, K), B(b.data(), N, K);
@@ -84,11 +92,12 @@ void bench_conv(rt::Device& dev, const char* what, uint32_t H, uint32_t W, uint3
   const rt::ops::Conv2dShape c{1, H, W, cin, cout, k, k, stride, pad};
   const uint32_t oh = c.out_height(), ow = c.out_width(), K = k * k * cin;
   const auto x = random_vec(size_t(H) * W * cin, 3), w = random_vec(size_t(cout) * K, 4);
-  rt::Tensor tx(dev, {1, H, W, cin}), tw(dev, {cout, k, k, cin}), to(dev, {1, oh, ow, cout});
+  const auto w_packed = rt::ops::pack_b4(w, cout, K);
+  rt::Tensor tx(dev, {1, H, W, cin}), tw(dev, {int64_t(w_packed.size())}), to(dev, {1, oh, ow, cout});
   tx.upload(x);
-  tw.upload(w);
+  tw.upload(w_packed);
   rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
-  rt::ops::conv2d(s, tx, tw, to, c);
+  rt::ops::conv2d(s, tx, tw, to, c, {}, "conv", rt::ops::BLayout::Packed4);
   const auto [ms, gpu] = time_stream(s, repeats);
 
   // Baseline: im2col into a buffer, then one Eigen product (timed together).
@@ -111,6 +120,35 @@ void bench_conv(rt::Device& dev, const char* what, uint32_t H, uint32_t W, uint3
   row(what, 2.0 * oh * ow * cout * K, ms, gpu, eig, max_rel_err(to.download(), out.data(), out.size()));
 }
 
+void bench_attention(rt::Device& dev, const char* what, uint32_t tokens, uint32_t heads, uint32_t head_dim,
+                     int repeats) {
+  const uint32_t d = heads * head_dim;
+  const auto q = random_vec(size_t(tokens) * d, 5), k = random_vec(size_t(tokens) * d, 6),
+             v = random_vec(size_t(tokens) * d, 7);
+  rt::Tensor tq(dev, {tokens, d}), tk(dev, {tokens, d}), tv(dev, {tokens, d}), to(dev, {tokens, d});
+  tq.upload(q);
+  tk.upload(k);
+  tv.upload(v);
+  rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
+  rt::ops::attention(s, {&tq}, {&tk}, {&tv}, nullptr, to, {1, tokens, tokens, heads, head_dim});
+  const auto [ms, gpu] = time_stream(s, repeats);
+
+  // Baseline: per head, scores = QK^T / sqrt(d), row softmax, times V (Eigen products).
+  const Eigen::Map<const MatF> Q(q.data(), tokens, d), Kt(k.data(), tokens, d), V(v.data(), tokens, d);
+  MatF out(tokens, d), scores(tokens, tokens);
+  const float scale = 1.0f / std::sqrt(float(head_dim));
+  const double eig = median_ms(repeats, [&] {
+    for (uint32_t h = 0; h < heads; ++h) {
+      const auto cols = Eigen::seqN(h * head_dim, head_dim);
+      scores.noalias() = scale * Q(Eigen::all, cols) * Kt(Eigen::all, cols).transpose();
+      scores = (scores.colwise() - scores.rowwise().maxCoeff()).array().exp();
+      scores.array().colwise() /= scores.rowwise().sum().array();
+      out(Eigen::all, cols).noalias() = scores * V(Eigen::all, cols);
+    }
+  });
+  row(what, 4.0 * tokens * tokens * d, ms, gpu, eig, max_rel_err(to.download(), out.data(), out.size()));
+}
+
 void bench_dispatch(rt::Device& dev, int repeats) {
   constexpr int kDispatches = 200;
   rt::Tensor a(dev, {64}), b(dev, {64});
@@ -122,7 +160,7 @@ void bench_dispatch(rt::Device& dev, int repeats) {
   rt::ops::eltwise(empty, rt::ops::EltOp::Add, a, &a, b);
   const double one = median_ms(repeats, [&] { empty.run(); });
   const double many = median_ms(repeats, [&] { chain.run(); });
-  std::printf("%-34s %9.1f us per dispatch (%d dependent dispatches: %.2f ms; a 1-dispatch submission: %.3f ms)\n",
+  std::printf("%-38s %8.1f us per dispatch (%d dependent dispatches: %.2f ms; a 1-dispatch submission: %.3f ms)\n",
               "dispatch overhead", (many - one) / (kDispatches - 1) * 1e3, kDispatches, many, one);
 }
 
@@ -144,12 +182,15 @@ int cmd_bench(const std::vector<std::string>& argv) {
   rt::Device dev(o);
   std::printf("device: %s (%s tier), eigen threads: %d\n", dev.caps().name.c_str(), rt::tier_name(dev.tier()),
               Eigen::nbThreads());
-  bench_gemm(dev, "gemm 1000x256x2048 (FFN down)", 1000, 256, 2048, repeats);
-  bench_gemm(dev, "gemm 1000x2048x256 (FFN up)", 1000, 2048, 256, repeats);
-  if (!a.has("quick")) bench_gemm(dev, "gemm 850x768x256 (in_proj)", 850, 768, 256, repeats);
-  bench_conv(dev, "conv3x3 256->256 @50x67 (layer3)", 50, 67, 256, 256, 3, 1, repeats);
-  bench_conv(dev, "conv1x1 1024->256 @50x67 (layer3)", 50, 67, 1024, 256, 1, 1, repeats);
-  if (!a.has("quick")) bench_conv(dev, "conv1x1 2048->256 @25x34 (input_proj)", 25, 34, 2048, 256, 1, 1, repeats);
+  using rt::ops::BLayout;
+  bench_gemm(dev, "gemm 1000x256x2048 FFN down, NK", 1000, 256, 2048, BLayout::NK, repeats);
+  bench_gemm(dev, "gemm 1000x256x2048 FFN down, packed", 1000, 256, 2048, BLayout::Packed4, repeats);
+  bench_gemm(dev, "gemm 1000x2048x256 FFN up, packed", 1000, 2048, 256, BLayout::Packed4, repeats);
+  if (!a.has("quick")) bench_gemm(dev, "gemm 850x768x256 in_proj, packed", 850, 768, 256, BLayout::Packed4, repeats);
+  bench_conv(dev, "conv3x3 256->256 @50x67 layer3, packed", 50, 67, 256, 256, 3, 1, repeats);
+  bench_conv(dev, "conv1x1 1024->256 @50x67, packed", 50, 67, 1024, 256, 1, 1, repeats);
+  if (!a.has("quick")) bench_conv(dev, "conv1x1 2048->256 @25x34 input_proj", 25, 34, 2048, 256, 1, 1, repeats);
+  bench_attention(dev, "attention 850 tokens 8x32 (encoder)", 850, 8, 32, repeats);
   bench_dispatch(dev, repeats);
   return kExitOk;
 }
