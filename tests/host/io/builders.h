@@ -8,16 +8,28 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "host/io/file.h"
 #include "host/io/zip_archive.h"
+#include "runtime/error.h"
 
 namespace odam::test {
 
 using Bytes = std::vector<std::uint8_t>;
+
+// The message of the rt::Error that f throws, or "(no error)".
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const rt::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 
 inline Bytes bytes_of(std::string_view s) { return Bytes(s.begin(), s.end()); }
 

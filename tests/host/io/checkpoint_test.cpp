@@ -15,15 +15,6 @@ namespace {
 using io::Checkpoint;
 using io::read_checkpoint;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const rt::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 std::string error_reading(const std::filesystem::path& p) {
   return error_of([&] { read_checkpoint(p); });
 }

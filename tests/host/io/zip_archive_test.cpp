@@ -12,15 +12,6 @@ namespace {
 
 using io::ZipArchive;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const rt::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 std::string text(std::span<const std::uint8_t> s) { return {s.begin(), s.end()}; }
 
 ZipBuilder two_entries() {
