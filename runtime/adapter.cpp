@@ -16,6 +16,8 @@ constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 constexpr const char* kNoDeviceHelp =
     "install a Vulkan driver; for the CPU driver lavapipe: apt-get install mesa-vulkan-drivers";
 
+std::atomic<uint64_t> g_process_messages{0};
+
 bool layer_available(const char* name) {
   uint32_t n = 0;
   vkEnumerateInstanceLayerProperties(&n, nullptr);
@@ -161,11 +163,14 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Instance::on_message(VkDebugUtilsMessageSeverityF
                                                     const VkDebugUtilsMessengerCallbackDataEXT* data,
                                                     void* self) {
   static_cast<Instance*>(self)->messages_.fetch_add(1);
+  g_process_messages.fetch_add(1);
   std::fprintf(stderr, "odam: vulkan validation %s: %s\n",
                severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning",
                data && data->pMessage ? data->pMessage : "(no message)");
   return VK_FALSE;
 }
+
+uint64_t validation_messages_in_process() { return g_process_messages.load(); }
 
 Capabilities probe_capabilities(VkPhysicalDevice pd, uint32_t index) {
   Capabilities c;

@@ -92,6 +92,9 @@ class Instance {
 
 Capabilities probe_capabilities(VkPhysicalDevice pd, uint32_t index);
 
+// Validation messages reported by every Instance of this process so far.
+uint64_t validation_messages_in_process();
+
 // Picks a device: `request` (or $ODAM_DEVICE when request is empty) is an index or a
 // case-insensitive substring of the name; otherwise discrete > integrated > virtual > CPU.
 // Throws Error listing what was found when nothing matches.

@@ -71,6 +71,7 @@ const Kernel& Pipelines::get(const KernelSpec& spec) {
                 std::to_string(spec.local[1]) + "x" + std::to_string(spec.local[2]) + " exceeds the device limit of " +
                 std::to_string(caps_.max_workgroup_invocations) + " invocations");
 
+  const VkShaderModule shader_module = module(spec.shader);  // first: it throws for an unknown shader
   auto k = std::make_unique<Kernel>();
   k->shader = spec.shader;
   k->bindings = spec.bindings;
@@ -99,7 +100,7 @@ const Kernel& Pipelines::get(const KernelSpec& spec) {
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  ci.stage.module = module(spec.shader);
+  ci.stage.module = shader_module;
   ci.stage.pName = "main";
   ci.stage.pSpecializationInfo = &si;
   ci.layout = k->layout;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime/device.h"
+#include "tests/support/vulkan_test.h"
 
 namespace odam::test {
 namespace {
@@ -20,6 +21,7 @@ TEST(Validation, LayerReportsMisuseToTheCounter) {
   const VkResult r = vkCreateBuffer(d.vk(), &bi, nullptr, &b);
   if (r == VK_SUCCESS && b) vkDestroyBuffer(d.vk(), b, nullptr);
   EXPECT_GT(d.validation_messages(), before);
+  allow_validation_messages(d.validation_messages() - before);
 }
 
 }  // namespace

@@ -10,11 +10,25 @@
 namespace odam::test {
 
 namespace {
+
+uint64_t g_allowed_messages = 0;
+
+class ValidationGuard : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    EXPECT_EQ(rt::validation_messages_in_process(), g_allowed_messages)
+        << "the Vulkan validation layer reported problems during this test run";
+  }
+};
+const auto* const g_guard = ::testing::AddGlobalTestEnvironment(new ValidationGuard);
+
 std::string name_of(const KernelConfig& c) {
   return std::string(c.tier == rt::Tier::CpuDriver ? "cpu" : "portable") +
          (c.shapes == rt::ShapeMode::Specialize ? "_spec" : "_push") + (c.fp16 ? "_f16" : "_f32");
 }
 }  // namespace
+
+void allow_validation_messages(uint64_t n) { g_allowed_messages += n; }
 
 std::string config_name(const ::testing::TestParamInfo<KernelConfig>& info) { return name_of(info.param); }
 

@@ -30,6 +30,11 @@ std::vector<KernelConfig> fp32_configs();
 // fp32 configurations plus fp16 storage on the portable tier.
 std::vector<KernelConfig> all_configs();
 
+// Every test binary that links this file fails a test during which the validation layer
+// reported anything, whichever device or instance it came from (ctest runs one test per
+// process). A test that provokes messages on purpose declares how many it expects.
+void allow_validation_messages(uint64_t n);
+
 // One validated device per (tier, fp16) for the whole test binary.
 rt::Device& test_device(rt::Tier tier, bool fp16 = false);
 
