@@ -9,8 +9,8 @@ std::string variant(const Stream& s, const std::string& family, bool has_f16) {
   return family + (storage_type(s, has_f16) == DType::F16 ? "_portable_f16" : "_portable");
 }
 
-DType storage_type(const Stream& s, bool has_f16) {
-  return has_f16 && s.device().fp16() && s.device().tier() == Tier::Portable ? DType::F16 : DType::F32;
+DType storage_type(const Device& d, bool has_f16) {
+  return has_f16 && d.fp16() && d.tier() == Tier::Portable ? DType::F16 : DType::F32;
 }
 
 BindingKind input_kind(const Stream& s) {

@@ -23,7 +23,8 @@ inline uint32_t shape_constant(const Stream& s, uint64_t v) {
 std::string variant(const Stream& s, const std::string& family, bool has_f16 = false);
 
 // Whether tensors for `family` should be stored as fp16 on this device (portable tier only).
-DType storage_type(const Stream& s, bool has_f16);
+DType storage_type(const Device& d, bool has_f16);
+inline DType storage_type(const Stream& s, bool has_f16) { return storage_type(s.device(), has_f16); }
 
 // Binding kind of a plain float input: r32f texel buffer on the cpu tier, SSBO otherwise.
 BindingKind input_kind(const Stream& s);

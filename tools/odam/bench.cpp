@@ -15,6 +15,7 @@
 #include "runtime/ops/conv2d.h"
 #include "runtime/ops/eltwise.h"
 #include "runtime/ops/gemm.h"
+#include "runtime/ops/op_support.h"
 #include "runtime/stream.h"
 #include "tools/odam/cli.h"
 
@@ -70,8 +71,8 @@ void bench_gemm(rt::Device& dev, const char* what, uint32_t M, uint32_t N, uint3
   const auto a = random_vec(size_t(M) * K, 1), b = random_vec(size_t(N) * K, 2);
   const bool packed = layout == rt::ops::BLayout::Packed4;
   const auto b_dev = packed ? rt::ops::pack_b4(b, N, K) : b;
-  rt::Tensor ta(dev, {M, K}, rt::DType::F32, "A"), tb(dev, {int64_t(b_dev.size())}, rt::DType::F32, "B"),
-      tc(dev, {M, N});
+  const rt::DType dt = rt::ops::storage_type(dev, true);
+  rt::Tensor ta(dev, {M, K}, dt, "A"), tb(dev, {int64_t(b_dev.size())}, dt, "B"), tc(dev, {M, N}, dt);
   ta.upload(a);
   tb.upload(b_dev);
   rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
@@ -93,7 +94,8 @@ void bench_conv(rt::Device& dev, const char* what, uint32_t H, uint32_t W, uint3
   const uint32_t oh = c.out_height(), ow = c.out_width(), K = k * k * cin;
   const auto x = random_vec(size_t(H) * W * cin, 3), w = random_vec(size_t(cout) * K, 4);
   const auto w_packed = rt::ops::pack_b4(w, cout, K);
-  rt::Tensor tx(dev, {1, H, W, cin}), tw(dev, {int64_t(w_packed.size())}), to(dev, {1, oh, ow, cout});
+  const rt::DType dt = rt::ops::storage_type(dev, true);
+  rt::Tensor tx(dev, {1, H, W, cin}, dt), tw(dev, {int64_t(w_packed.size())}, dt), to(dev, {1, oh, ow, cout}, dt);
   tx.upload(x);
   tw.upload(w_packed);
   rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
@@ -151,7 +153,8 @@ void bench_attention(rt::Device& dev, const char* what, uint32_t tokens, uint32_
 
 void bench_dispatch(rt::Device& dev, int repeats) {
   constexpr int kDispatches = 200;
-  rt::Tensor a(dev, {64}), b(dev, {64});
+  const rt::DType dt = rt::ops::storage_type(dev, true);
+  rt::Tensor a(dev, {64}, dt), b(dev, {64}, dt);
   a.upload(std::vector<float>(64, 1.0f));
   b.upload(std::vector<float>(64, 0.0f));
   rt::Stream chain(dev);  // each step reads the previous one's output: a barrier between all
@@ -167,11 +170,12 @@ void bench_dispatch(rt::Device& dev, int repeats) {
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help", "quick"}, {"device", "repeat"});
+  const Args a = parse(argv, {"help", "quick", "fp16"}, {"device", "repeat"});
   if (a.has("help") || a.positional.size() != 1 || a.positional[0] != "kernels") {
-    std::printf("usage: odam bench kernels [--device NAME|INDEX] [--repeat N] [--quick]\n"
+    std::printf("usage: odam bench kernels [--device NAME|INDEX] [--repeat N] [--quick] [--fp16]\n"
                 "GFLOP/s of gemm, conv and attention at DETR-R50 shapes (800x1071 input) on the device, beside\n"
-                "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes.\n");
+                "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes;\n"
+                "--fp16 stores gemm/conv operands as fp16 where the portable tier runs ($ODAM_TIER=portable).\n");
     return a.has("help") ? kExitOk : kExitBadInput;
   }
   const int repeats = a.get_int("repeat", 5);
@@ -179,8 +183,11 @@ int cmd_bench(const std::vector<std::string>& argv) {
   Eigen::setNbThreads(2);
   rt::DeviceOptions o;
   o.device = a.get("device");
+  o.fp16 = a.has("fp16");
   rt::Device dev(o);
-  std::printf("device: %s (%s tier), eigen threads: %d\n", dev.caps().name.c_str(), rt::tier_name(dev.tier()),
+  for (const auto& n : dev.notes()) std::fprintf(stderr, "odam bench: note: %s\n", n.c_str());
+  std::printf("device: %s (%s tier, %s gemm/conv storage), eigen threads: %d\n", dev.caps().name.c_str(),
+              rt::tier_name(dev.tier()), rt::ops::storage_type(dev, true) == rt::DType::F16 ? "fp16" : "fp32",
               Eigen::nbThreads());
   using rt::ops::BLayout;
   bench_gemm(dev, "gemm 1000x256x2048 FFN down, NK", 1000, 256, 2048, BLayout::NK, repeats);
