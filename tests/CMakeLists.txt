@@ -37,3 +37,11 @@ foreach(tier portable cpu-driver)
     ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0;ODAM_TIER=${tier}")
 endforeach()
 odam_cli_error_test(bad_tier 2 "ODAM_TIER is 'gpu', expected" env ODAM_TIER=gpu $<TARGET_FILE:odam> demo)
+
+# The PyTorch reference of the detector checked against torchvision's ResNet, torch's own
+# transformer layers and a functional re-implementation (tools/python/check_odam_detr.py).
+find_program(ODAM_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ODAM_SYSTEM_PYTHON)
+  add_test(NAME python.odam_detr_reference COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_odam_detr.py)
+  set_tests_properties(python.odam_detr_reference PROPERTIES TIMEOUT 300)
+endif()
