@@ -11,5 +11,20 @@ if(host_tests)
     COMMAND ${ODAM_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/make_checkpoint_fixtures.py ${io_fixtures})
   set_tests_properties(io.checkpoint_fixtures PROPERTIES FIXTURES_SETUP io_fixtures)
 
-  odam_discover_tests(odam_host_tests FIXTURES io_fixtures ENVIRONMENT ODAM_IO_FIXTURES=${io_fixtures})
+  # The `odam eval` test runs the odam executable built beside it.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/eval/cli_test.cpp PROPERTIES
+    COMPILE_DEFINITIONS "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
+  add_dependencies(odam_host_tests odam)
+
+  # Random ODAM detectors with PyTorch's outputs on an image (full and tiny), for the parity tests.
+  set(detector_fixtures ${CMAKE_CURRENT_BINARY_DIR}/detector_fixtures)
+  add_test(NAME detector.parity_fixtures
+    COMMAND ${ODAM_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/make_detector_fixtures.py ${detector_fixtures})
+  set_tests_properties(detector.parity_fixtures PROPERTIES FIXTURES_SETUP detector_fixtures)
+  # So does the `odam detect` test.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/detector/detect_cli_test.cpp PROPERTIES
+    COMPILE_DEFINITIONS "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
+
+  odam_discover_tests(odam_host_tests FIXTURES io_fixtures detector_fixtures
+    ENVIRONMENT ODAM_IO_FIXTURES=${io_fixtures} ODAM_DETECTOR_FIXTURES=${detector_fixtures})
 endif()

@@ -21,6 +21,9 @@ const Verb kVerbs[] = {
     {"devices", odam::cli::cmd_devices, "list Vulkan devices and their capabilities"},
     {"demo", odam::cli::cmd_demo, "run a small conv + attention network on the device and check it against the CPU"},
     {"bench", odam::cli::cmd_bench, "benchmarks: odam bench kernels (GFLOP/s beside an Eigen baseline)"},
+    {"detect", odam::cli::cmd_detect, "run the detector on one image: detections, and its raw outputs with --raw"},
+    {"profile", odam::cli::cmd_profile, "per-dispatch GPU time of the detector on one image"},
+    {"eval", odam::cli::cmd_eval, "precision/recall/F1 of a map.json against GT.json boxes (Scan2CAD protocol)"},
 };
 
 void usage(FILE* f) {

@@ -1,0 +1,19 @@
+#include "host/detector/weights.h"
+
+#include "host/detector/weight_upload.h"
+
+namespace odam::detector {
+
+Weights load_weights(rt::Device& device, const io::Checkpoint& ckpt, const Architecture& a) {
+  Weights w;
+  w.layout = device.tier() == rt::Tier::CpuDriver ? rt::ops::BLayout::Packed4 : rt::ops::BLayout::NK;
+  const WeightUploader up(device, ckpt, w.layout);
+  w.backbone = load_backbone(up, a);
+  w.input_proj = up.conv("input_proj", "", 1, 0);
+  w.encoder = load_encoder(up, a);
+  w.decoder = load_decoder(up, a);
+  w.heads = load_heads(up, a);
+  return w;
+}
+
+}  // namespace odam::detector

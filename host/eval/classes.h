@@ -1,0 +1,20 @@
+#pragma once
+// The 8 evaluation classes of the Scan2CAD benchmark (ODAM-REFERENCE.md, Detector/Classes): the
+// detector's first 8 class ids. Predictions and ground truth of any other class are not scored.
+#include <array>
+#include <string_view>
+
+namespace odam::eval {
+
+inline constexpr int kNumClasses = 8;
+inline constexpr std::array<std::string_view, kNumClasses> kClassNames = {
+    "display", "table", "bathtub", "trashbin", "sofa", "chair", "cabinet", "bookshelf"};
+
+// The class id of an evaluation class name, or -1 for any other name.
+inline int class_id_of(std::string_view name) {
+  for (int i = 0; i < kNumClasses; ++i)
+    if (kClassNames[i] == name) return i;
+  return -1;
+}
+
+}  // namespace odam::eval

@@ -1,0 +1,30 @@
+#pragma once
+// The files of `odam eval` (DESIGN.md, Files): map.json predictions and GT.json ground truth in,
+// the result JSON out. Malformed input throws rt::Error naming the file and the key, e.g.
+// "GT.json: objects[3].size: expected 3 numbers".
+#include <filesystem>
+#include <span>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "host/eval/protocol.h"
+
+namespace odam::eval {
+
+// map.json: {"objects": [{"class" and/or "class_id", "box": {"center", "size", "yaw"},
+// optional "score", optional "scene"}], optional "meta": {"scene"}}. An object's own scene
+// wins over meta.scene. A class outside the evaluation classes reads as class_id -1.
+std::vector<Prediction> read_predictions(const std::filesystem::path& path);
+
+// GT.json: {"objects": [{"class", "center", "size", "yaw", optional "scene"}]}.
+std::vector<GroundTruth> read_ground_truth(const std::filesystem::path& path);
+
+// {"thresholds": {"0.25": {"classes": {"display": {"tp", "n_pred", "n_gt", "precision",
+// "recall", "f1"}, ...}, "average": {...}}, ...}}, classes in class-id order.
+nlohmann::ordered_json results_json(std::span<const Evaluation> results);
+
+// results_json, written to a temporary name beside `path` and then renamed over it.
+void write_results(const std::filesystem::path& path, std::span<const Evaluation> results);
+
+}  // namespace odam::eval

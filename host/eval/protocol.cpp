@@ -1,0 +1,114 @@
+#include "host/eval/protocol.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "runtime/error.h"
+
+namespace odam::eval {
+namespace {
+
+double ratio(int num, int den) { return den == 0 ? 0.0 : static_cast<double>(num) / den; }
+
+template <typename T>
+bool names_no_scene(const std::vector<T>& items) {
+  return std::all_of(items.begin(), items.end(), [](const T& x) { return x.scene.empty(); });
+}
+
+// Puts every item of `unnamed` in the only scene of `named`, when `unnamed` names none.
+template <typename From, typename To>
+void adopt_scene(const std::vector<From>& named, std::vector<To>& unnamed, const std::string& too_many) {
+  if (unnamed.empty() || !names_no_scene(unnamed) || names_no_scene(named)) return;
+  std::set<std::string> scenes;
+  for (const auto& x : named) scenes.insert(x.scene);
+  if (scenes.size() > 1) throw rt::Error(std::to_string(scenes.size()) + too_many);
+  for (auto& x : unnamed) x.scene = *scenes.begin();
+}
+
+}  // namespace
+
+const char* protocol_name(Protocol p) { return p == Protocol::Released ? "released" : "best"; }
+
+std::string threshold_name(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", t);
+  return buf;
+}
+
+double Counts::precision() const { return ratio(tp, n_pred); }
+double Counts::recall() const { return ratio(tp, n_gt); }
+// Equal to 2PR/(P+R) wherever that is defined, and 0 where P+R is 0.
+double Counts::f1() const { return ratio(2 * tp, n_pred + n_gt); }
+
+Evaluation evaluate(std::span<const Prediction> pred, std::span<const GroundTruth> gt, double threshold,
+                    Protocol protocol) {
+  Evaluation e;
+  e.threshold = threshold;
+  e.matched.assign(pred.size(), -1);
+
+  // Ground-truth indices in file order, per (scene, class).
+  std::map<std::pair<std::string, int>, std::vector<int>> gt_of;
+  for (size_t g = 0; g < gt.size(); ++g) {
+    if (gt[g].class_id < 0 || gt[g].class_id >= kNumClasses) {
+      ++e.ignored_gt;
+      continue;
+    }
+    gt_of[{gt[g].scene, gt[g].class_id}].push_back(static_cast<int>(g));
+    ++e.classes[gt[g].class_id].n_gt;
+  }
+
+  std::vector<int> order(pred.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (protocol == Protocol::BestIou)
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return pred[a].score > pred[b].score; });
+
+  std::vector<bool> used(gt.size(), false);
+  for (const int p : order) {
+    const Prediction& q = pred[p];
+    if (q.class_id < 0 || q.class_id >= kNumClasses) {
+      ++e.ignored_pred;
+      continue;
+    }
+    Counts& c = e.classes[q.class_id];
+    ++c.n_pred;
+    const auto it = gt_of.find({q.scene, q.class_id});
+    if (it == gt_of.end()) continue;
+    // Released: the first unused box above the threshold. Best: the highest IoU above it, where
+    // the strict comparison keeps the earlier box of two equal ones.
+    int take = -1;
+    double take_iou = threshold;
+    for (const int g : it->second) {
+      if (used[g]) continue;
+      const double v = iou(q.box, gt[g].box);
+      if (v <= take_iou) continue;
+      take = g;
+      take_iou = v;
+      if (protocol == Protocol::Released) break;
+    }
+    if (take < 0) continue;
+    used[take] = true;
+    e.matched[p] = take;
+    ++c.tp;
+  }
+
+  for (const Counts& c : e.classes) {
+    e.average.tp += c.tp;
+    e.average.n_pred += c.n_pred;
+    e.average.n_gt += c.n_gt;
+  }
+  return e;
+}
+
+void reconcile_scenes(std::vector<Prediction>& pred, std::vector<GroundTruth>& gt) {
+  adopt_scene(gt, pred,
+              " scenes in the ground truth but the predictions name none: give each a \"scene\" or set meta.scene");
+  adopt_scene(pred, gt, " scenes in the predictions but the ground truth names none: give each a \"scene\"");
+}
+
+}  // namespace odam::eval

@@ -1,0 +1,160 @@
+// The Scan2CAD matching protocol on small constructed scenes with hand-counted answers.
+#include "host/eval/protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "runtime/error.h"
+
+namespace odam::eval {
+namespace {
+
+constexpr int kTable = 1, kChair = 5;
+
+Box3D cube_at(double x, double size = 1) { return {{x, 0, 0}, {size, size, size}, 0}; }
+Prediction pred(int cls, Box3D b, double score = 0, const std::string& scene = "") { return {scene, cls, b, score}; }
+GroundTruth truth(int cls, Box3D b, const std::string& scene = "") { return {scene, cls, b}; }
+
+void expect_counts(const Counts& c, int tp, int n_pred, int n_gt) {
+  EXPECT_EQ(c.tp, tp);
+  EXPECT_EQ(c.n_pred, n_pred);
+  EXPECT_EQ(c.n_gt, n_gt);
+}
+
+void expect_all_zero(const Counts& c) {
+  for (const double v : {c.precision(), c.recall(), c.f1()}) {
+    EXPECT_FALSE(std::isnan(v));
+    EXPECT_EQ(v, 0.0);
+  }
+}
+
+TEST(Protocol, DuplicatesArePenalised) {
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0))};
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0)), pred(kChair, cube_at(0))};
+  for (const Protocol protocol : {Protocol::Released, Protocol::BestIou}) {
+    const Evaluation e = evaluate(p, gt, 0.5, protocol);
+    expect_counts(e.classes[kChair], 1, 2, 1);
+    EXPECT_EQ(e.classes[kChair].precision(), 0.5);
+    EXPECT_EQ(e.classes[kChair].recall(), 1.0);
+    EXPECT_DOUBLE_EQ(e.classes[kChair].f1(), 2.0 / 3);  // 2PR/(P+R) = 1/1.5
+    EXPECT_EQ(e.matched, (std::vector<int>{0, -1}));
+  }
+}
+
+TEST(Protocol, TheWrongClassNeverMatches) {
+  const Evaluation e = evaluate(std::vector{pred(kTable, cube_at(0))}, std::vector{truth(kChair, cube_at(0))}, 0.25,
+                                Protocol::Released);
+  expect_counts(e.classes[kTable], 0, 1, 0);
+  expect_counts(e.classes[kChair], 0, 0, 1);
+  expect_counts(e.average, 0, 1, 1);
+}
+
+TEST(Protocol, NoPredictionsGiveZeroWithoutNaN) {
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0)), truth(kTable, cube_at(3))};
+  const Evaluation e = evaluate({}, gt, 0.25, Protocol::Released);
+  expect_counts(e.average, 0, 0, 2);
+  expect_all_zero(e.average);
+  for (const Counts& c : e.classes) expect_all_zero(c);
+}
+
+TEST(Protocol, EmptyGroundTruthDoesNotCrash) {
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0)), pred(kTable, cube_at(3))};
+  for (const Protocol protocol : {Protocol::Released, Protocol::BestIou}) {
+    const Evaluation e = evaluate(p, {}, 0.25, protocol);
+    expect_counts(e.average, 0, 2, 0);
+    expect_all_zero(e.average);
+  }
+  expect_all_zero(evaluate({}, {}, 0.25, Protocol::Released).average);
+}
+
+TEST(Protocol, IoUMustBeAboveTheThreshold) {
+  // A unit cube centred in a 2 x 2 x 1 box: IoU exactly 1/4.
+  const std::vector<GroundTruth> gt = {truth(kChair, {{0, 0, 0}, {2, 2, 1}, 0})};
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0))};
+  EXPECT_EQ(evaluate(p, gt, 0.25, Protocol::Released).average.tp, 0);
+  EXPECT_EQ(evaluate(p, gt, 0.24, Protocol::Released).average.tp, 1);
+}
+
+// Unit cubes: ground truth A at x=0 and B at x=0.6; prediction P1 at x=0.5 has IoU 1/3 with A
+// and 0.9/1.1 with B, P2 at x=-0.1 has IoU 0.9/1.1 with A and 0.3/1.7 < 0.25 with B.
+TEST(Protocol, ReleasedOrderCanTakeAWorseGroundTruth) {
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0)), truth(kChair, cube_at(0.6))};
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0.5), 0.9), pred(kChair, cube_at(-0.1), 0.8)};
+  // File order: P1 takes A, the first box above 0.25; B is too far from P2.
+  const Evaluation released = evaluate(p, gt, 0.25, Protocol::Released);
+  EXPECT_EQ(released.matched, (std::vector<int>{0, -1}));
+  expect_counts(released.classes[kChair], 1, 2, 2);
+  // Best IoU: P1 takes B, which leaves A to P2.
+  const Evaluation best = evaluate(p, gt, 0.25, Protocol::BestIou);
+  EXPECT_EQ(best.matched, (std::vector<int>{1, 0}));
+  expect_counts(best.classes[kChair], 2, 2, 2);
+}
+
+TEST(Protocol, BestIoUTakesPredictionsByDescendingScore) {
+  // Both predictions overlap only A; the one with the higher score takes it, wherever it is in
+  // the file. The released protocol keeps file order.
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0))};
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0.1), 0.3), pred(kChair, cube_at(0.2), 0.7)};
+  EXPECT_EQ(evaluate(p, gt, 0.25, Protocol::BestIou).matched, (std::vector<int>{-1, 0}));
+  EXPECT_EQ(evaluate(p, gt, 0.25, Protocol::Released).matched, (std::vector<int>{0, -1}));
+}
+
+TEST(Protocol, AverageIsMicro) {
+  // chair: 2 predictions, 1 TP, 1 GT. table: 1 prediction, 0 TP, 3 GT.
+  // Pooled: P = 1/3, R = 1/4, F1 = 2/(3+4) = 2/7; the two classes' means would be P 1/4, R 1/2.
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0)), truth(kTable, cube_at(10)),
+                                       truth(kTable, cube_at(20)), truth(kTable, cube_at(30))};
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0)), pred(kChair, cube_at(5)), pred(kTable, cube_at(40))};
+  const Evaluation e = evaluate(p, gt, 0.5, Protocol::Released);
+  expect_counts(e.average, 1, 3, 4);
+  EXPECT_DOUBLE_EQ(e.average.precision(), 1.0 / 3);
+  EXPECT_DOUBLE_EQ(e.average.recall(), 1.0 / 4);
+  EXPECT_DOUBLE_EQ(e.average.f1(), 2.0 / 7);
+}
+
+TEST(Protocol, OtherClassesAreIgnoredAndCounted) {
+  const std::vector<GroundTruth> gt = {truth(-1, cube_at(0)), truth(kChair, cube_at(0))};
+  const std::vector<Prediction> p = {pred(-1, cube_at(0)), pred(-1, cube_at(0)), pred(kChair, cube_at(0))};
+  const Evaluation e = evaluate(p, gt, 0.5, Protocol::Released);
+  expect_counts(e.average, 1, 1, 1);
+  EXPECT_EQ(e.ignored_pred, 2);
+  EXPECT_EQ(e.ignored_gt, 1);
+  EXPECT_EQ(e.matched, (std::vector<int>{-1, -1, 1}));
+}
+
+TEST(Protocol, MatchingNeverCrossesScenes) {
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0), "scene_a")};
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0), 0, "scene_b"), pred(kChair, cube_at(0), 0, "scene_a")};
+  const Evaluation e = evaluate(p, gt, 0.5, Protocol::Released);
+  EXPECT_EQ(e.matched, (std::vector<int>{-1, 0}));
+  expect_counts(e.average, 1, 2, 1);
+}
+
+TEST(Protocol, ASideWithoutScenesJoinsTheOtherSidesOnlyScene) {
+  std::vector<Prediction> p = {pred(kChair, cube_at(0))};
+  std::vector<GroundTruth> gt = {truth(kChair, cube_at(0), "scene0011_00")};
+  reconcile_scenes(p, gt);
+  EXPECT_EQ(p[0].scene, "scene0011_00");
+
+  std::vector<Prediction> named = {pred(kChair, cube_at(0), 0, "s1")};
+  std::vector<GroundTruth> unnamed = {truth(kChair, cube_at(0))};
+  reconcile_scenes(named, unnamed);
+  EXPECT_EQ(unnamed[0].scene, "s1");
+}
+
+TEST(Protocol, ASideWithoutScenesCannotJoinSeveral) {
+  std::vector<Prediction> p = {pred(kChair, cube_at(0))};
+  std::vector<GroundTruth> gt = {truth(kChair, cube_at(0), "s1"), truth(kChair, cube_at(0), "s2")};
+  try {
+    reconcile_scenes(p, gt);
+    FAIL() << "expected an error";
+  } catch (const rt::Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "2 scenes in the ground truth but the predictions name none: give each a \"scene\" or set meta.scene");
+  }
+}
+
+}  // namespace
+}  // namespace odam::eval

@@ -1,0 +1,79 @@
+// odam detect: the detector on one image, with its raw outputs and post-processed detections.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "host/detector/detector.h"
+#include "host/detector/intrinsics.h"
+#include "host/detector/output_files.h"
+#include "host/detector/preprocess.h"
+#include "host/io/checkpoint.h"
+#include "runtime/device.h"
+#include "tools/odam/cli.h"
+
+namespace odam::cli {
+
+namespace {
+
+uint32_t positive(const Args& a, const std::string& key, int fallback) {
+  const int v = a.get_int(key, fallback);
+  if (v < 1) throw std::invalid_argument("--" + key + " expects a positive integer");
+  return uint32_t(v);
+}
+
+}  // namespace
+
+int cmd_detect(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, {"help"},
+                       {"weights", "image", "short-side", "max-size", "raw", "json", "device", "intrinsics"});
+  if (a.has("help")) {
+    std::printf(
+        "usage: odam detect --weights W --image IMG [--short-side S --max-size M] [--raw R.json] [--json D.json]\n"
+        "                   [--intrinsics K.txt] [--device NAME|INDEX]\n"
+        "Runs ODAM's detector (a DETR checkpoint, .pth or .safetensors) on one image and prints its detections.\n"
+        "  --short-side, --max-size  resize so the shorter side is S (800) and the longer at most M (1333), bilinear;\n"
+        "                            an image that already has that size is not resampled\n"
+        "  --raw R.json              the last decoder layer's per-query outputs before post-processing: pred_logits,\n"
+        "                            pred_boxes (cxcywh normalised), pred_angle, pred_offset, pred_size, pred_depth\n"
+        "  --json D.json             the detections (score > 0.6, 3D and 2D NMS, at most 30; docs/detector.md)\n"
+        "  --intrinsics K.txt        4x4 (ScanNet intrinsic_color.txt) or 3x3 K of the original image; default:\n"
+        "                            ScanNet's colour camera scaled to the image size\n");
+    return kExitOk;
+  }
+  if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
+  if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
+  if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
+  const uint32_t short_side = positive(a, "short-side", 800), max_size = positive(a, "max-size", 1333);
+
+  const detector::RgbImage image = detector::load_rgb(a.get("image"));
+  const Eigen::Matrix3d k = a.has("intrinsics") ? detector::read_intrinsics(a.get("intrinsics"))
+                                                : detector::default_intrinsics(image.width, image.height);
+  const io::Checkpoint ckpt = io::read_checkpoint(a.get("weights"));
+  rt::DeviceOptions o;
+  o.device = a.get("device");
+  rt::Device dev(o);
+  for (const auto& n : dev.notes()) std::fprintf(stderr, "odam detect: note: %s\n", n.c_str());
+  detector::Detector det(dev, ckpt);
+
+  const detector::NetworkInput input = detector::preprocess(image, short_side, max_size);
+  const detector::RawOutputs raw = det.run(input.nhwc, input.height, input.width);
+  const auto detections = detector::postprocess(raw, image.width, image.height, k);
+
+  if (a.has("raw")) detector::write_json_file(a.get("raw"), detector::raw_to_json(raw));
+  if (a.has("json"))
+    detector::write_json_file(a.get("json"), detector::detections_to_json(detections, image.width, image.height, k));
+  std::printf("%s; input %ux%u (WxH); %zu detections\n", det.architecture().summary().c_str(), input.width,
+              input.height, detections.size());
+  for (const auto& d : detections)
+    std::printf("  %-10s %.3f  box [%.1f %.1f %.1f %.1f]  center [%.2f %.2f %.2f] m  yaw %.0f deg\n",
+                detector::class_name(d.class_id).c_str(), d.score, d.box[0], d.box[1], d.box[2], d.box[3],
+                d.center[0], d.center[1], d.center[2], d.yaw * 180.0 / 3.141592653589793);
+  if (dev.validation_messages() > 0) {
+    std::fprintf(stderr, "odam detect: the Vulkan validation layer reported %llu problems\n",
+                 static_cast<unsigned long long>(dev.validation_messages()));
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace odam::cli
