@@ -223,6 +223,8 @@ Capabilities probe_capabilities(VkPhysicalDevice pd, uint32_t index) {
   c.texel_offset_alignment = lim.minTexelBufferOffsetAlignment;
   c.texel_rgba32f = format_has(pd, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT);
   c.texel_r32f = format_has(pd, VK_FORMAT_R32_SFLOAT, VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT);
+  c.texel_rgba16f = format_has(pd, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT);
+  c.texel_r16f = format_has(pd, VK_FORMAT_R16_SFLOAT, VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT);
   c.timestamp_period_ns = lim.timestampPeriod;
 
   VkPhysicalDevice16BitStorageFeatures s16{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES};

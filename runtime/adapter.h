@@ -47,6 +47,7 @@ struct Capabilities {
   VkDeviceSize storage_offset_alignment = 1;
   VkDeviceSize texel_offset_alignment = 1;
   bool texel_rgba32f = false, texel_r32f = false;  // storage texel buffer formats
+  bool texel_rgba16f = false, texel_r16f = false;
 
   bool timestamps = false;
   uint32_t timestamp_valid_bits = 0;
@@ -54,6 +55,10 @@ struct Capabilities {
 
   bool is_cpu() const { return type == VK_PHYSICAL_DEVICE_TYPE_CPU; }
   bool supports_cpu_tier() const { return subgroup_shuffle && texel_rgba32f && texel_r32f; }
+  // fp16 weights beside fp32 activations (gemm/conv B operands), for a given tier.
+  bool supports_fp16_weights(Tier t) const {
+    return t == Tier::CpuDriver ? texel_rgba16f && texel_r16f : fp16_storage;
+  }
   // The tier a device gets unless the user forces one.
   Tier preferred_tier() const { return is_cpu() && supports_cpu_tier() ? Tier::CpuDriver : Tier::Portable; }
 };

@@ -40,7 +40,7 @@ Device::Device(const DeviceOptions& options) : instance_(std::make_unique<Instan
   qi.pQueuePriorities = &prio;
 
   VkPhysicalDevice16BitStorageFeatures s16{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES};
-  s16.storageBuffer16BitAccess = fp16_;
+  s16.storageBuffer16BitAccess = caps_.fp16_storage;  // fp16 storage or fp16 weights may use it
   VkPhysicalDeviceFeatures2 feats{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   feats.pNext = &s16;
 

@@ -35,6 +35,8 @@ class Device {
   const Capabilities& caps() const { return caps_; }
   Tier tier() const { return tier_; }
   bool fp16() const { return fp16_; }
+  // Whether gemm/conv accept fp16 weights (DType::F16 B operands) beside fp32 activations.
+  bool fp16_weights() const { return caps_.supports_fp16_weights(tier_); }
   // Fallbacks taken because the device lacks a requested feature, one line each.
   const std::vector<std::string>& notes() const { return notes_; }
   uint64_t validation_messages() const { return instance_->validation_messages(); }

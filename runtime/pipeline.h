@@ -22,6 +22,8 @@ enum class BindingKind : uint8_t {
   Storage,       // storage buffer (std430)
   TexelRGBA32F,  // storage texel buffer viewed as rgba32f (imageBuffer, 4 floats a texel)
   TexelR32F,     // storage texel buffer viewed as r32f
+  TexelRGBA16F,  // storage texel buffer of halves viewed as rgba16f (read as fp32 vec4)
+  TexelR16F,     // storage texel buffer of halves viewed as r16f
 };
 
 struct KernelSpec {

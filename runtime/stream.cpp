@@ -123,8 +123,14 @@ void Stream::dispatch(const Kernel& k, std::span<const Arg> args, std::span<cons
       w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       w.pBufferInfo = &infos[i];
     } else {
-      const bool vec4 = k.bindings[i] == BindingKind::TexelRGBA32F;
-      const VkDeviceSize texel = vec4 ? 16 : 4;
+      VkFormat format = VK_FORMAT_R32_SFLOAT;
+      VkDeviceSize texel = 4;
+      switch (k.bindings[i]) {
+        case BindingKind::TexelRGBA32F: format = VK_FORMAT_R32G32B32A32_SFLOAT, texel = 16; break;
+        case BindingKind::TexelRGBA16F: format = VK_FORMAT_R16G16B16A16_SFLOAT, texel = 8; break;
+        case BindingKind::TexelR16F: format = VK_FORMAT_R16_SFLOAT, texel = 2; break;
+        default: break;
+      }
       // A view that reaches the end of its slice may cover the slice's alignment padding, so a
       // tensor of any length can be read as vec4s.
       const bool to_end = a.offset + range == a.slice.size;
@@ -134,8 +140,7 @@ void Stream::dispatch(const Kernel& k, std::span<const Arg> args, std::span<cons
         throw Error(where + ": " + std::to_string(elements) + " texels exceed maxTexelBufferElements " +
                     std::to_string(caps.max_texel_buffer_elements));
       if (offset % caps.texel_offset_alignment) throw Error(where + ": offset not aligned for a texel buffer");
-      views[i] = texel_view(a, offset, elements * texel,
-                            vec4 ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R32_SFLOAT);
+      views[i] = texel_view(a, offset, elements * texel, format);
       w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
       w.pTexelBufferView = &views[i];
     }

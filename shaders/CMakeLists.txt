@@ -1,6 +1,7 @@
 # Every *.comp file here is one kernel family. Its first line names the variants to build:
 #   // odam-variants: portable cpu portable_f16
-# Tags become defines: portable -> TIER_PORTABLE, cpu -> TIER_CPU, f16 -> FP16, and the
+# Tags become defines: portable -> TIER_PORTABLE, cpu -> TIER_CPU, f16 -> FP16 (fp16 storage of
+# every operand), w16 -> WEIGHTS_F16 (fp16 weights, fp32 activations), and the
 # variant <family>_<tags> is embedded (e.g. gemm_portable_f16). Adding a shader file needs no
 # CMake edit.
 file(GLOB families CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
@@ -21,6 +22,8 @@ foreach(path ${families})
         list(APPEND defines TIER_CPU)
       elseif(t STREQUAL "f16")
         list(APPEND defines FP16)
+      elseif(t STREQUAL "w16")
+        list(APPEND defines WEIGHTS_F16)
       else()
         message(FATAL_ERROR "${path}: unknown variant tag '${t}'")
       endif()

@@ -3,11 +3,19 @@
 // addresses become per-lane loops there); the portable tier reads SSBOs, optionally fp16.
 // All arithmetic and every reduction is fp32.
 #extension GL_EXT_shader_explicit_arithmetic_types : enable
-#ifdef FP16
+#if defined(FP16) || defined(WEIGHTS_F16)
 #extension GL_EXT_shader_16bit_storage : require
+#endif
+#ifdef FP16
 #define STORE_T float16_t
 #else
 #define STORE_T float
+#endif
+// Weights (gemm/conv B operands): fp16 with WEIGHTS_F16 while activations stay fp32.
+#if defined(FP16) || defined(WEIGHTS_F16)
+#define WEIGHT_T float16_t
+#else
+#define WEIGHT_T float
 #endif
 
 #ifdef TIER_CPU

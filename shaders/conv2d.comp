@@ -1,4 +1,4 @@
-// odam-variants: portable cpu portable_f16
+// odam-variants: portable cpu portable_f16 portable_w16 cpu_w16
 // NHWC convolution as an implicit gemm, with folded batch norm (bias), residual and relu fused.
 #version 450
 #extension GL_GOOGLE_include_directive : require

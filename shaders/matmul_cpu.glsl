@@ -7,8 +7,13 @@
 
 layout(binding = 0, rgba32f) uniform readonly imageBuffer A4;
 layout(binding = 1, r32f) uniform readonly imageBuffer A1;
+#ifdef WEIGHTS_F16  // the view converts: B4/B1 still read as fp32 values
+layout(binding = 2, rgba16f) uniform readonly imageBuffer B4;
+layout(binding = 3, r16f) uniform readonly imageBuffer B1;
+#else
 layout(binding = 2, rgba32f) uniform readonly imageBuffer B4;
 layout(binding = 3, r32f) uniform readonly imageBuffer B1;
+#endif
 layout(binding = 4, r32f) uniform readonly imageBuffer BIAS;
 layout(binding = 5, r32f) uniform readonly imageBuffer RES;
 layout(std430, binding = 6) writeonly buffer C_ssbo { float C[]; };

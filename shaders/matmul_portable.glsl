@@ -1,9 +1,9 @@
 // The portable tier of gemm/conv2d: a WG_X x WG_Y workgroup computes a (4*WG_Y) x (4*WG_X)
 // tile of C, each invocation a 4x4 block, staging TILE-deep slices of A and B in shared memory
 // (2 * TILE * 64 floats = 8 KiB at the default 16x16x16). Subgroup-size independent; fp16
-// storage with FP16, fp32 accumulation always.
+// storage with FP16, fp16 weights only with WEIGHTS_F16; fp32 accumulation always.
 layout(std430, binding = 0) readonly buffer A_ssbo { STORE_T A[]; };
-layout(std430, binding = 1) readonly buffer B_ssbo { STORE_T B[]; };
+layout(std430, binding = 1) readonly buffer B_ssbo { WEIGHT_T B[]; };
 layout(std430, binding = 2) readonly buffer BIAS_ssbo { STORE_T BIAS[]; };
 layout(std430, binding = 3) readonly buffer RES_ssbo { STORE_T RES[]; };
 layout(std430, binding = 4) writeonly buffer C_ssbo { STORE_T C[]; };

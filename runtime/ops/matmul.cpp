@@ -33,8 +33,14 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
   if (p.M == 0 || p.N == 0) return;
   const DType dt = storage_type(s, true);
   const char* op = call.conv ? "conv2d" : "gemm";
-  for (const Tensor* t : {&a, &b, static_cast<const Tensor*>(&c), epi.bias, epi.residual})
+  // fp16 weights beside fp32 activations: the _w16 variants read B through halves.
+  const bool w16 = dt == DType::F32 && b.dtype() == DType::F16;
+  if (w16 && !s.device().fp16_weights())
+    throw Error(name + ": weights '" + b.name() + "' are fp16, which this device's " + tier_name(s.device().tier()) +
+                " tier cannot read; upload them as fp32");
+  for (const Tensor* t : {&a, static_cast<const Tensor*>(&c), epi.bias, epi.residual})
     if (t) expect_dtype(op, *t, dt);
+  if (!w16) expect_dtype(op, b, dt);
   if (a.slice().buffer == c.slice().buffer && a.slice().offset == c.slice().offset)
     throw Error(name + ": the output must not alias the input '" + a.name() + "'");
   if (epi.bias) expect_numel(op, *epi.bias, p.N);
@@ -60,10 +66,13 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
   const Tensor& res = epi.residual ? *epi.residual : a;
   const Access c_access = epi.residual == &c ? Access::ReadWrite : Access::Write;
   const std::string family = call.conv ? "conv2d" : "gemm";
+  const std::string shader = w16 ? family + (cpu ? "_cpu_w16" : "_portable_w16") : variant(s, family, true);
+  const BindingKind b4 = w16 ? BindingKind::TexelRGBA16F : BindingKind::TexelRGBA32F;
+  const BindingKind b1 = w16 ? BindingKind::TexelR16F : BindingKind::TexelR32F;
   if (cpu) {
     const Kernel& k = s.device().pipelines().get(
-        {variant(s, family), {BindingKind::TexelRGBA32F, BindingKind::TexelR32F, BindingKind::TexelRGBA32F,
-                              BindingKind::TexelR32F, BindingKind::TexelR32F, BindingKind::TexelR32F, BindingKind::Storage},
+        {shader, {BindingKind::TexelRGBA32F, BindingKind::TexelR32F, b4, b1, BindingKind::TexelR32F,
+                  BindingKind::TexelR32F, BindingKind::Storage},
          sizeof(MatmulPush), local, constants});
     s.dispatch(k,
                {Arg(a, Access::Read), Arg(a, Access::Read), Arg(b, Access::Read), Arg(b, Access::Read),
@@ -71,7 +80,7 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
                p, {ceil_div(p.N, 4ull * sg), ceil_div(p.M, tile), call.batch}, name);
   } else {
     const Kernel& k = s.device().pipelines().get(
-        {variant(s, family, true), std::vector<BindingKind>(5, BindingKind::Storage), sizeof(MatmulPush), local,
+        {shader, std::vector<BindingKind>(5, BindingKind::Storage), sizeof(MatmulPush), local,
          constants});
     s.dispatch(k, {Arg(a, Access::Read), Arg(b, Access::Read), Arg(bias, Access::Read), Arg(res, Access::Read),
                    Arg(c, c_access)},

@@ -13,6 +13,10 @@ DType storage_type(const Device& d, bool has_f16) {
   return has_f16 && d.fp16() && d.tier() == Tier::Portable ? DType::F16 : DType::F32;
 }
 
+DType weight_type(const Device& d, bool fp16_weights) {
+  return fp16_weights && d.fp16_weights() && storage_type(d, true) == DType::F32 ? DType::F16 : storage_type(d, true);
+}
+
 BindingKind input_kind(const Stream& s) {
   return s.device().tier() == Tier::CpuDriver ? BindingKind::TexelR32F : BindingKind::Storage;
 }

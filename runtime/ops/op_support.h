@@ -26,6 +26,10 @@ std::string variant(const Stream& s, const std::string& family, bool has_f16 = f
 DType storage_type(const Device& d, bool has_f16);
 inline DType storage_type(const Stream& s, bool has_f16) { return storage_type(s.device(), has_f16); }
 
+// The storage type for gemm/conv weights when the caller wants them halved (fp16_weights),
+// falling back to the activations' type where the device cannot read fp16 weights.
+DType weight_type(const Device& d, bool fp16_weights);
+
 // Binding kind of a plain float input: r32f texel buffer on the cpu tier, SSBO otherwise.
 BindingKind input_kind(const Stream& s);
 

@@ -13,18 +13,20 @@ class Conv2dTest : public KernelTest {
  protected:
   double tol() const { return dtype() == rt::DType::F16 ? 1e-3 : 1e-5; }
 
-  void check(const ref::ConvProblem& p, bool bias, bool residual, uint32_t seed, bool packed = false) {
+  void check(const ref::ConvProblem& p, bool bias, bool residual, uint32_t seed, bool packed = false,
+             bool w16 = false) {
     const int64_t n_in = int64_t(p.batch) * p.height * p.width * p.cin;
     const int64_t n_w = int64_t(p.cout) * p.kh * p.kw * p.cin;
     const int64_t n_out = int64_t(p.batch) * p.out_height() * p.out_width() * p.cout;
     const auto x = as_stored(random_values(n_in, seed), dtype());
-    const auto w = as_stored(random_values(n_w, seed + 1), dtype());
+    const rt::DType w_type = w16 ? rt::DType::F16 : dtype();
+    const auto w = as_stored(random_values(n_w, seed + 1), w_type);
     const auto bv = bias ? as_stored(random_values(p.cout, seed + 2), dtype()) : std::vector<float>{};
     const auto rv = residual ? as_stored(random_values(n_out, seed + 3), dtype()) : std::vector<float>{};
     auto tx = tensor(x, {p.batch, p.height, p.width, p.cin}, "x");
     const uint32_t K = p.kh * p.kw * p.cin;
-    auto tw = packed ? tensor(rt::ops::pack_b4(w, p.cout, K), {(p.cout + 3) / 4 * 4, K}, "w")
-                     : tensor(w, {p.cout, p.kh, p.kw, p.cin}, "w");
+    auto tw = packed ? typed_tensor(rt::ops::pack_b4(w, p.cout, K), {(p.cout + 3) / 4 * 4, K}, w_type, "w")
+                     : typed_tensor(w, {p.cout, p.kh, p.kw, p.cin}, w_type, "w");
     auto tb = tensor(bias ? bv : std::vector<float>{0}, {bias ? int64_t(p.cout) : 1}, "bias");
     auto tr = tensor(residual ? rv : std::vector<float>{0}, {residual ? n_out : 1}, "residual");
     auto out = zeros({p.batch, p.out_height(), p.out_width(), p.cout});
@@ -59,6 +61,18 @@ TEST_P(Conv2dTest, PackedWeights) {
   check(p, true, false, 70, true);
   p.cin = 3, p.cout = 6, p.kh = p.kw = 7, p.stride = 2, p.pad = 3, p.height = 13;
   check(p, false, false, 80, true);
+}
+
+// fp16 weights beside fp32 activations: the fp32 configurations only.
+class Conv2dFp16WeightsTest : public Conv2dTest {};
+
+TEST_P(Conv2dFp16WeightsTest, MatchesReference) {
+  if (!device().fp16_weights()) GTEST_SKIP() << "device cannot read fp16 weights on this tier";
+  ref::ConvProblem p;
+  p.height = 9, p.width = 7, p.cin = 8, p.cout = 13, p.kh = p.kw = 3, p.pad = 1, p.relu = true;
+  for (bool packed : {false, true}) check(p, true, true, 95, packed, true);
+  p.cin = 3, p.kh = p.kw = 7, p.stride = 2, p.pad = 3, p.height = 13;
+  check(p, true, false, 97, true, true);
 }
 
 TEST_P(Conv2dTest, BatchBiasResidualRelu) {
@@ -98,6 +112,7 @@ TEST_P(Conv2dTest, FoldedBatchNormMatchesConvThenBatchNorm) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, Conv2dTest, ::testing::ValuesIn(all_configs()), config_name);
+INSTANTIATE_TEST_SUITE_P(Configs, Conv2dFp16WeightsTest, ::testing::ValuesIn(fp32_configs()), config_name);
 
 }  // namespace
 }  // namespace odam::test

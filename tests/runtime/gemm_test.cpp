@@ -14,16 +14,19 @@ class GemmTest : public KernelTest {
   double tol() const { return dtype() == rt::DType::F16 ? 1e-3 : 1e-5; }
 
   // packed: B is passed packed with pack_b4 (p.trans_b must be set: the pack starts from N x K).
-  void check(const ref::GemmProblem& p, bool bias, bool residual, uint32_t seed, bool packed = false) {
+  // w16: B is stored as fp16 beside fp32 activations (the reference reads the same halves).
+  void check(const ref::GemmProblem& p, bool bias, bool residual, uint32_t seed, bool packed = false,
+             bool w16 = false) {
     const size_t na = size_t(p.batch) * p.M * p.K, nb = size_t(p.shared_b ? 1 : p.batch) * p.N * p.K;
     const size_t nc = size_t(p.batch) * p.M * p.N;
     const auto a = as_stored(random_values(na, seed), dtype());
-    const auto b = as_stored(random_values(nb, seed + 1), dtype());
+    const rt::DType b_type = w16 ? rt::DType::F16 : dtype();
+    const auto b = as_stored(random_values(nb, seed + 1), b_type);
     const auto bv = bias ? as_stored(random_values(p.N, seed + 2), dtype()) : std::vector<float>{};
     const auto rv = residual ? as_stored(random_values(nc, seed + 3), dtype()) : std::vector<float>{};
     auto ta = tensor(a, {int64_t(na)}, "A");
-    auto tb = packed ? tensor(rt::ops::pack_b4(b, p.N, p.K), {(p.N + 3) / 4 * 4 * int64_t(p.K)}, "B")
-                     : tensor(b, {int64_t(nb)}, "B");
+    auto tb = packed ? typed_tensor(rt::ops::pack_b4(b, p.N, p.K), {(p.N + 3) / 4 * 4 * int64_t(p.K)}, b_type, "B")
+                     : typed_tensor(b, {int64_t(nb)}, b_type, "B");
     auto tbias = tensor(bias ? bv : std::vector<float>{0}, {bias ? int64_t(p.N) : 1}, "bias");
     auto tres = tensor(residual ? rv : std::vector<float>{0}, {residual ? int64_t(nc) : 1}, "residual");
     auto tc = zeros({int64_t(nc)}, "C");
@@ -60,6 +63,25 @@ TEST_P(GemmTest, PackedWeights) {
     p.M = sh[0], p.N = sh[1], p.K = sh[2];
     check(p, true, false, seed += 4, true);
   }
+}
+
+// fp16 weights beside fp32 activations: the fp32 configurations only.
+class GemmFp16WeightsTest : public GemmTest {};
+
+TEST_P(GemmFp16WeightsTest, MatchesReference) {
+  if (!device().fp16_weights()) GTEST_SKIP() << "device cannot read fp16 weights on this tier";
+  // The arithmetic is fp32 on exactly the halves stored, so the fp32 tolerance holds.
+  const uint32_t shapes[][3] = {{1, 1, 1}, {9, 13, 40}, {33, 64, 256}, {7, 5, 3}};
+  uint32_t seed = 900;
+  for (const auto& sh : shapes)
+    for (bool packed : {false, true}) {
+      ref::GemmProblem p;
+      p.M = sh[0], p.N = sh[1], p.K = sh[2], p.relu = true;
+      check(p, true, true, seed += 4, packed, true);
+    }
+  ref::GemmProblem kn;
+  kn.M = 6, kn.N = 8, kn.K = 12, kn.trans_b = false;
+  check(kn, false, false, 990, false, true);
 }
 
 TEST_P(GemmTest, FusedEpilogue) {
@@ -124,6 +146,7 @@ TEST_P(GemmTest, RejectsOperandsThatAreTooSmall) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, GemmTest, ::testing::ValuesIn(all_configs()), config_name);
+INSTANTIATE_TEST_SUITE_P(Configs, GemmFp16WeightsTest, ::testing::ValuesIn(fp32_configs()), config_name);
 
 }  // namespace
 }  // namespace odam::test

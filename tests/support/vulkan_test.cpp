@@ -82,6 +82,13 @@ rt::Tensor KernelTest::tensor(const std::vector<float>& values, std::vector<int6
   return t;
 }
 
+rt::Tensor KernelTest::typed_tensor(const std::vector<float>& values, std::vector<int64_t> shape, rt::DType type,
+                                    const std::string& name) {
+  rt::Tensor t(*device_, std::move(shape), type, name);
+  t.upload(values);
+  return t;
+}
+
 rt::Tensor KernelTest::zeros(std::vector<int64_t> shape, const std::string& name, bool storage_dtype) {
   rt::Tensor t(*device_, std::move(shape), storage_dtype ? dtype() : rt::DType::F32, name);
   t.upload(std::vector<float>(static_cast<size_t>(t.numel()), 0.0f));

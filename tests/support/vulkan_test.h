@@ -50,6 +50,9 @@ class KernelTest : public ::testing::TestWithParam<KernelConfig> {
   rt::Tensor tensor(const std::vector<float>& values, std::vector<int64_t> shape, const std::string& name = "t",
                     bool storage_dtype = true);
   rt::Tensor zeros(std::vector<int64_t> shape, const std::string& name = "out", bool storage_dtype = true);
+  // A device tensor of an explicit storage type (e.g. fp16 weights beside fp32 activations).
+  rt::Tensor typed_tensor(const std::vector<float>& values, std::vector<int64_t> shape, rt::DType type,
+                          const std::string& name);
 
  private:
   rt::Device* device_ = nullptr;
