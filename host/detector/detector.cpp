@@ -3,6 +3,7 @@
 #include "host/detector/activation_pool.h"
 #include "host/detector/recorder.h"
 #include "runtime/error.h"
+#include "runtime/ops/op_support.h"
 #include "runtime/ops/posenc.h"
 
 namespace odam::detector {
@@ -20,7 +21,7 @@ struct Detector::Recording {
 Detector::Detector(rt::Device& device, const io::Checkpoint& ckpt, DetectorOptions options)
     : device_(device), options_(options), arch_(infer_architecture(ckpt)) {
   const size_t before = device.memory().bytes_in_use();
-  weights_ = load_weights(device, ckpt, arch_);
+  weights_ = load_weights(device, ckpt, arch_, rt::ops::weight_type(device, options_.fp16_weights));
   weight_bytes_ = device.memory().bytes_in_use() - before;
 }
 

@@ -18,6 +18,9 @@ namespace odam::detector {
 struct DetectorOptions {
   bool profile = false;  // per-dispatch GPU times in stream().timings()
   rt::ShapeMode shapes = rt::ShapeMode::Specialize;
+  // Gemm and conv weights stored as fp16 (half the device memory; activations stay fp32).
+  // Ignored where the device cannot read fp16 weights. Parity: docs/detector.md.
+  bool fp16_weights = false;
 };
 
 class Detector {

@@ -6,16 +6,16 @@ namespace odam::detector {
 
 std::vector<float> WeightUploader::values(const std::string& key) const { return ckpt_.tensor(key).as_float(); }
 
-rt::Tensor WeightUploader::tensor(std::span<const float> values, std::vector<int64_t> shape,
-                                  const std::string& name) const {
-  rt::Tensor t(device_, std::move(shape), rt::DType::F32, name);
+rt::Tensor WeightUploader::tensor(std::span<const float> values, std::vector<int64_t> shape, const std::string& name,
+                                  rt::DType type) const {
+  rt::Tensor t(device_, std::move(shape), type, name);
   t.upload(values);
   return t;
 }
 
 rt::Tensor WeightUploader::matrix(std::span<const float> nk, uint32_t n, uint32_t k, const std::string& name) const {
-  if (layout_ != rt::ops::BLayout::Packed4) return tensor(nk, {n, k}, name);
-  return tensor(rt::ops::pack_b4(nk, n, k), {(n + 3) / 4, k, 4}, name);
+  if (layout_ != rt::ops::BLayout::Packed4) return tensor(nk, {n, k}, name, weight_type_);
+  return tensor(rt::ops::pack_b4(nk, n, k), {(n + 3) / 4, k, 4}, name, weight_type_);
 }
 
 Linear WeightUploader::linear(std::span<const float> nk, std::span<const float> bias, uint32_t n, uint32_t k,

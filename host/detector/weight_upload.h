@@ -12,15 +12,18 @@ namespace odam::detector {
 
 class WeightUploader {
  public:
-  WeightUploader(rt::Device& device, const io::Checkpoint& ckpt, rt::ops::BLayout layout)
-      : device_(device), ckpt_(ckpt), layout_(layout) {}
+  WeightUploader(rt::Device& device, const io::Checkpoint& ckpt, rt::ops::BLayout layout,
+                 rt::DType weight_type = rt::DType::F32)
+      : device_(device), ckpt_(ckpt), layout_(layout), weight_type_(weight_type) {}
 
   rt::ops::BLayout layout() const { return layout_; }
   // A checkpoint tensor's values (float16 widened).
   std::vector<float> values(const std::string& key) const;
 
-  rt::Tensor tensor(std::span<const float> values, std::vector<int64_t> shape, const std::string& name) const;
-  // An N x K gemm weight (nn.Linear's layout), packed when the layout is Packed4.
+  rt::Tensor tensor(std::span<const float> values, std::vector<int64_t> shape, const std::string& name,
+                    rt::DType type = rt::DType::F32) const;
+  // An N x K gemm weight (nn.Linear's layout), packed when the layout is Packed4, stored as the
+  // weight type.
   rt::Tensor matrix(std::span<const float> nk, uint32_t n, uint32_t k, const std::string& name) const;
   // nn.Linear `key`.weight and `key`.bias.
   Linear linear(const std::string& key) const;
@@ -35,6 +38,7 @@ class WeightUploader {
   rt::Device& device_;
   const io::Checkpoint& ckpt_;
   rt::ops::BLayout layout_;
+  rt::DType weight_type_;  // of matrix(): gemm and conv B operands
 };
 
 // The parts of load_weights, one file each.

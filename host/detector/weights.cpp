@@ -4,10 +4,10 @@
 
 namespace odam::detector {
 
-Weights load_weights(rt::Device& device, const io::Checkpoint& ckpt, const Architecture& a) {
+Weights load_weights(rt::Device& device, const io::Checkpoint& ckpt, const Architecture& a, rt::DType weight_type) {
   Weights w;
   w.layout = device.tier() == rt::Tier::CpuDriver ? rt::ops::BLayout::Packed4 : rt::ops::BLayout::NK;
-  const WeightUploader up(device, ckpt, w.layout);
+  const WeightUploader up(device, ckpt, w.layout, weight_type);
   w.backbone = load_backbone(up, a);
   w.input_proj = up.conv("input_proj", "", 1, 0);
   w.encoder = load_encoder(up, a);

@@ -99,6 +99,7 @@ struct Weights {
 };
 
 // Uploads everything the network reads; `a` must come from infer_architecture(ckpt).
-Weights load_weights(rt::Device& device, const io::Checkpoint& ckpt, const Architecture& a);
+// Gemm and conv weights are stored as `weight_type`; biases and norms stay fp32.
+Weights load_weights(rt::Device& device, const io::Checkpoint& ckpt, const Architecture& a, rt::DType weight_type);
 
 }  // namespace odam::detector

@@ -24,18 +24,19 @@ uint32_t positive(const Args& a, const std::string& key, int fallback) {
 }  // namespace
 
 int cmd_detect(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help"},
+  const Args a = parse(argv, {"help", "fp16-weights"},
                        {"weights", "image", "short-side", "max-size", "raw", "json", "device", "intrinsics"});
   if (a.has("help")) {
     std::printf(
         "usage: odam detect --weights W --image IMG [--short-side S --max-size M] [--raw R.json] [--json D.json]\n"
-        "                   [--intrinsics K.txt] [--device NAME|INDEX]\n"
+        "                   [--intrinsics K.txt] [--device NAME|INDEX] [--fp16-weights]\n"
         "Runs ODAM's detector (a DETR checkpoint, .pth or .safetensors) on one image and prints its detections.\n"
         "  --short-side, --max-size  resize so the shorter side is S (800) and the longer at most M (1333), bilinear;\n"
         "                            an image that already has that size is not resampled\n"
         "  --raw R.json              the last decoder layer's per-query outputs before post-processing: pred_logits,\n"
         "                            pred_boxes (cxcywh normalised), pred_angle, pred_offset, pred_size, pred_depth\n"
         "  --json D.json             the detections (score > 0.6, 3D and 2D NMS, at most 30; docs/detector.md)\n"
+        "  --fp16-weights            store gemm/conv weights as fp16: half the memory (parity: docs/detector.md)\n"
         "  --intrinsics K.txt        4x4 (ScanNet intrinsic_color.txt) or 3x3 K of the original image; default:\n"
         "                            ScanNet's colour camera scaled to the image size\n");
     return kExitOk;
@@ -53,7 +54,9 @@ int cmd_detect(const std::vector<std::string>& argv) {
   o.device = a.get("device");
   rt::Device dev(o);
   for (const auto& n : dev.notes()) std::fprintf(stderr, "odam detect: note: %s\n", n.c_str());
-  detector::Detector det(dev, ckpt);
+  detector::DetectorOptions options;
+  options.fp16_weights = a.has("fp16-weights");
+  detector::Detector det(dev, ckpt, options);
 
   const detector::NetworkInput input = detector::preprocess(image, short_side, max_size);
   const detector::RawOutputs raw = det.run(input.nhwc, input.height, input.width);

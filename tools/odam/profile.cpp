@@ -43,11 +43,12 @@ nlohmann::json chrome_trace(const std::vector<rt::DispatchTiming>& timings) {
 }  // namespace
 
 int cmd_profile(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help"}, {"weights", "image", "repeat", "trace", "device", "short-side", "max-size"});
+  const Args a = parse(argv, {"help", "fp16-weights"},
+                       {"weights", "image", "repeat", "trace", "device", "short-side", "max-size"});
   if (a.has("help")) {
     std::printf(
         "usage: odam profile --weights W --image IMG [--repeat N] [--trace F] [--short-side S --max-size M]\n"
-        "                    [--device NAME|INDEX]\n"
+        "                    [--device NAME|INDEX] [--fp16-weights]\n"
         "Runs the detector on IMG once to warm up, then N times (default 3), and prints every dispatch's GPU time\n"
         "(mean over the N runs) with its share of the total, the totals per stage, GPU against wall time, and the\n"
         "device memory held. --trace F writes the last run as a Chrome trace (chrome://tracing, Perfetto).\n");
@@ -68,7 +69,7 @@ int cmd_profile(const std::vector<std::string>& argv) {
   o.device = a.get("device");
   rt::Device dev(o);
   for (const auto& n : dev.notes()) std::fprintf(stderr, "odam profile: note: %s\n", n.c_str());
-  detector::Detector det(dev, ckpt, {true, rt::ShapeMode::Specialize});
+  detector::Detector det(dev, ckpt, {true, rt::ShapeMode::Specialize, a.has("fp16-weights")});
   const detector::NetworkInput input = detector::preprocess(image, uint32_t(short_side), uint32_t(max_size));
 
   const auto t0 = std::chrono::steady_clock::now();

@@ -10,6 +10,7 @@ For each configuration, OUT_DIR/<config>/ gets
                             "num_queries", "num_classes" (without no-object)}}
                 the last decoder layer's outputs (boxes after the sigmoid, nothing else post-processed),
                 computed in float32 from the PNG's pixels; each float is the exact float32 value, printed in full
+  raw_fp16_weights.json  the same outputs with every conv and linear weight rounded to fp16
 
 Configurations: full (ResNet-50, 6+6 layers, d 256, 8 heads, FFN 2048, 100 queries, 18+1 classes, 256x341) and
 tiny (ResNet-18, 2+2 layers, d 64, 4 heads, FFN 128, 10 queries, 5+1 classes, 96x128). Seeded and deterministic.
@@ -94,6 +95,18 @@ def write_config(out_dir, name):
     raw.update(height=height, width=width, config=dataclasses.asdict(cfg))
     with open(os.path.join(out_dir, "raw.json"), "w") as f:
         json.dump(raw, f)
+
+    # The same network with every conv and linear weight rounded to fp16: how far rounding alone
+    # moves PyTorch's outputs, the yardstick for odam's fp16-weight option.
+    with torch.no_grad():
+        for module in model.modules():
+            if isinstance(module, (torch.nn.Conv2d, torch.nn.Linear)):
+                module.weight.copy_(module.weight.half().float())
+            elif isinstance(module, torch.nn.MultiheadAttention):
+                module.in_proj_weight.copy_(module.in_proj_weight.half().float())
+        rounded = {k: v.tolist() for k, v in model(img).items()}
+    with open(os.path.join(out_dir, "raw_fp16_weights.json"), "w") as f:
+        json.dump(rounded, f)
     return out
 
 

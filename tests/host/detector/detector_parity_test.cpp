@@ -56,6 +56,40 @@ TEST(DetectorParity, TinyReRecordsWhenTheSizeChanges) {
   test::expect_parity(det.run(input.nhwc, input.height, input.width), want);
 }
 
+// fp16 weights: half the weight memory, and outputs no further from PyTorch's fp32 outputs than
+// twice what rounding the same weights to fp16 does in PyTorch itself (raw_fp16_weights.json),
+// plus the fp32 parity tolerance. Twice, because odam rounds the batch-norm-folded weights.
+void check_fp16_weights(const std::string& config, rt::Tier tier) {
+  const auto dir = test::detector_fixture(config);
+  ASSERT_FALSE(dir.empty()) << "ODAM_DETECTOR_FIXTURES is not set (ctest sets it)";
+  const RawOutputs want = raw_from_json(test::read_json(dir / "raw.json"), "raw.json");
+  const RgbImage image = load_rgb(dir / "image.png");
+  const NetworkInput input = preprocess(image, std::min(image.height, image.width));
+  rt::Device& dev = test::test_device(tier);
+  if (!dev.fp16_weights()) GTEST_SKIP() << "device cannot read fp16 weights";
+  const io::Checkpoint ckpt = io::read_checkpoint(dir / "detector.pth");
+  const size_t fp32_bytes = Detector(dev, ckpt).weight_bytes();
+  DetectorOptions options;
+  options.fp16_weights = true;
+  Detector det(dev, ckpt, options);
+  EXPECT_LT(det.weight_bytes(), fp32_bytes * 0.55) << "fp16 weights should halve the weight memory";
+  const RawOutputs got = det.run(input.nhwc, input.height, input.width);
+  const RawOutputs rounded = raw_from_json(test::read_json(dir / "raw_fp16_weights.json"), "raw_fp16_weights.json");
+  const auto g = got.named(), w = want.named(), r = rounded.named();
+  for (size_t i = 0; i < w.size(); ++i) {
+    const test::ParityErrors ours = test::parity_errors(*g[i].second, *w[i].second);
+    const test::ParityErrors torch = test::parity_errors(*r[i].second, *w[i].second);
+    EXPECT_LE(ours.max_abs, 2 * torch.max_abs + test::kParityTolerance) << w[i].first;
+    EXPECT_LE(ours.centered, 2 * torch.centered + test::kParityTolerance) << w[i].first;
+    std::printf("    %-12s fp16 weights: max abs error %.2e (PyTorch with rounded weights %.2e), centred %.2e (%.2e)\n",
+                w[i].first, ours.max_abs, torch.max_abs, ours.centered, torch.centered);
+  }
+}
+
+TEST(DetectorParity, TinyFp16WeightsCpuTier) { check_fp16_weights("tiny", rt::Tier::CpuDriver); }
+TEST(DetectorParity, TinyFp16WeightsPortableTier) { check_fp16_weights("tiny", rt::Tier::Portable); }
+TEST(DetectorParity, FullFp16WeightsCpuTier) { check_fp16_weights("full", rt::Tier::CpuDriver); }
+
 TEST(DetectorParity, FullCpuTier) {
   EXPECT_LT(check_config("full", rt::Tier::CpuDriver), 200u) << "dispatches of the ResNet-50 6+6 network";
 }

@@ -50,7 +50,8 @@ inline ParityErrors parity_errors(const detector::Matrix& got, const detector::M
   return e;
 }
 
-inline void expect_parity(const detector::RawOutputs& got, const detector::RawOutputs& want) {
+inline void expect_parity(const detector::RawOutputs& got, const detector::RawOutputs& want,
+                          double tolerance = kParityTolerance) {
   const auto g = got.named();
   const auto w = want.named();
   for (size_t i = 0; i < w.size(); ++i) {
@@ -58,8 +59,8 @@ inline void expect_parity(const detector::RawOutputs& got, const detector::RawOu
     ASSERT_EQ(gm.rows, wm.rows) << w[i].first;
     ASSERT_EQ(gm.cols, wm.cols) << w[i].first;
     const ParityErrors e = parity_errors(gm, wm);
-    EXPECT_LE(e.max_abs, kParityTolerance) << w[i].first << ": max abs error";
-    EXPECT_LE(e.centered, kParityTolerance) << w[i].first << ": max abs error after subtracting the query mean";
+    EXPECT_LE(e.max_abs, tolerance) << w[i].first << ": max abs error";
+    EXPECT_LE(e.centered, tolerance) << w[i].first << ": max abs error after subtracting the query mean";
     std::printf("    %-12s %ux%u  max abs error %.2e, centred %.2e\n", w[i].first, wm.rows, wm.cols, e.max_abs,
                 e.centered);
   }
