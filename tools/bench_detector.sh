@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The detector's time per image on the Vulkan device and, in the same run, the PyTorch reference
+# on the CPU with 2 threads, at 1071x800 (a 1296x968 image resized as ScanNet frames are).
+# Usage: tools/bench_detector.sh [detector.pth]   (default: the test suite's random full model)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+weights=${1:-build/tests/host/detector_fixtures/full/detector.pth}
+[ -f "$weights" ] || /usr/bin/python3 tools/python/make_detector_fixtures.py build/tests/host/detector_fixtures --configs full
+image=$(mktemp --suffix=.png)
+trap 'rm -f "$image"' EXIT
+/usr/bin/python3 - "$image" <<'PY'
+import sys, torch, torchvision
+g = torch.Generator().manual_seed(0)
+img = (torch.rand(3, 968, 1296, generator=g) * 60).to(torch.uint8)
+img[:, 200:600, 300:800] += 150
+torchvision.io.write_png(img, sys.argv[1])
+PY
+./build/tools/odam profile --weights "$weights" --image "$image" --repeat 3 | sed -n '/^per stage/,$p'
+/usr/bin/python3 tools/python/bench_detector.py --height 800 --width 1071 --repeat 3
