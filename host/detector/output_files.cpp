@@ -1,19 +1,15 @@
 #include "host/detector/output_files.h"
 
-#include <unistd.h>
-
-#include <array>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "runtime/error.h"
+#include "host/eval/classes.h"
+#include "host/io/atomic_file.h"
 
 namespace odam::detector {
 
 std::string class_name(uint32_t class_id) {
-  static constexpr std::array<const char*, 8> names = {"display", "table", "bathtub", "trashbin",
-                                                       "sofa",    "chair", "cabinet", "bookshelf"};
-  return class_id < names.size() ? names[class_id] : "class_" + std::to_string(class_id);
+  return class_id < eval::kClassNames.size() ? std::string(eval::kClassNames[class_id])
+                                             : "class_" + std::to_string(class_id);
 }
 
 nlohmann::json detections_to_json(const std::vector<Detection>& detections, uint32_t width, uint32_t height,
@@ -35,24 +31,7 @@ nlohmann::json detections_to_json(const std::vector<Detection>& detections, uint
 }
 
 void write_json_file(const std::filesystem::path& path, const nlohmann::json& j) {
-  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << j.dump() << '\n';
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw rt::Error(path.string() + ": cannot write the file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(tmp, ec);
-    throw rt::Error(path.string() + ": cannot rename the finished file into place: " + why);
-  }
+  io::write_file_atomically(path, j.dump() + "\n");
 }
 
 }  // namespace odam::detector

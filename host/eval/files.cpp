@@ -1,12 +1,11 @@
 #include "host/eval/files.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <string>
 
+#include "host/io/atomic_file.h"
 #include "host/io/file.h"
 #include "runtime/error.h"
 
@@ -167,28 +166,7 @@ nlohmann::ordered_json results_json(std::span<const Evaluation> results) {
 }
 
 void write_results(const std::filesystem::path& path, std::span<const Evaluation> results) {
-  const std::string text = results_json(results).dump(2) + "\n";
-  // The process id keeps two writers of the same file from sharing a temporary.
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw rt::Error(path.string() + ": cannot create " + tmp.string());
-    f << text;
-    f.close();
-    if (!f) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw rt::Error(path.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(tmp, ec);
-    throw rt::Error(path.string() + ": cannot rename " + tmp.string() + " to it: " + why);
-  }
+  io::write_file_atomically(path, results_json(results).dump(2) + "\n");
 }
 
 }  // namespace odam::eval
