@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <string>
 
 #include "host/io/atomic_file.h"
