@@ -25,6 +25,16 @@ if(host_tests)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/detector/detect_cli_test.cpp PROPERTIES
     COMPILE_DEFINITIONS "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
 
-  odam_discover_tests(odam_host_tests FIXTURES io_fixtures detector_fixtures
-    ENVIRONMENT ODAM_IO_FIXTURES=${io_fixtures} ODAM_DETECTOR_FIXTURES=${detector_fixtures})
+  # Random ODAM associators with association problems and PyTorch's answers, for the parity tests
+  # and the `odam associate` test.
+  set(associator_fixtures ${CMAKE_CURRENT_BINARY_DIR}/associator_fixtures)
+  add_test(NAME associator.parity_fixtures
+    COMMAND ${ODAM_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/make_associator_fixtures.py ${associator_fixtures})
+  set_tests_properties(associator.parity_fixtures PROPERTIES FIXTURES_SETUP associator_fixtures)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/associator/associate_cli_test.cpp PROPERTIES
+    COMPILE_DEFINITIONS "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
+
+  odam_discover_tests(odam_host_tests FIXTURES io_fixtures detector_fixtures associator_fixtures
+    ENVIRONMENT ODAM_IO_FIXTURES=${io_fixtures} ODAM_DETECTOR_FIXTURES=${detector_fixtures}
+      ODAM_ASSOCIATOR_FIXTURES=${associator_fixtures})
 endif()

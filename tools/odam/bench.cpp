@@ -17,6 +17,7 @@
 #include "runtime/ops/gemm.h"
 #include "runtime/ops/op_support.h"
 #include "runtime/stream.h"
+#include "tools/odam/bench_timing.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
@@ -25,17 +26,6 @@ namespace {
 
 using MatF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-double median_ms(int repeats, const std::function<void()>& f) {
-  f();  // warm-up: pipeline creation, first touch of memory
-  std::vector<double> t;
-  for (int i = 0; i < repeats; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
 
 std::vector<float> random_vec(size_t n, uint32_t seed) {
   std::mt19937 rng(seed);
@@ -167,19 +157,26 @@ void bench_dispatch(rt::Device& dev, int repeats) {
               "dispatch overhead", (many - one) / (kDispatches - 1) * 1e3, kDispatches, many, one);
 }
 
+
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help", "quick", "fp16"}, {"device", "repeat"});
-  if (a.has("help") || a.positional.size() != 1 || a.positional[0] != "kernels") {
+  const Args a = parse(argv, {"help", "quick", "fp16"}, {"device", "repeat", "weights", "config", "python"});
+  const std::string what = a.positional.size() == 1 ? a.positional[0] : "";
+  if (a.has("help") || (what != "kernels" && what != "associate")) {
     std::printf("usage: odam bench kernels [--device NAME|INDEX] [--repeat N] [--quick] [--fp16]\n"
                 "GFLOP/s of gemm, conv and attention at DETR-R50 shapes (800x1071 input) on the device, beside\n"
                 "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes;\n"
-                "--fp16 stores gemm/conv operands as fp16 where the portable tier runs ($ODAM_TIER=portable).\n");
+                "--fp16 stores gemm/conv operands as fp16 where the portable tier runs ($ODAM_TIER=portable).\n"
+                "usage: odam bench associate [--weights W [--config YAML]] [--python PY] [--device NAME|INDEX] [--repeat N]\n"
+                "Milliseconds per association step (60 tracks x 30 detections, 100-step histories) on the device,\n"
+                "beside the PyTorch reference (tools/python/bench_associator.py, CPU, 2 threads) in the same run;\n"
+                "random released-size weights from the reference unless --weights.\n");
     return a.has("help") ? kExitOk : kExitBadInput;
   }
   const int repeats = a.get_int("repeat", 5);
   if (repeats < 1) throw std::invalid_argument("--repeat expects a positive integer");
+  if (what == "associate") return bench_associate(a, repeats);
   Eigen::setNbThreads(2);
   rt::DeviceOptions o;
   o.device = a.get("device");

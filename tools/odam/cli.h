@@ -27,8 +27,11 @@ Args parse(const std::vector<std::string>& argv, const std::vector<std::string>&
 int cmd_devices(const std::vector<std::string>& argv);
 int cmd_demo(const std::vector<std::string>& argv);
 int cmd_bench(const std::vector<std::string>& argv);
+// The `associate` part of odam bench (tools/odam/bench_associate.cpp).
+int bench_associate(const Args& a, int repeats);
 int cmd_detect(const std::vector<std::string>& argv);
 int cmd_profile(const std::vector<std::string>& argv);
 int cmd_eval(const std::vector<std::string>& argv);
+int cmd_associate(const std::vector<std::string>& argv);
 
 }  // namespace odam::cli

@@ -1,0 +1,71 @@
+#pragma once
+// ODAM's associator on the device: SuperGlue's attentional GNN with Sinkhorn matching the
+// tracks (map objects, each a history of observations) to the current frame's detections.
+// Observation encoder + frame-id encoding, the fuser over every track's window (all tracks in
+// one batch), average pool, self/cross matcher layers, final_proj, scores and log-domain
+// Sinkhorn all run on the device in fp32; the decision rule (Hungarian) runs on the host.
+// Weights come from a released-format associator.pth, sizes and layer lists from the config.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "host/associator/config.h"
+#include "host/associator/observations.h"
+#include "host/io/checkpoint.h"
+#include "runtime/device.h"
+#include "runtime/stream.h"
+
+namespace odam::associator {
+
+// (m + 1) x (n + 1) row-major: rows are tracks then the dustbin, columns detections then the
+// dustbin; log probabilities times (m + n).
+struct LogAssignment {
+  uint32_t m = 0, n = 0;
+  std::vector<float> values;
+  float at(uint32_t i, uint32_t j) const { return values[size_t(i) * (n + 1) + j]; }
+};
+
+// The released rule: Hungarian on p = exp of the inner m x n block with cost 1 - p; a pair is a
+// match when p > threshold. Returns the matched track (or -1) of each detection.
+std::vector<int> decide_matches(const LogAssignment& z, float threshold);
+
+struct AssociatorOptions {
+  bool profile = false;  // per-dispatch GPU times in stream()->timings()
+  // Pushed shapes: one pipeline per kernel whatever the numbers of tracks and detections,
+  // which change every frame.
+  rt::ShapeMode shapes = rt::ShapeMode::Push;
+};
+
+class Associator {
+ public:
+  // Checks every checkpoint key and shape against the config and uploads the weights.
+  Associator(rt::Device& device, const io::Checkpoint& ckpt, AssociatorConfig config = {},
+             AssociatorOptions options = {});
+  ~Associator();
+  Associator(const Associator&) = delete;
+  Associator& operator=(const Associator&) = delete;
+
+  const AssociatorConfig& config() const { return config_; }
+
+  // Needs at least one track (each with at least one observation) and one detection.
+  // Re-records when the number of tracks or detections changes.
+  LogAssignment run(std::span<const Track> tracks, std::span<const Observation> detections);
+
+  // The stream of the last run; null before the first.
+  const rt::Stream* stream() const;
+
+  struct Weights;
+  struct Recording;
+
+ private:
+  void record(uint32_t m, uint32_t n);
+
+  rt::Device& device_;
+  AssociatorConfig config_;
+  AssociatorOptions options_;
+  std::unique_ptr<Weights> weights_;
+  std::unique_ptr<Recording> rec_;
+};
+
+}  // namespace odam::associator

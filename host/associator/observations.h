@@ -1,0 +1,24 @@
+#pragma once
+// ODAM's 79-value observations and the one place that turns a track's history into the fixed
+// window the fuser reads (tools/python/odam_associator.py's window_tracks is the other side).
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace odam::associator {
+
+// [frame_id, class, x1, y1, x2, y2 (normalised), dim(3), t_co(3), sin(yaw_co), cos(yaw_co), score, code(64)]
+constexpr uint32_t kObsDim = 79;
+constexpr uint32_t kWindow = 100;  // observations of a track the fuser sees
+constexpr float kPad = -1.0f;      // every value of a padding row, frame id included
+
+using Observation = std::array<float, kObsDim>;
+using Track = std::vector<Observation>;  // oldest first
+
+// [tracks, kWindow, kObsDim]: each track's last kWindow observations, then kPad rows when it
+// has fewer. Where the padding goes does not matter: the fuser knows no position besides the
+// frame id, and the pool averages.
+std::vector<float> window_tracks(std::span<const Track> tracks);
+
+}  // namespace odam::associator
