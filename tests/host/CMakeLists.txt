@@ -11,9 +11,8 @@ if(host_tests)
     COMMAND ${ODAM_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/make_checkpoint_fixtures.py ${io_fixtures})
   set_tests_properties(io.checkpoint_fixtures PROPERTIES FIXTURES_SETUP io_fixtures)
 
-  # The `odam eval` test runs the odam executable built beside it.
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/eval/cli_test.cpp PROPERTIES
-    COMPILE_DEFINITIONS "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
+  # The CLI tests (tests/support/cli_test.h) run the odam executable built beside them.
+  target_compile_definitions(odam_host_tests PRIVATE "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
   add_dependencies(odam_host_tests odam)
 
   # Random ODAM detectors with PyTorch's outputs on an image (full and tiny), for the parity tests.
@@ -21,9 +20,6 @@ if(host_tests)
   add_test(NAME detector.parity_fixtures
     COMMAND ${ODAM_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/make_detector_fixtures.py ${detector_fixtures})
   set_tests_properties(detector.parity_fixtures PROPERTIES FIXTURES_SETUP detector_fixtures)
-  # So does the `odam detect` test.
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/detector/detect_cli_test.cpp PROPERTIES
-    COMPILE_DEFINITIONS "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
 
   # Random ODAM associators with association problems and PyTorch's answers, for the parity tests
   # and the `odam associate` test.
@@ -31,8 +27,6 @@ if(host_tests)
   add_test(NAME associator.parity_fixtures
     COMMAND ${ODAM_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/make_associator_fixtures.py ${associator_fixtures})
   set_tests_properties(associator.parity_fixtures PROPERTIES FIXTURES_SETUP associator_fixtures)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/associator/associate_cli_test.cpp PROPERTIES
-    COMPILE_DEFINITIONS "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
 
   odam_discover_tests(odam_host_tests FIXTURES io_fixtures detector_fixtures associator_fixtures
     ENVIRONMENT ODAM_IO_FIXTURES=${io_fixtures} ODAM_DETECTOR_FIXTURES=${detector_fixtures}

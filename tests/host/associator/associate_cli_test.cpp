@@ -9,50 +9,31 @@
 #include <sstream>
 
 #include "tests/host/associator/fixtures.h"
+#include "tests/support/cli_test.h"
 
 namespace odam {
 namespace {
 
-class AssociateCli : public ::testing::Test {
+class AssociateCli : public test::CliTest {
  protected:
   void SetUp() override {
+    CliTest::SetUp();
     fixture = test::associator_fixture("default");
     if (fixture.empty()) FAIL() << "ODAM_ASSOCIATOR_FIXTURES is not set (ctest sets it)";
-    dir = std::filesystem::temp_directory_path() / ("odam_associate_cli_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
   }
-  void TearDown() override {
-    if (!dir.empty()) std::filesystem::remove_all(dir);
-  }
-  static std::string read(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  int odam(const std::string& args) {
-    const std::string cmd =
-        std::string(ODAM_CLI) + " associate " + args + " >" + (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-    const int status = std::system(cmd.c_str());
-    out = read(dir / "stdout");
-    err = read(dir / "stderr");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }
   std::string weights() const { return "--weights " + (fixture / "associator.pth").string(); }
   void expect_bad_input(const std::string& args, const std::string& mention) {
-    EXPECT_EQ(odam(args), 2) << err;
+    EXPECT_EQ(odam("associate " + args), 2) << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
     EXPECT_NE(err.find(mention), std::string::npos) << err;
   }
-  std::filesystem::path fixture, dir;
-  std::string out, err;
+  std::filesystem::path fixture;
 };
 
 TEST_F(AssociateCli, ReproducesPyTorch) {
   for (const char* problem : {"m_gt_n", "n1"}) {
-    const auto raw = dir / "out.json";
-    ASSERT_EQ(odam(weights() + " --config " + (fixture / "config.yaml").string() + " --input " +
+    const auto raw = dir() / "out.json";
+    ASSERT_EQ(odam("associate " + weights() + " --config " + (fixture / "config.yaml").string() + " --input " +
                    (fixture / (std::string(problem) + ".in.json")).string() + " --raw " + raw.string()),
               0)
         << err;
@@ -73,22 +54,22 @@ TEST_F(AssociateCli, ReproducesPyTorch) {
 }
 
 TEST_F(AssociateCli, BadInputIsOneLineAndExitCode2) {
-  const std::string in = " --input " + (fixture / "m1.in.json").string(), raw = " --raw " + (dir / "o.json").string();
+  const std::string in = " --input " + (fixture / "m1.in.json").string(), raw = " --raw " + (dir() / "o.json").string();
   expect_bad_input(in + raw, "--weights");
   expect_bad_input(weights() + raw, "--input");
   expect_bad_input(weights() + in, "--raw");
   expect_bad_input(weights() + in + raw + " --frobnicate 1", "frobnicate");
-  expect_bad_input(weights() + " --input " + (dir / "missing.json").string() + raw, "missing.json");
+  expect_bad_input(weights() + " --input " + (dir() / "missing.json").string() + raw, "missing.json");
   write("syntax.json", "{\"tracks\": [");
-  expect_bad_input(weights() + " --input " + (dir / "syntax.json").string() + raw, "syntax.json");
+  expect_bad_input(weights() + " --input " + (dir() / "syntax.json").string() + raw, "syntax.json");
   write("short.json", "{\"tracks\": [[[1, 2, 3]]], \"detections\": [[1, 2, 3]]}");
-  expect_bad_input(weights() + " --input " + (dir / "short.json").string() + raw, "tracks[0][0]");
+  expect_bad_input(weights() + " --input " + (dir() / "short.json").string() + raw, "tracks[0][0]");
   write("nodets.json", "{\"tracks\": [[[]]], \"detections\": []}");
-  expect_bad_input(weights() + " --input " + (dir / "nodets.json").string() + raw, "detections");
+  expect_bad_input(weights() + " --input " + (dir() / "nodets.json").string() + raw, "detections");
   write("bad.yaml", "GNN_layers: [self, sideways]\n");
-  expect_bad_input(weights() + " --config " + (dir / "bad.yaml").string() + in + raw, "sideways");
+  expect_bad_input(weights() + " --config " + (dir() / "bad.yaml").string() + in + raw, "sideways");
   write("fewer.yaml", "GNN_layers: [self, cross]\n");
-  expect_bad_input(weights() + " --config " + (dir / "fewer.yaml").string() + in + raw, "gnn.layers");
+  expect_bad_input(weights() + " --config " + (dir() / "fewer.yaml").string() + in + raw, "gnn.layers");
 }
 
 }  // namespace

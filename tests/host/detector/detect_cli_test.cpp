@@ -2,46 +2,24 @@
 // PyTorch, the detections file, the profile table, and exit code 2 with one line on bad input.
 // ODAM_CLI is the odam executable's path (tests/host/CMakeLists.txt).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "tests/host/detector/parity.h"
+#include "tests/support/cli_test.h"
 
 namespace odam {
 namespace {
 
-class DetectorCli : public ::testing::Test {
+class DetectorCli : public test::CliTest {
  protected:
   void SetUp() override {
+    CliTest::SetUp();
     fixture = test::detector_fixture("tiny");
     if (fixture.empty()) FAIL() << "ODAM_DETECTOR_FIXTURES is not set (ctest sets it)";
-    dir = std::filesystem::temp_directory_path() / ("odam_detect_cli_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-  }
-  void TearDown() override {
-    if (!dir.empty()) std::filesystem::remove_all(dir);
-  }
-  std::string read(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  // Runs `odam ARGS`, keeping stdout and stderr; returns the exit code.
-  int odam(const std::string& args) {
-    const std::string cmd =
-        std::string(ODAM_CLI) + " " + args + " >" + (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-    const int status = std::system(cmd.c_str());
-    out = read(dir / "stdout");
-    err = read(dir / "stderr");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
   std::string tiny_args() const {
     return "--weights " + (fixture / "detector.pth").string() + " --image " + (fixture / "image.png").string() +
@@ -52,12 +30,11 @@ class DetectorCli : public ::testing::Test {
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
     EXPECT_NE(err.find(mention), std::string::npos) << err;
   }
-  std::filesystem::path fixture, dir;
-  std::string out, err;
+  std::filesystem::path fixture;
 };
 
 TEST_F(DetectorCli, RawOutputsMatchPyTorch) {
-  const auto raw = dir / "raw.json", dets = dir / "detections.json";
+  const auto raw = dir() / "raw.json", dets = dir() / "detections.json";
   ASSERT_EQ(odam("detect " + tiny_args() + " --raw " + raw.string() + " --json " + dets.string()), 0) << err;
   EXPECT_NE(out.find("ResNet-18, 2+2 layers"), std::string::npos) << out;
   const auto want = detector::raw_from_json(test::read_json(fixture / "raw.json"), "fixture raw.json");
@@ -68,12 +45,12 @@ TEST_F(DetectorCli, RawOutputsMatchPyTorch) {
   EXPECT_EQ(j.at("image").at("height"), 96);
   EXPECT_TRUE(j.at("detections").is_array());
   EXPECT_EQ(j.at("K").size(), 3u);
-  for (const auto& e : std::filesystem::directory_iterator(dir))
+  for (const auto& e : std::filesystem::directory_iterator(dir()))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
 }
 
 TEST_F(DetectorCli, ProfilePrintsTheTableAndWritesATrace) {
-  const auto trace = dir / "trace.json";
+  const auto trace = dir() / "trace.json";
   ASSERT_EQ(odam("profile " + tiny_args() + " --repeat 1 --trace " + trace.string()), 0) << err;
   EXPECT_NE(out.find("backbone.conv1+bn1+relu"), std::string::npos) << out;
   EXPECT_NE(out.find("heads.bbox.sigmoid"), std::string::npos) << out;
@@ -88,18 +65,18 @@ TEST_F(DetectorCli, ProfilePrintsTheTableAndWritesATrace) {
 TEST_F(DetectorCli, BadInputIsOneLineAndExitCodeTwo) {
   const std::string weights = (fixture / "detector.pth").string(), image = (fixture / "image.png").string();
   expect_bad_input("detect --weights " + weights, "--image IMG is required");
-  expect_bad_input("detect --weights " + weights + " --image " + (dir / "none.png").string(), "none.png");
-  std::ofstream(dir / "junk.png") << "not an image";
-  expect_bad_input("detect --weights " + weights + " --image " + (dir / "junk.png").string(), "junk.png");
-  expect_bad_input("detect --weights " + (dir / "none.pth").string() + " --image " + image, "none.pth");
+  expect_bad_input("detect --weights " + weights + " --image " + (dir() / "none.png").string(), "none.png");
+  std::ofstream(dir() / "junk.png") << "not an image";
+  expect_bad_input("detect --weights " + weights + " --image " + (dir() / "junk.png").string(), "junk.png");
+  expect_bad_input("detect --weights " + (dir() / "none.pth").string() + " --image " + image, "none.pth");
   // A .pth that is no detector: the fixture's image is not even a zip.
   expect_bad_input("detect --weights " + image + " --image " + image, "image.png");
   if (const char* io = std::getenv("ODAM_IO_FIXTURES"))  // a real .pth, but not a detector
     expect_bad_input("detect --weights " + std::string(io) + "/full.pth --image " + image,
                      "backbone.0.body.conv1.weight");
   expect_bad_input("detect " + tiny_args() + " --short-side 0", "--short-side");
-  expect_bad_input("detect " + tiny_args() + " --intrinsics " + (dir / "none.txt").string(), "none.txt");
-  expect_bad_input("profile --weights " + weights + " --image " + (dir / "junk.png").string(), "junk.png");
+  expect_bad_input("detect " + tiny_args() + " --intrinsics " + (dir() / "none.txt").string(), "none.txt");
+  expect_bad_input("profile --weights " + weights + " --image " + (dir() / "junk.png").string(), "junk.png");
 }
 
 }  // namespace

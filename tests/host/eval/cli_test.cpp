@@ -11,24 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/host/eval/eval_files.h"
+#include "tests/support/cli_test.h"
 
 namespace odam {
 namespace {
 
-class EvalCli : public test::EvalDir {
- protected:
-  // Runs `odam ARGS`, keeping stdout and stderr; returns the exit code.
-  int odam(const std::string& args) {
-    const std::string cmd = std::string(ODAM_CLI) + " " + args + " >" + (dir() / "stdout").string() + " 2>" +
-                            (dir() / "stderr").string();
-    const int status = std::system(cmd.c_str());
-    out = read("stdout");
-    err = read("stderr");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string out, err;
-};
+using EvalCli = test::CliTest;
 
 // Ground truth: chairs at x=0 and x=5, a 2 x 1 x 1 table at x=10. Predictions: a chair on the
 // first (IoU 1), a chair half a metre off the second (IoU 0.5/1.5 = 1/3), the table (IoU 1), a

@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "runtime/error.h"
-#include "tests/host/eval/eval_files.h"
+#include "tests/support/scratch_dir.h"
 
 namespace odam::eval {
 namespace {
 
-class EvalFiles : public test::EvalDir {
+class EvalFiles : public test::ScratchDirTest {
  protected:
   template <typename F>
   std::string error_of(F f) {

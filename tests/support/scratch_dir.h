@@ -1,5 +1,5 @@
 #pragma once
-// Scratch files for the eval tests: a fresh directory per test, and JSON written into it.
+// A fresh scratch directory per test (removed afterwards), and small text-file helpers in it.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,12 +10,12 @@
 
 namespace odam::test {
 
-class EvalDir : public ::testing::Test {
+class ScratchDirTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = std::filesystem::temp_directory_path() /
-           ("odam_eval_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+           ("odam_test_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
