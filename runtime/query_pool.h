@@ -22,7 +22,6 @@ class TimestampQueries {
   // Nanoseconds between two recorded timestamps after the submission completed.
   std::vector<uint64_t> read_all() const;
   double elapsed_ns(const std::vector<uint64_t>& ticks, uint32_t from, uint32_t to) const;
-  uint32_t count() const { return count_; }
 
  private:
   static constexpr uint32_t kChunk = 512;

@@ -28,7 +28,6 @@ class Tensor {
   std::vector<float> download() const;
 
   const std::vector<int64_t>& shape() const { return shape_; }
-  int64_t dim(size_t i) const { return shape_.at(i); }
   int64_t numel() const { return numel_; }
   size_t bytes() const { return static_cast<size_t>(numel_) * dtype_bytes(dtype_); }
   DType dtype() const { return dtype_; }
