@@ -1,0 +1,55 @@
+#include "host/mapping/tracker.h"
+
+namespace odam::mapping {
+namespace {
+constexpr int kDropped = -2;  // a match value: neither attached nor a new track
+}  // namespace
+
+std::vector<int> Tracker::step(const FrameInput& in) {
+  std::vector<int> out(in.detections.size(), -1);
+  const std::vector<size_t> kept = top_detections(in.detections);
+  if (kept.empty()) return out;
+  std::vector<WorldObservation> world;
+  for (size_t d : kept) world.push_back(to_world(in.detections[d], in.t_wc, in.frame));
+
+  // Decided against the store as it was before this frame, then applied.
+  std::vector<int> matches;
+  if (store_.size() == 0)
+    matches.assign(kept.size(), -1);  // the first frame with detections starts every track
+  else if (gnn_)
+    matches = associate_gnn(in, kept);
+  else
+    matches = iou_associate(store_.tracks(), world, iou_);
+
+  for (size_t k = 0; k < kept.size(); ++k) {
+    const int track = matches[k];
+    if (track >= 0) {
+      store_.attach(size_t(track), world[k]);
+      out[kept[k]] = track;
+    } else if (track == -1) {
+      out[kept[k]] = int(store_.start(world[k]));
+    }
+  }
+  return out;
+}
+
+// Matches as iou_associate gives them, plus kDropped.
+std::vector<int> Tracker::associate_gnn(const FrameInput& in, std::span<const size_t> kept) {
+  std::vector<associator::Track> tracks;
+  for (const MapTrack& t : store_.tracks()) tracks.push_back(reexpress(t, in.t_wc, in.camera));
+  std::vector<associator::Observation> dets;
+  for (size_t d : kept) dets.push_back(detection_observation(in.detections[d], in.frame, in.camera));
+  const std::vector<Decision> decisions = decide(gnn_(tracks, dets), decide_);
+  std::vector<int> matches(kept.size());
+  for (size_t k = 0; k < kept.size(); ++k)
+    matches[k] = decisions[k].fate == Fate::Attach ? decisions[k].track : decisions[k].fate == Fate::NewTrack ? -1 : kDropped;
+  return matches;
+}
+
+std::vector<uint32_t> frame_ids(const MapTrack& track) {
+  std::vector<uint32_t> ids;
+  for (const WorldObservation& o : track.observations) ids.push_back(o.frame);
+  return ids;
+}
+
+}  // namespace odam::mapping

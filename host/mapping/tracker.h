@@ -1,0 +1,53 @@
+#pragma once
+// Frame-by-frame tracking: the current detections (at most kMaxDetections, highest scores) are
+// associated with the tracks, either by the IoU baseline or by a GNN callback returning the
+// log-assignment, and the store is updated: attached, new tracks, or dropped.
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "host/associator/associator.h"
+#include "host/mapping/decide.h"
+#include "host/mapping/iou_association.h"
+#include "host/mapping/tracks.h"
+
+namespace odam::mapping {
+
+struct FrameInput {
+  uint32_t frame = 0;
+  std::span<const detector::Detection> detections;  // camera frame
+  Eigen::Matrix4d t_wc = Eigen::Matrix4d::Identity();  // camera-to-world
+  CameraModel camera;
+};
+
+// The tracks re-expressed in the current camera frame (store order) and the detections as
+// observations -> the (m + 1) x (n + 1) log-assignment, e.g. Associator::run.
+using GnnAssociate = std::function<associator::LogAssignment(std::span<const associator::Track>,
+                                                             std::span<const associator::Observation>)>;
+
+class Tracker {
+ public:
+  explicit Tracker(IouOptions iou = {}) : iou_(iou) {}
+  explicit Tracker(GnnAssociate gnn, DecideOptions decide = {}) : gnn_(std::move(gnn)), decide_(decide) {}
+
+  // For each detection of the frame (input order): the id of the track it joined or started,
+  // or -1 when it was dropped (by the decision rule or the per-frame limit).
+  std::vector<int> step(const FrameInput& in);
+
+  const TrackStore& store() const { return store_; }
+
+ private:
+  std::vector<int> associate_gnn(const FrameInput& in, std::span<const size_t> kept);
+
+  GnnAssociate gnn_;  // empty: the IoU baseline
+  IouOptions iou_;
+  DecideOptions decide_;
+  TrackStore store_;
+};
+
+// The frame ids of a track's observations, oldest first.
+std::vector<uint32_t> frame_ids(const MapTrack& track);
+
+}  // namespace odam::mapping

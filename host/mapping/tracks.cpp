@@ -1,0 +1,173 @@
+#include "host/mapping/tracks.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace odam::mapping {
+namespace {
+
+constexpr double kEpsilon = 0.9;    // the released super-quadric shape, both exponents
+constexpr int kEtaSteps = 24;       // latitude samples, poles included
+constexpr int kOmegaSteps = 48;     // longitude samples
+constexpr double kMinDepth = 1e-3;  // points closer than this (or behind) are not projected
+
+double signed_pow(double x, double e) { return std::copysign(std::pow(std::abs(x), e), x); }
+
+Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+std::array<double, 3> arr(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+float normalised(double v, double extent) { return float(std::clamp(v / extent, -1.0, 2.0)); }
+
+}  // namespace
+
+double camera_azimuth(const Eigen::Matrix4d& t_wc) {
+  const Eigen::Vector3d right = t_wc.block<3, 1>(0, 0);
+  if (std::hypot(right.x(), right.y()) > 1e-9) return std::atan2(right.y(), right.x());
+  // Right axis vertical (camera rolled by 90 degrees): the forward axis turned by -90 degrees.
+  const Eigen::Vector3d fwd = t_wc.block<3, 1>(0, 2);
+  return std::atan2(fwd.y(), fwd.x()) - std::numbers::pi / 2;
+}
+
+std::array<double, 3> camera_to_world(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_co) {
+  return arr(t_wc.block<3, 3>(0, 0) * vec(t_co) + t_wc.block<3, 1>(0, 3));
+}
+
+std::array<double, 3> world_to_camera(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_wo) {
+  return arr(t_wc.block<3, 3>(0, 0).transpose() * (vec(t_wo) - t_wc.block<3, 1>(0, 3)));
+}
+
+WorldObservation to_world(const detector::Detection& det, const Eigen::Matrix4d& t_wc, uint32_t frame) {
+  WorldObservation o;
+  o.class_id = det.class_id;
+  o.score = det.score;
+  o.box = det.box;
+  o.dims = det.size;
+  o.t_wo = camera_to_world(t_wc, det.center);
+  o.yaw_wo = det.yaw + camera_azimuth(t_wc);
+  o.frame = frame;
+  return o;
+}
+
+TrackEstimate estimate(const MapTrack& track) {
+  TrackEstimate e;
+  double s = 0, c = 0;
+  for (const WorldObservation& o : track.observations) {
+    for (int a = 0; a < 3; ++a) {
+      e.t_wo[a] += o.t_wo[a];
+      e.dims[a] += o.dims[a];
+    }
+    s += std::sin(2 * o.yaw_wo);
+    c += std::cos(2 * o.yaw_wo);
+  }
+  const double n = double(track.observations.size());
+  for (int a = 0; a < 3; ++a) {
+    e.t_wo[a] /= n;
+    e.dims[a] /= n;
+  }
+  e.yaw_wo = std::atan2(s, c) / 2;
+  return e;
+}
+
+uint32_t track_class(const MapTrack& track) {
+  uint32_t best = track.observations.front().class_id;
+  size_t best_count = 0;
+  for (const WorldObservation& o : track.observations) {
+    const auto count = size_t(std::count_if(track.observations.begin(), track.observations.end(),
+                                            [&](const WorldObservation& p) { return p.class_id == o.class_id; }));
+    if (count > best_count) {
+      best = o.class_id;
+      best_count = count;
+    }
+  }
+  return best;
+}
+
+eval::Box3D to_box(const TrackEstimate& e) { return {e.t_wo, e.dims, e.yaw_wo}; }
+
+std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matrix4d& t_wc, const CameraModel& cam) {
+  const Eigen::Matrix3d r_wo = Eigen::AngleAxisd(e.yaw_wo, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d r_cw = t_wc.block<3, 3>(0, 0).transpose();
+  const Eigen::Vector3d t_cw = -r_cw * t_wc.block<3, 1>(0, 3);
+  const Eigen::Matrix3d r_co = r_cw * r_wo;
+  const Eigen::Vector3d t_co = r_cw * vec(e.t_wo) + t_cw;
+  const Eigen::Vector3d half = vec(e.dims) / 2;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double x1 = inf, y1 = inf, x2 = -inf, y2 = -inf;
+  for (int i = 0; i < kEtaSteps; ++i) {
+    const double eta = -std::numbers::pi / 2 + std::numbers::pi * i / (kEtaSteps - 1);
+    const double ce = signed_pow(std::cos(eta), kEpsilon), se = signed_pow(std::sin(eta), kEpsilon);
+    for (int j = 0; j < kOmegaSteps; ++j) {
+      const double omega = -std::numbers::pi + 2 * std::numbers::pi * j / kOmegaSteps;
+      const Eigen::Vector3d p_o(half.x() * ce * signed_pow(std::cos(omega), kEpsilon),
+                                half.y() * ce * signed_pow(std::sin(omega), kEpsilon), half.z() * se);
+      const Eigen::Vector3d p_c = r_co * p_o + t_co;
+      if (p_c.z() < kMinDepth) continue;
+      const Eigen::Vector3d uv = cam.k * (p_c / p_c.z());
+      x1 = std::min(x1, uv.x());
+      y1 = std::min(y1, uv.y());
+      x2 = std::max(x2, uv.x());
+      y2 = std::max(y2, uv.y());
+    }
+  }
+  if (x1 > x2) return {-1, -1, -1, -1};
+  return {x1, y1, x2, y2};
+}
+
+associator::Track reexpress(const MapTrack& track, const Eigen::Matrix4d& t_wc, const CameraModel& cam,
+                            size_t max_rows) {
+  const std::array<double, 4> box = project_estimate(estimate(track), t_wc, cam);
+  const double azimuth = camera_azimuth(t_wc);
+  const size_t first = track.observations.size() - std::min(max_rows, track.observations.size());
+  associator::Track rows;
+  for (size_t r = first; r < track.observations.size(); ++r) {
+    const WorldObservation& o = track.observations[r];
+    associator::Observation row;
+    row.fill(associator::kPad);  // the code stays -1, as released
+    const std::array<double, 3> t_co = world_to_camera(t_wc, o.t_wo);
+    const double yaw_co = o.yaw_wo - azimuth;
+    row[0] = float(o.frame);
+    row[1] = float(o.class_id);
+    row[2] = normalised(box[0], cam.width);
+    row[3] = normalised(box[1], cam.height);
+    row[4] = normalised(box[2], cam.width);
+    row[5] = normalised(box[3], cam.height);
+    for (int a = 0; a < 3; ++a) {
+      row[size_t(6 + a)] = float(o.dims[a]);
+      row[size_t(9 + a)] = float(t_co[a]);
+    }
+    row[12] = float(std::sin(yaw_co));
+    row[13] = float(std::cos(yaw_co));
+    row[14] = float(o.score);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+associator::Observation detection_observation(const detector::Detection& det, uint32_t frame, const CameraModel& cam) {
+  associator::Observation row;
+  row.fill(associator::kPad);
+  row[0] = float(frame);
+  row[1] = float(det.class_id);
+  row[2] = float(det.box[0] / cam.width);
+  row[3] = float(det.box[1] / cam.height);
+  row[4] = float(det.box[2] / cam.width);
+  row[5] = float(det.box[3] / cam.height);
+  for (int a = 0; a < 3; ++a) {
+    row[size_t(6 + a)] = float(det.size[a]);
+    row[size_t(9 + a)] = float(det.center[a]);
+  }
+  row[12] = float(std::sin(det.yaw));
+  row[13] = float(std::cos(det.yaw));
+  row[14] = float(det.score);
+  return row;
+}
+
+size_t TrackStore::start(const WorldObservation& obs) {
+  tracks_.push_back({uint32_t(tracks_.size()), {obs}});
+  return tracks_.size() - 1;
+}
+
+}  // namespace odam::mapping

@@ -1,0 +1,93 @@
+#pragma once
+// The track store: every track (map object) as the list of its observations in the world frame,
+// the track's current estimate, and the re-expression of a track (and of the current detections)
+// in the current camera frame as the associator's 79-value observations.
+//
+// Yaw convention: yaw_co is measured in the camera's gravity-aligned frame (the camera turned
+// level about its x axis), about up from the camera's right axis towards forward; for a level
+// camera that is the angle about -y from +x towards +z. The camera azimuth is the world yaw of
+// the camera's right axis projected onto the world xy plane, so yaw_wo = yaw_co + azimuth and
+// yaw_co = yaw_wo - azimuth, as released.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "host/associator/observations.h"
+#include "host/detector/postprocess.h"
+#include "host/eval/box3d.h"
+
+namespace odam::mapping {
+
+struct WorldObservation {
+  uint32_t class_id = 0;
+  double score = 0;
+  std::array<double, 4> box{};   // x1, y1, x2, y2 in pixels of the frame it was seen in
+  std::array<double, 3> dims{};  // full extents, metres
+  std::array<double, 3> t_wo{};  // world frame
+  double yaw_wo = 0;             // radians about world +z
+  uint32_t frame = 0;
+};
+
+struct TrackEstimate {
+  std::array<double, 3> t_wo{};
+  std::array<double, 3> dims{};
+  double yaw_wo = 0;
+};
+
+struct MapTrack {
+  uint32_t id = 0;
+  std::vector<WorldObservation> observations;  // oldest first, never empty
+};
+
+// Camera intrinsics and image size, for the projection of a track's estimate.
+struct CameraModel {
+  Eigen::Matrix3d k = Eigen::Matrix3d::Identity();
+  uint32_t width = 1, height = 1;
+};
+
+// World yaw of the camera's right axis (see the convention above). T_wc: camera-to-world.
+double camera_azimuth(const Eigen::Matrix4d& t_wc);
+
+WorldObservation to_world(const detector::Detection& det, const Eigen::Matrix4d& t_wc, uint32_t frame);
+
+// Mean t_wo, mean dims and the circular mean of yaw taken with period pi (a box turned by pi is
+// the same box, and the detector's yaw only covers [0, pi)).
+TrackEstimate estimate(const MapTrack& track);
+
+// The class most observations of the track have (the earliest such on ties).
+uint32_t track_class(const MapTrack& track);
+
+eval::Box3D to_box(const TrackEstimate& e);
+
+// The estimate as an epsilon = 0.9 super-quadric (semi-axes dims / 2), its surface sampled and
+// the points in front of the camera projected: min/max in pixels. All -1 when no point is in
+// front of the camera.
+std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matrix4d& t_wc, const CameraModel& cam);
+
+// The track's last `max_rows` observations in the current camera frame, each row's box replaced
+// by the projected estimate normalised by W, H and clipped to [-1, 2].
+associator::Track reexpress(const MapTrack& track, const Eigen::Matrix4d& t_wc, const CameraModel& cam,
+                            size_t max_rows = associator::kWindow);
+
+// Back to the world frame: the inverse of reexpress for t_wo and yaw_wo (used to check it).
+std::array<double, 3> camera_to_world(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_co);
+std::array<double, 3> world_to_camera(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_wo);
+
+// A detection of the current frame as an observation: its own box normalised by W, H.
+associator::Observation detection_observation(const detector::Detection& det, uint32_t frame, const CameraModel& cam);
+
+class TrackStore {
+ public:
+  // Starts a track with one observation; returns its index.
+  size_t start(const WorldObservation& obs);
+  void attach(size_t track, const WorldObservation& obs) { tracks_[track].observations.push_back(obs); }
+  std::span<const MapTrack> tracks() const { return tracks_; }
+  size_t size() const { return tracks_.size(); }
+
+ private:
+  std::vector<MapTrack> tracks_;
+};
+
+}  // namespace odam::mapping
