@@ -9,33 +9,17 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <numbers>
 #include <optional>
 #include <random>
+
+#include "tests/host/mapping/scene.h"
 
 namespace odam::mapping {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d f = (target - eye).normalized();
-  const Eigen::Vector3d r = f.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
-  t.block<3, 1>(0, 0) = r;
-  t.block<3, 1>(0, 1) = f.cross(r);
-  t.block<3, 1>(0, 2) = f;
-  t.block<3, 1>(0, 3) = eye;
-  return t;
-}
-
-CameraModel camera() {
-  CameraModel c;
-  c.k << 500, 0, 320, 0, 500, 240, 0, 0, 1;
-  c.width = 640;
-  c.height = 480;
-  return c;
-}
+using test::camera;
+using test::kPi;
+using test::look_at;
 
 struct GtObject {
   uint32_t class_id;

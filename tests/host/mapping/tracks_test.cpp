@@ -6,33 +6,16 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 #include <random>
+
+#include "tests/host/mapping/scene.h"
 
 namespace odam::mapping {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-// Camera at `eye` looking at `target`, without roll (its x axis horizontal).
-Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d f = (target - eye).normalized();
-  const Eigen::Vector3d r = f.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
-  t.block<3, 1>(0, 0) = r;
-  t.block<3, 1>(0, 1) = f.cross(r);
-  t.block<3, 1>(0, 2) = f;
-  t.block<3, 1>(0, 3) = eye;
-  return t;
-}
-
-CameraModel camera() {
-  CameraModel c;
-  c.k << 500, 0, 320, 0, 500, 240, 0, 0, 1;
-  c.width = 640;
-  c.height = 480;
-  return c;
-}
+using test::camera;
+using test::kPi;
+using test::look_at;
 
 detector::Detection detection(std::array<double, 3> center, std::array<double, 3> size, double yaw) {
   detector::Detection d;
