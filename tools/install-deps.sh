@@ -5,7 +5,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools vulkan-tools
   libeigen3-dev nlohmann-json3-dev libgtest-dev
-  libopencv-dev
+  libopencv-dev libceres-dev
   python3 python3-torch python3-torchvision
 )
 missing=()
