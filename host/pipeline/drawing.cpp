@@ -1,0 +1,165 @@
+#include "host/pipeline/drawing.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "host/eval/classes.h"
+#include "host/io/atomic_file.h"
+#include "host/pipeline/class_colors.h"
+#include "runtime/error.h"
+
+namespace odam::pipeline {
+
+namespace {
+
+constexpr double kNearPlane = 0.05;
+
+// The 8 corners of an upright box turned by yaw: bit 0 picks +x/-x, bit 1 +y/-y, bit 2 +z/-z.
+std::array<Eigen::Vector3d, 8> corners(const eval::Box3D& b) {
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  std::array<Eigen::Vector3d, 8> out;
+  for (int i = 0; i < 8; ++i) {
+    const double x = (i & 1 ? 0.5 : -0.5) * b.size[0], y = (i & 2 ? 0.5 : -0.5) * b.size[1],
+                 z = (i & 4 ? 0.5 : -0.5) * b.size[2];
+    out[size_t(i)] = {b.center[0] + c * x - s * y, b.center[1] + s * x + c * y, b.center[2] + z};
+  }
+  return out;
+}
+
+// Corner pairs that differ in exactly one bit.
+constexpr std::array<std::array<int, 2>, 12> kEdges = {
+    {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+
+cv::Scalar scalar(const Rgb& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
+
+cv::Mat as_mat(detector::RgbImage& image) {
+  return cv::Mat(int(image.height), int(image.width), CV_8UC3, image.rgb.data());
+}
+
+void label(cv::Mat& m, const std::string& text, cv::Point at, const cv::Scalar& color) {
+  const double scale = std::max(0.35, m.cols / 900.0);
+  cv::putText(m, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, {0, 0, 0}, 3, cv::LINE_AA);
+  cv::putText(m, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, color, 1, cv::LINE_AA);
+}
+
+std::string class_label(int class_id) {
+  return class_id >= 0 && class_id < eval::kNumClasses ? std::string(eval::kClassNames[size_t(class_id)])
+                                                         : "class " + std::to_string(class_id);
+}
+
+}  // namespace
+
+void draw_boxes(detector::RgbImage& frame, std::span<const ObjectView> objects, const Eigen::Matrix3d& k,
+                const Eigen::Matrix4d& t_wc) {
+  cv::Mat m = as_mat(frame);
+  const Eigen::Matrix4d t_cw = t_wc.inverse();
+  const int thickness = std::max(1, int(frame.width) / 320);
+  for (const ObjectView& o : objects) {
+    std::array<Eigen::Vector3d, 8> cam;
+    const auto world = corners(o.box);
+    for (size_t i = 0; i < 8; ++i) cam[i] = (t_cw * world[i].homogeneous()).head<3>();
+    const cv::Scalar color = scalar(class_color(o.class_id));
+    bool any = false;
+    cv::Point top(int(frame.width), int(frame.height));
+    for (const auto& e : kEdges) {
+      Eigen::Vector3d a = cam[size_t(e[0])], b = cam[size_t(e[1])];
+      if (a.z() < kNearPlane && b.z() < kNearPlane) continue;
+      // Clip the edge at the near plane so a box around the camera never draws wild lines.
+      if (a.z() < kNearPlane) a = b + (a - b) * ((b.z() - kNearPlane) / (b.z() - a.z()));
+      if (b.z() < kNearPlane) b = a + (b - a) * ((a.z() - kNearPlane) / (a.z() - b.z()));
+      const Eigen::Vector3d pa = k * (a / a.z()), pb = k * (b / b.z());
+      const cv::Point p(int(std::lround(pa.x())), int(std::lround(pa.y())));
+      const cv::Point q(int(std::lround(pb.x())), int(std::lround(pb.y())));
+      cv::line(m, p, q, color, thickness, cv::LINE_8);
+      if (p.y < top.y) top = p;
+      if (q.y < top.y) top = q;
+      any = true;
+    }
+    if (any) {
+      top.x = std::clamp(top.x, 0, int(frame.width) - 40);
+      top.y = std::clamp(top.y - 4, 12, int(frame.height) - 2);
+      label(m, std::to_string(o.id) + " " + class_label(o.class_id), top, color);
+    }
+  }
+}
+
+detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
+  // World extent of everything drawn, with a 0.5 m margin.
+  Eigen::Vector2d lo(1e30, 1e30), hi(-1e30, -1e30);
+  const auto grow = [&](double x, double y) {
+    lo = lo.cwiseMin(Eigen::Vector2d(x, y));
+    hi = hi.cwiseMax(Eigen::Vector2d(x, y));
+  };
+  for (auto set : {in.objects, in.ground_truth})
+    for (const auto& o : set)
+      for (const auto& c : corners(o.box)) grow(c.x(), c.y());
+  for (const auto& p : in.camera_path) grow(p.x(), p.y());
+  if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
+  lo -= Eigen::Vector2d(0.5, 0.5);
+  hi += Eigen::Vector2d(0.5, 0.5);
+  const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1.0});
+  const double scale = (size - 1) / extent;  // pixels per metre
+  detector::RgbImage image;
+  image.width = uint32_t(std::max(1.0, std::ceil((hi.x() - lo.x()) * scale)));
+  image.height = uint32_t(std::max(1.0, std::ceil((hi.y() - lo.y()) * scale))) + 24;  // + the legend
+  image.rgb.assign(size_t(image.width) * image.height * 3, 255);
+  cv::Mat m = as_mat(image);
+  // x to the right, y up (north-up), legend strip at the bottom.
+  const auto px = [&](double x, double y) {
+    return cv::Point(int(std::lround((x - lo.x()) * scale)), int(std::lround((hi.y() - y) * scale)));
+  };
+  for (double g = std::ceil(lo.x()); g <= hi.x(); g += 1) cv::line(m, px(g, lo.y()), px(g, hi.y()), {225, 225, 225});
+  for (double g = std::ceil(lo.y()); g <= hi.y(); g += 1) cv::line(m, px(lo.x(), g), px(hi.x(), g), {225, 225, 225});
+  const auto footprint = [&](const eval::Box3D& b) {
+    const auto c = corners(b);
+    return std::vector<cv::Point>{px(c[0].x(), c[0].y()), px(c[1].x(), c[1].y()), px(c[3].x(), c[3].y()),
+                                  px(c[2].x(), c[2].y())};
+  };
+  for (const auto& o : in.objects) {
+    const auto poly = footprint(o.box);
+    cv::fillConvexPoly(m, poly, scalar(class_color(o.class_id)), cv::LINE_AA);
+    cv::polylines(m, poly, true, {40, 40, 40}, 1, cv::LINE_AA);
+    // The facing direction (+x of the box) as a tick from the centre.
+    const double c = std::cos(o.box.yaw), s = std::sin(o.box.yaw), r = o.box.size[0] / 2;
+    cv::line(m, px(o.box.center[0], o.box.center[1]), px(o.box.center[0] + c * r, o.box.center[1] + s * r),
+             {40, 40, 40}, 1, cv::LINE_AA);
+    label(m, std::to_string(o.id), px(o.box.center[0], o.box.center[1]), {255, 255, 255});
+  }
+  for (const auto& g : in.ground_truth) cv::polylines(m, footprint(g.box), true, {90, 90, 90}, 2, cv::LINE_AA);
+  std::vector<cv::Point> path;
+  for (const auto& p : in.camera_path) path.push_back(px(p.x(), p.y()));
+  if (path.size() > 1) cv::polylines(m, path, false, {0, 0, 0}, 1, cv::LINE_AA);
+  // Legend: the class colours, then the ground truth's grey.
+  int x = 4;
+  const int y = int(image.height) - 8;
+  for (int c = 0; c < eval::kNumClasses && x < int(image.width) - 60; ++c) {
+    cv::rectangle(m, {x, y - 9}, {x + 10, y + 1}, scalar(class_color(c)), cv::FILLED);
+    const std::string name(eval::kClassNames[size_t(c)]);
+    cv::putText(m, name, {x + 13, y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1, cv::LINE_AA);
+    x += 16 + int(name.size()) * 7;
+  }
+  if (!in.ground_truth.empty() && x < int(image.width) - 30)
+    cv::putText(m, "gt", {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {90, 90, 90}, 1, cv::LINE_AA);
+  return image;
+}
+
+void write_image(const std::filesystem::path& path, const detector::RgbImage& image) {
+  const std::string ext = path.extension().string();
+  if (ext != ".jpg" && ext != ".jpeg" && ext != ".png")
+    throw rt::Error(path.string() + ": expected a .jpg or .png file name");
+  cv::Mat bgr;
+  cv::cvtColor(cv::Mat(int(image.height), int(image.width), CV_8UC3, const_cast<uint8_t*>(image.rgb.data())), bgr,
+               cv::COLOR_RGB2BGR);
+  std::vector<uchar> bytes;
+  std::vector<int> params;
+  if (ext != ".png") params = {cv::IMWRITE_JPEG_QUALITY, 90};
+  if (!cv::imencode(ext, bgr, bytes, params)) throw rt::Error(path.string() + ": could not encode the image");
+  io::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+}  // namespace odam::pipeline

@@ -1,0 +1,31 @@
+#pragma once
+// The pictures `odam run` writes: frames with the map's boxes projected into them, and a
+// top-down plot of the map (with the ground truth and the camera path when given). Images are
+// encoded by file extension (.jpg, .png) and written atomically.
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+#include "host/detector/preprocess.h"
+#include "host/pipeline/map_object_view.h"
+
+namespace odam::pipeline {
+
+// Each object's 12 box edges (clipped at 0.05 m in front of the camera) in its class colour,
+// labelled "id class" at the top of the box. K: 3x3 of this image; T_wc camera-to-world.
+void draw_boxes(detector::RgbImage& frame, std::span<const ObjectView> objects, const Eigen::Matrix3d& k,
+                const Eigen::Matrix4d& t_wc);
+
+struct TopdownInput {
+  std::span<const ObjectView> objects;       // filled footprints in class colours, with ids
+  std::span<const ObjectView> ground_truth;  // outlines in grey (class_id ignored)
+  std::span<const Eigen::Vector3d> camera_path;  // world positions, drawn as a polyline
+};
+// North-up plot of the xy plane, 1 m grid, a class legend; `size` px on the longer side.
+detector::RgbImage draw_topdown(const TopdownInput& in, int size = 800);
+
+// Throws rt::Error naming the file when the extension is unknown or the write fails.
+void write_image(const std::filesystem::path& path, const detector::RgbImage& image);
+
+}  // namespace odam::pipeline

@@ -1,0 +1,72 @@
+// The pictures of odam run: projected box edges land where the pinhole model puts them, the
+// top-down plot fills footprints with the class colour, and images round-trip through files.
+#include "host/pipeline/drawing.h"
+
+#include <gtest/gtest.h>
+
+#include "host/pipeline/class_colors.h"
+#include "runtime/error.h"
+#include "tests/support/scratch_dir.h"
+
+namespace odam::pipeline {
+namespace {
+
+detector::RgbImage black(uint32_t w, uint32_t h) { return {h, w, std::vector<uint8_t>(size_t(w) * h * 3, 0)}; }
+
+Rgb pixel(const detector::RgbImage& im, int x, int y) {
+  const size_t i = (size_t(y) * im.width + size_t(x)) * 3;
+  return {im.rgb[i], im.rgb[i + 1], im.rgb[i + 2]};
+}
+
+TEST(Drawing, BoxEdgesLandWhereThePinholePutsThem) {
+  // Camera at the origin looking down +z (T_wc = I); a 1 m cube 4 m ahead. Its near face
+  // (z = 3.5) spans x, y in [-0.5, 0.5]: with f = 350 and c = (160, 120) that is 50 px either
+  // side of the centre, so its top edge is the row y = 70 from x = 110 to 210.
+  detector::RgbImage im = black(320, 240);
+  Eigen::Matrix3d k;
+  k << 350, 0, 160, 0, 350, 120, 0, 0, 1;
+  const ObjectView cube{{{0, 0, 4}, {1, 1, 1}, 0}, 5, 1};
+  draw_boxes(im, std::span(&cube, 1), k, Eigen::Matrix4d::Identity());
+  EXPECT_EQ(pixel(im, 160, 70), class_color(5));   // top edge of the near face
+  EXPECT_EQ(pixel(im, 160, 170), class_color(5));  // bottom edge
+  EXPECT_EQ(pixel(im, 110, 120), class_color(5));  // left edge
+  EXPECT_EQ(pixel(im, 160, 120), (Rgb{0, 0, 0}));  // the face's inside stays untouched
+  EXPECT_EQ(pixel(im, 20, 220), (Rgb{0, 0, 0}));
+}
+
+TEST(Drawing, BoxBehindTheCameraDrawsNothing) {
+  detector::RgbImage im = black(64, 48);
+  const ObjectView behind{{{0, 0, -3}, {1, 1, 1}, 0.3}, 1, 2};
+  draw_boxes(im, std::span(&behind, 1), Eigen::Matrix3d::Identity() * 50, Eigen::Matrix4d::Identity());
+  for (uint8_t v : im.rgb) ASSERT_EQ(v, 0);
+}
+
+TEST(Drawing, TopdownFillsFootprintsInTheClassColour) {
+  // Two 1 m squares 3 m apart: each centre pixel carries its class colour, the midpoint is
+  // background (white or grid grey).
+  const std::vector<ObjectView> objects = {{{{0, 0, 0.5}, {1, 1, 1}, 0}, 1, 1}, {{{3, 0, 0.5}, {1, 1, 1}, 0}, 6, 2}};
+  const detector::RgbImage im = draw_topdown({objects, {}, {}}, 500);
+  // Extent 4.5 m (x) by 2 m (y) after the 0.5 m margins; the longer side maps to 499 px.
+  const double scale = 499 / 5.0;
+  const auto at = [&](double x, double y) {
+    return pixel(im, int(std::lround((x + 1.0) * scale)), int(std::lround((1.0 - y) * scale)));
+  };
+  EXPECT_EQ(at(0.2, 0.2), class_color(1));
+  EXPECT_EQ(at(3.2, -0.2), class_color(6));
+  const Rgb gap = at(1.6, 0.3);
+  EXPECT_GE(gap[0], 220);
+}
+
+class DrawingFiles : public test::ScratchDirTest {};
+
+TEST_F(DrawingFiles, PngRoundTripsAndBadNamesAreRejected) {
+  detector::RgbImage im = black(8, 4);
+  im.rgb[3] = 200;  // pixel (1, 0), red
+  write_image(dir() / "a.png", im);
+  const detector::RgbImage back = detector::load_rgb(dir() / "a.png");
+  EXPECT_EQ(back.rgb, im.rgb);
+  EXPECT_THROW(write_image(dir() / "a.bmpx", im), rt::Error);
+}
+
+}  // namespace
+}  // namespace odam::pipeline
