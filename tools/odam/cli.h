@@ -33,5 +33,6 @@ int cmd_detect(const std::vector<std::string>& argv);
 int cmd_profile(const std::vector<std::string>& argv);
 int cmd_eval(const std::vector<std::string>& argv);
 int cmd_associate(const std::vector<std::string>& argv);
+int cmd_synth(const std::vector<std::string>& argv);
 
 }  // namespace odam::cli

@@ -25,6 +25,7 @@ const Verb kVerbs[] = {
     {"profile", odam::cli::cmd_profile, "per-dispatch GPU time of the detector on one image"},
     {"associate", odam::cli::cmd_associate, "match tracks to detections with the association GNN (log assignment, matches)"},
     {"eval", odam::cli::cmd_eval, "precision/recall/F1 of a map.json against GT.json boxes (Scan2CAD protocol)"},
+    {"synth", odam::cli::cmd_synth, "render synthetic rooms (or a mesh) as sequences with exact ground truth"},
 };
 
 void usage(FILE* f) {

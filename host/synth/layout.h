@@ -1,0 +1,51 @@
+#pragma once
+// A room's layout: its size and finish, the objects of the 8 classes (the ground truth) and the
+// clutter that is not (background). Objects come in the groups real rooms have: chairs around a
+// table, a desk with displays and a chair, sofas around a coffee table, rows of identical
+// bookshelves or cabinets against a wall, a bathtub, bins.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "host/synth/footprint.h"
+
+namespace odam::synth {
+
+struct PlacedObject {
+  int class_id = 0;
+  int instance = 0;  // 1..n, the value of its pixels in the instance images
+  Eigen::Vector3f size{1, 1, 1};
+  Eigen::Vector3f base{0, 0, 0};  // centre of the bottom face: footprint centre, height it stands at
+  float yaw = 0;
+  uint64_t style = 0;  // mesh style; members of a repetitive set share it (and the size)
+
+  Footprint footprint() const { return {base.head<2>(), size.head<2>() / 2, yaw}; }
+};
+
+enum class ClutterKind { Plant, FloorLamp, Rug, Picture, Door, Window };
+
+// Background things that occlude, distract and dress the room (instance 0).
+struct Clutter {
+  ClutterKind kind = ClutterKind::Plant;
+  Eigen::Vector3f size{1, 1, 1};  // the same axes as an object's; wall items: x is the thickness
+  Eigen::Vector3f base{0, 0, 0};
+  float yaw = 0;
+  uint64_t style = 0;
+
+  Footprint footprint() const { return {base.head<2>(), size.head<2>() / 2, yaw}; }
+};
+
+struct RoomLayout {
+  Eigen::Vector3f extent{5, 4, 2.7f};  // the room is [0, x] x [0, y] x [0, z]
+  std::vector<PlacedObject> objects;
+  std::vector<Clutter> clutter;
+  uint64_t finish = 0;  // seed of the floor, wall and lighting choices
+};
+
+// The layout of one room; the same seed gives the same room.
+RoomLayout generate_layout(uint64_t seed);
+
+// Everything standing on the floor that the camera must keep clear of.
+std::vector<Footprint> floor_obstacles(const RoomLayout& room);
+
+}  // namespace odam::synth

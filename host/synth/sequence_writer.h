@@ -1,0 +1,33 @@
+#pragma once
+// Writes a rendered sequence in the ScanNet export layout (docs/files.md): color/<i>.jpg|png,
+// pose/<i>.txt, intrinsic/intrinsic_color.txt, gt/objects.json and gt/instances/<i>.png. The
+// directory is built under a temporary name and renamed into place when complete, so a failed
+// run never leaves a partial sequence behind. Frames render in parallel; each frame depends only
+// on the scene and its pose, so the bytes do not depend on the number of threads.
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "host/synth/camera.h"
+#include "host/synth/scene.h"
+
+namespace odam::synth {
+
+struct SequenceOptions {
+  Pinhole camera;
+  int supersample = 2;
+  bool png_colour = false;  // else JPEG
+  int jpeg_quality = 90;
+  bool instances = true;  // write gt/instances/
+  int threads = 1;
+};
+
+// Replaces `dir` (if it exists) by the sequence. `gt_json`, when not empty, is gt/objects.json.
+void write_sequence(const std::filesystem::path& dir, const Scene& scene, const std::vector<Eigen::Matrix4d>& poses,
+                    const std::string& gt_json, const SequenceOptions& options);
+
+// The text of a 4x4 matrix file: four rows of four numbers.
+std::string matrix_text(const Eigen::Matrix4d& m);
+
+}  // namespace odam::synth

@@ -1,0 +1,81 @@
+#include "host/synth/synth.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "host/io/file.h"
+#include "host/synth/layout.h"
+#include "host/synth/mesh_area.h"
+#include "host/synth/ply.h"
+#include "host/synth/random.h"
+#include "host/synth/room_area.h"
+#include "host/synth/scene.h"
+#include "host/synth/trajectory.h"
+#include "runtime/error.h"
+
+namespace odam::synth {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::string room_scene_name(uint64_t seed, int index) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "synth%llu_%04d", static_cast<unsigned long long>(seed), index);
+  return buf;
+}
+
+SceneReport write_room_scene(const std::filesystem::path& out, int index, const SynthOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const uint64_t seed = child_seed(o.seed, uint64_t(index));
+  const RoomLayout room = generate_layout(seed);
+  const Scene scene = build_room_scene(room);
+  const auto poses = scan_trajectory(room_scan_area(room, child_seed(seed, 1)), o.frames, child_seed(seed, 2));
+  SceneReport r{room_scene_name(o.seed, index), o.frames, int(scene.objects.size()), 0};
+  write_sequence(out / r.name, scene, poses, ground_truth_json(r.name, scene.objects), o.sequence);
+  r.seconds = seconds_since(t0);
+  return r;
+}
+
+SceneReport write_mesh_scene(const std::filesystem::path& out, const std::filesystem::path& ply,
+                             const std::optional<std::filesystem::path>& gt, const SynthOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string gt_text, name = ply.stem().string();
+  int objects = 0;
+  if (gt) {
+    const auto bytes = io::read_file(*gt);
+    gt_text.assign(bytes.begin(), bytes.end());
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(gt_text);
+    } catch (const nlohmann::json::exception& e) {
+      throw rt::Error(gt->string() + ": not valid JSON: " + e.what());
+    }
+    if (!j.is_object() || !j.contains("objects") || !j["objects"].is_array())
+      throw rt::Error(gt->string() + ": expected an object with an \"objects\" array (GT.json)");
+    if (j.contains("scene")) {
+      if (!j["scene"].is_string() || j["scene"].get<std::string>().empty())
+        throw rt::Error(gt->string() + ": \"scene\" must be a non-empty string");
+      name = j["scene"].get<std::string>();
+    }
+    objects = int(j["objects"].size());
+  }
+  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
+    throw std::invalid_argument("'" + name + "' cannot name a scene directory");
+  PlyMesh ply_mesh = read_ply(ply);
+  Scene scene;
+  scene.mesh = std::move(ply_mesh.mesh);
+  const uint64_t seed = child_seed(o.seed, 0);
+  const auto poses = scan_trajectory(mesh_scan_area(scene.mesh, child_seed(seed, 1)), o.frames, child_seed(seed, 2));
+  SequenceOptions so = o.sequence;
+  so.instances = ply_mesh.has_instance;
+  write_sequence(out / name, scene, poses, gt_text, so);
+  return {name, o.frames, objects, seconds_since(t0)};
+}
+
+}  // namespace odam::synth

@@ -1,0 +1,127 @@
+// odam synth: synthetic rooms (or a given mesh) rendered along scan trajectories, written in the
+// sequence layout with exact ground truth.
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "host/synth/camera.h"
+#include "host/synth/synth.h"
+#include "tools/odam/cli.h"
+
+namespace odam::cli {
+namespace {
+
+int in_range(const Args& a, const std::string& key, int fallback, int lo, int hi) {
+  const int v = a.get_int(key, fallback);
+  if (v < lo || v > hi)
+    throw std::invalid_argument("--" + key + " expects " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
+                                std::to_string(v));
+  return v;
+}
+
+uint64_t parse_seed(const std::string& s) {
+  size_t used = 0;
+  unsigned long long v = 0;
+  try {
+    if (!s.empty() && s[0] != '-') v = std::stoull(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (s.empty() || used != s.size()) throw std::invalid_argument("--seed expects a non-negative integer, got '" + s + "'");
+  return v;
+}
+
+// "WxH", each 16..4096.
+std::pair<int, int> parse_resolution(const std::string& s) {
+  const auto x = s.find('x');
+  int w = 0, h = 0;
+  size_t uw = 0, uh = 0;
+  try {
+    if (x != std::string::npos && x > 0) {
+      w = std::stoi(s.substr(0, x), &uw);
+      h = std::stoi(s.substr(x + 1), &uh);
+    }
+  } catch (const std::exception&) {
+    uw = 0;
+  }
+  if (x == std::string::npos || uw != x || uh != s.size() - x - 1 || w < 16 || h < 16 || w > 4096 || h > 4096)
+    throw std::invalid_argument("--resolution expects WIDTHxHEIGHT (16..4096 each, e.g. 640x480), got '" + s + "'");
+  return {w, h};
+}
+
+}  // namespace
+
+int cmd_synth(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, {"help"},
+                       {"out", "scenes", "frames", "seed", "resolution", "threads", "supersample", "color",
+                        "jpeg-quality", "mesh", "gt"});
+  if (a.has("help")) {
+    std::printf(
+        "usage: odam synth --out DIR [--scenes N] [--frames F] [--seed S] [--resolution 320x240|640x480|WxH]\n"
+        "                  [--threads T] [--supersample K] [--color jpg|png] [--jpeg-quality Q]\n"
+        "       odam synth --out DIR --mesh PLY [--gt GT.json] [--frames F] [--seed S] ...\n"
+        "Renders synthetic indoor scenes as sequences (docs/files.md) with exact ground truth: colour frames,\n"
+        "poses, ScanNet's colour intrinsics scaled to the resolution, gt/objects.json (amodal boxes) and the\n"
+        "16-bit instance images gt/instances/<i>.png. Scene i of seed S goes to DIR/synth<S>_<iiii> and depends\n"
+        "only on S and i. An existing scene directory of the same name is replaced.\n"
+        "  --scenes N        generated rooms (default 1)\n"
+        "  --frames F        frames per scene, ids 0..F-1 (default 300)\n"
+        "  --seed S          (default 0); the same seed gives the same bytes, whatever --threads is\n"
+        "  --resolution WxH  (default 320x240)\n"
+        "  --threads T       frames rendered in parallel (default: the number of CPU cores)\n"
+        "  --supersample K   colour samples per pixel K x K, for anti-aliased edges (default 2; 1 is fastest)\n"
+        "  --color jpg|png   colour frame format (default jpg, quality --jpeg-quality, default 90)\n"
+        "  --mesh PLY        render this mesh (ascii or binary little-endian PLY; per-vertex red/green/blue and\n"
+        "                    an optional integer `instance`, 0 = background) along a trajectory inside its bounds,\n"
+        "                    into DIR/<the scene of --gt, else the PLY's name>\n"
+        "  --gt GT.json      with --mesh: copied to gt/objects.json\n");
+    return kExitOk;
+  }
+  if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional.front() + "'");
+  if (!a.has("out")) throw std::invalid_argument("--out DIR is required");
+  if (a.has("gt") && !a.has("mesh")) throw std::invalid_argument("--gt is only for --mesh (generated scenes write their own)");
+  const int scenes = in_range(a, "scenes", 1, 1, 100000);
+  if (a.has("mesh") && scenes != 1) throw std::invalid_argument("--scenes must be 1 with --mesh");
+
+  synth::SynthOptions o;
+  o.frames = in_range(a, "frames", 300, 1, 100000);
+  o.seed = parse_seed(a.get("seed", "0"));
+  const auto [w, h] = parse_resolution(a.get("resolution", "320x240"));
+  o.sequence.camera = synth::scannet_camera(w, h);
+  o.sequence.threads = in_range(a, "threads", int(std::max(1u, std::thread::hardware_concurrency())), 1, 256);
+  o.sequence.supersample = in_range(a, "supersample", 2, 1, 4);
+  o.sequence.jpeg_quality = in_range(a, "jpeg-quality", 90, 1, 100);
+  const std::string colour = a.get("color", "jpg");
+  if (colour != "jpg" && colour != "png") throw std::invalid_argument("--color expects jpg or png, got '" + colour + "'");
+  o.sequence.png_colour = colour == "png";
+
+  const std::filesystem::path out = a.get("out");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out))
+    throw std::invalid_argument(out.string() + ": cannot create the output directory");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  long frames = 0;
+  auto report = [&](const synth::SceneReport& r) {
+    frames += r.frames;
+    std::printf("%s: %d frames, %d objects, %.1f s (%.1f frames/s)\n", (out / r.name).string().c_str(), r.frames,
+                r.objects, r.seconds, r.frames / std::max(r.seconds, 1e-9));
+    std::fflush(stdout);
+  };
+  if (a.has("mesh")) {
+    std::optional<std::filesystem::path> gt;
+    if (a.has("gt")) gt = a.get("gt");
+    report(synth::write_mesh_scene(out, a.get("mesh"), gt, o));
+  } else {
+    for (int i = 0; i < scenes; ++i) report(synth::write_room_scene(out, i, o));
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (scenes > 1) std::printf("%d scenes, %ld frames in %.1f s (%.1f frames/s)\n", scenes, frames, s, frames / std::max(s, 1e-9));
+  return kExitOk;
+}
+
+}  // namespace odam::cli
