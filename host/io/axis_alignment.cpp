@@ -1,0 +1,52 @@
+#include "host/io/axis_alignment.h"
+
+#include <fstream>
+#include <string>
+
+#include "host/io/matrix_text.h"
+#include "runtime/error.h"
+
+namespace odam::io {
+namespace {
+
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
+}
+
+Eigen::Matrix4d checked_rigid(const Eigen::Matrix4d& a, const std::string& where) {
+  if (!is_rigid(a))
+    throw rt::Error(where +
+                    ": axisAlignment is not a rigid transform (expected a rotation and a translation, "
+                    "last row 0 0 0 1)");
+  return a;
+}
+
+}  // namespace
+
+std::optional<Eigen::Matrix4d> read_axis_alignment(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path);
+  if (!in) throw rt::Error(file + ": cannot open the axis alignment file");
+  bool meta = false;
+  std::string text;
+  for (size_t line = 1; std::getline(in, text); ++line) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos) continue;
+    meta = true;
+    if (trimmed(text.substr(0, eq)) != "axisAlignment") continue;
+    const std::vector<double> v = parse_numbers(text.substr(eq + 1), file, line);
+    if (v.size() != 16)
+      throw rt::Error(file + ": line " + std::to_string(line) + ": axisAlignment has " + std::to_string(v.size()) +
+                      " numbers, expected 16 (a 4x4 matrix, row-major)");
+    Eigen::Matrix4d a;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) a(r, c) = v[size_t(r * 4 + c)];
+    return checked_rigid(a, file + ": line " + std::to_string(line));
+  }
+  if (meta) return std::nullopt;
+  return checked_rigid(read_matrix_rows(path), file);
+}
+
+}  // namespace odam::io

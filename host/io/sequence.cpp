@@ -1,0 +1,145 @@
+#include "host/io/sequence.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+
+#include "host/detector/intrinsics.h"
+#include "host/io/axis_alignment.h"
+#include "host/io/matrix_text.h"
+#include "runtime/error.h"
+
+namespace odam::io {
+namespace fs = std::filesystem;
+namespace {
+
+// "12" -> 12; anything but decimal digits (or a value beyond 32 bits) is not a frame.
+bool frame_id(const std::string& stem, uint32_t& id) {
+  if (stem.empty() || !std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; })) return false;
+  const auto [ptr, ec] = std::from_chars(stem.data(), stem.data() + stem.size(), id);
+  return ec == std::errc() && ptr == stem.data() + stem.size();
+}
+
+bool is_colour_file(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".jpg" || ext == ".jpeg" || ext == ".png";
+}
+
+// The colour frames by id; two files with the same id are an error.
+std::map<uint32_t, fs::path> colour_frames(const fs::path& dir) {
+  const fs::path color = dir / "color";
+  if (!fs::is_directory(color))
+    throw rt::Error(color.string() + ": no such directory (expected the colour frames color/<i>.jpg|png)");
+  std::map<uint32_t, fs::path> frames;
+  for (const auto& entry : fs::directory_iterator(color)) {
+    uint32_t id = 0;
+    if (!entry.is_regular_file() || !is_colour_file(entry.path()) || !frame_id(entry.path().stem().string(), id))
+      continue;
+    const auto [it, fresh] = frames.emplace(id, entry.path());
+    if (!fresh)
+      throw rt::Error(color.string() + ": frame " + std::to_string(id) + " twice (" + it->second.filename().string() +
+                      " and " + entry.path().filename().string() + ")");
+  }
+  if (frames.empty()) throw rt::Error(color.string() + ": no frames (expected files named <i>.jpg or <i>.png)");
+  return frames;
+}
+
+// axis_alignment.txt, else <scene>.txt with an axisAlignment line; "" when neither gives one.
+fs::path alignment_file(const fs::path& dir, const std::string& scene, Eigen::Matrix4d& a) {
+  for (const fs::path& p : {dir / "axis_alignment.txt", dir / (scene + ".txt")}) {
+    if (!fs::is_regular_file(p)) continue;
+    if (const auto found = read_axis_alignment(p)) {
+      a = *found;
+      return p;
+    }
+  }
+  return {};
+}
+
+cv::Mat decode(const fs::path& path, int flags, const char* what) {
+  if (!fs::is_regular_file(path)) throw rt::Error(path.string() + ": no such " + std::string(what));
+  cv::Mat m = cv::imread(path.string(), flags);
+  if (m.empty()) throw rt::Error(path.string() + ": not an image OpenCV can decode");
+  return m;
+}
+
+}  // namespace
+
+Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(dir) {
+  if (options.stride == 0) throw rt::Error("sequence: stride must be at least 1");
+  if (!fs::is_directory(dir)) throw rt::Error(dir.string() + ": no such sequence directory");
+  const std::map<uint32_t, fs::path> colour = colour_frames(dir);
+  total_ = colour.size();
+  axis_alignment_file_ = alignment_file(dir, name(), axis_alignment_);
+  k_ = detector::read_intrinsics(dir / "intrinsic" / "intrinsic_color.txt");
+
+  size_t valid = 0;
+  for (const auto& [id, path] : colour) {
+    const std::string stem = path.stem().string();
+    const fs::path pose_file = dir / "pose" / (stem + ".txt");
+    if (!fs::is_regular_file(pose_file))
+      throw rt::Error(pose_file.string() + ": no such pose file (every color/<i> needs pose/<i>.txt)");
+    const Eigen::Matrix4d pose = read_matrix_rows(pose_file);
+    if (!pose.allFinite()) {
+      ++skipped_;
+      continue;
+    }
+    if (!is_rigid(pose))
+      throw rt::Error(pose_file.string() +
+                      ": not a rigid transform (expected a rotation, a translation and a "
+                      "last row 0 0 0 1, or inf/NaN for a lost pose)");
+    const bool kept = valid++ % options.stride == 0;
+    if (!kept || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
+    frames_.push_back({id, axis_alignment_ * pose, path, stem});
+  }
+  if (frames_.empty())
+    throw rt::Error(dir.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
+                    std::to_string(total_) + " poses hold inf or NaN)");
+  const cv::Mat first = decode(frames_.front().color, cv::IMREAD_COLOR, "colour image");
+  width_ = uint32_t(first.cols);
+  height_ = uint32_t(first.rows);
+}
+
+std::string Sequence::name() const {
+  const fs::path p = dir_.lexically_normal();
+  return (p.has_filename() ? p.filename() : p.parent_path().filename()).string();
+}
+
+detector::RgbImage Sequence::load_rgb(size_t k) const {
+  const fs::path& path = frames_.at(k).color;
+  detector::RgbImage image = detector::load_rgb(path);
+  if (image.width != width_ || image.height != height_)
+    throw rt::Error(path.string() + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                    ", expected " + std::to_string(width_) + "x" + std::to_string(height_) + " like the first frame");
+  return image;
+}
+
+bool Sequence::has_gt_objects() const { return fs::is_regular_file(gt_objects_path()); }
+
+bool Sequence::has_instances() const { return fs::is_directory(dir_ / "gt" / "instances"); }
+
+fs::path Sequence::instance_path(size_t k) const { return dir_ / "gt" / "instances" / (frames_.at(k).stem + ".png"); }
+
+InstanceImage Sequence::load_instances(size_t k) const {
+  const fs::path path = instance_path(k);
+  const cv::Mat m = decode(path, cv::IMREAD_UNCHANGED, "instance image");
+  if (m.channels() != 1 || (m.depth() != CV_16U && m.depth() != CV_8U))
+    throw rt::Error(path.string() + ": expected a single-channel 16-bit (or 8-bit) image of instance ids");
+  if (uint32_t(m.cols) != width_ || uint32_t(m.rows) != height_)
+    throw rt::Error(path.string() + ": " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", expected " +
+                    std::to_string(width_) + "x" + std::to_string(height_) + " like the colour frames");
+  cv::Mat ids;
+  m.convertTo(ids, CV_16U);
+  InstanceImage out;
+  out.width = width_;
+  out.height = height_;
+  out.ids.resize(size_t(width_) * height_);
+  for (int y = 0; y < ids.rows; ++y)
+    std::copy_n(ids.ptr<uint16_t>(y), ids.cols, out.ids.begin() + ptrdiff_t(y) * ids.cols);
+  return out;
+}
+
+}  // namespace odam::io

@@ -1,0 +1,81 @@
+#pragma once
+// A posed RGB sequence in the ScanNet export layout (docs/files.md, docs/data.md):
+// color/<i>.jpg|png, pose/<i>.txt (camera-to-world), intrinsic/intrinsic_color.txt, an optional
+// axis alignment, and optional ground truth under gt/.
+//
+// Frame selection, in this order: the colour frames sorted by their integer id; frames whose
+// pose holds inf or NaN dropped (counted by skipped_invalid()); every stride-th of the rest
+// kept, starting with the first; then at most max_frames of those.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "host/detector/preprocess.h"
+
+namespace odam::io {
+
+struct SequenceOptions {
+  uint32_t stride = 1;      // >= 1
+  uint32_t max_frames = 0;  // 0: all
+};
+
+struct SequenceFrame {
+  uint32_t id = 0;              // the integer of color/<i>
+  Eigen::Matrix4d t_wc;         // camera-to-world in the aligned world: A * pose
+  std::filesystem::path color;  // color/<i>.jpg or .png
+  std::string stem;             // "<i>" as spelled in the file names
+};
+
+// A 16-bit (or 8-bit) instance-id image: 0 background, k the gt object with "instance": k.
+struct InstanceImage {
+  uint32_t width = 0, height = 0;
+  std::vector<uint16_t> ids;  // row-major, height x width
+};
+
+class Sequence {
+ public:
+  // Reads the layout, every pose and the intrinsics, and decodes the first selected colour
+  // image for the image size. Throws rt::Error naming the file (and line) on anything missing
+  // or malformed, or when no frame is left.
+  explicit Sequence(const std::filesystem::path& dir, const SequenceOptions& options = {});
+
+  const std::filesystem::path& dir() const { return dir_; }
+  std::string name() const;  // the directory's name, e.g. scene0011_00
+  const Eigen::Matrix3d& k() const { return k_; }
+  uint32_t width() const { return width_; }
+  uint32_t height() const { return height_; }
+  const Eigen::Matrix4d& axis_alignment() const { return axis_alignment_; }
+  // The file the alignment came from, or "" when there was none (identity).
+  const std::filesystem::path& axis_alignment_file() const { return axis_alignment_file_; }
+
+  std::span<const SequenceFrame> frames() const { return frames_; }
+  size_t size() const { return frames_.size(); }
+  size_t total_frames() const { return total_; }       // colour frames found
+  size_t skipped_invalid() const { return skipped_; }  // of those, with an inf/NaN pose
+
+  // Frame k's colour image in RGB order, as detector::preprocess takes it. Throws rt::Error
+  // when it cannot be decoded or its size differs from the first frame's.
+  detector::RgbImage load_rgb(size_t k) const;
+
+  bool has_gt_objects() const;  // gt/objects.json exists
+  std::filesystem::path gt_objects_path() const { return dir_ / "gt" / "objects.json"; }
+  bool has_instances() const;  // gt/instances/ exists
+  std::filesystem::path instance_path(size_t k) const;
+  // Frame k's gt/instances/<i>.png; throws rt::Error when it is missing, not a single-channel
+  // 8- or 16-bit image, or not of the sequence's size.
+  InstanceImage load_instances(size_t k) const;
+
+ private:
+  std::filesystem::path dir_;
+  Eigen::Matrix3d k_;
+  uint32_t width_ = 0, height_ = 0;
+  Eigen::Matrix4d axis_alignment_ = Eigen::Matrix4d::Identity();
+  std::filesystem::path axis_alignment_file_;
+  std::vector<SequenceFrame> frames_;
+  size_t total_ = 0, skipped_ = 0;
+};
+
+}  // namespace odam::io
