@@ -1,0 +1,51 @@
+#pragma once
+// Typed access to the members of a parsed JSON file, for the readers under io/. Every failure
+// throws rt::Error as one line naming the file and the key path, e.g.
+// "dets.json: frames[3].detections[0].box: expected 4 numbers".
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace odam::io {
+
+// The whole file parsed; "<file>: not valid JSON: <why>" when it is not JSON.
+nlohmann::json parse_json_file(const std::filesystem::path& path);
+
+// Where a value sits: the file and the key path to it ("" for the top level).
+struct JsonWhere {
+  std::string file;
+  std::string key;
+
+  JsonWhere operator/(const std::string& member) const;  // key.member
+  JsonWhere operator[](size_t index) const;              // key[index]
+  [[noreturn]] void fail(const std::string& what) const;
+};
+
+const nlohmann::json& json_object(const nlohmann::json& v, const JsonWhere& w);
+const nlohmann::json& json_array(const nlohmann::json& v, const JsonWhere& w);
+// The member `key` of the object v; "missing \"key\"" when absent.
+const nlohmann::json& json_member(const nlohmann::json& v, const std::string& key, const JsonWhere& w);
+// The member `key`, or nullptr when v has none.
+const nlohmann::json* json_optional(const nlohmann::json& v, const std::string& key);
+
+double json_number(const nlohmann::json& v, const JsonWhere& w);  // finite
+std::int64_t json_integer(const nlohmann::json& v, const JsonWhere& w);
+std::string json_text(const nlohmann::json& v, const JsonWhere& w);
+
+// Exactly N finite numbers; "expected N numbers" otherwise.
+template <size_t N>
+std::array<double, N> json_numbers(const nlohmann::json& v, const JsonWhere& w) {
+  if (!v.is_array() || v.size() != N) w.fail("expected " + std::to_string(N) + " numbers");
+  std::array<double, N> out{};
+  for (size_t i = 0; i < N; ++i) {
+    if (!v[i].is_number()) w.fail("expected " + std::to_string(N) + " numbers");
+    out[i] = v[i].get<double>();
+    if (!std::isfinite(out[i])) w.fail("expected " + std::to_string(N) + " finite numbers");
+  }
+  return out;
+}
+
+}  // namespace odam::io
