@@ -33,5 +33,7 @@ int cmd_detect(const std::vector<std::string>& argv);
 int cmd_profile(const std::vector<std::string>& argv);
 int cmd_eval(const std::vector<std::string>& argv);
 int cmd_associate(const std::vector<std::string>& argv);
+int cmd_oracle(const std::vector<std::string>& argv);
+int cmd_gt_from_scan2cad(const std::vector<std::string>& argv);
 
 }  // namespace odam::cli

@@ -25,6 +25,8 @@ const Verb kVerbs[] = {
     {"profile", odam::cli::cmd_profile, "per-dispatch GPU time of the detector on one image"},
     {"associate", odam::cli::cmd_associate, "match tracks to detections with the association GNN (log assignment, matches)"},
     {"eval", odam::cli::cmd_eval, "precision/recall/F1 of a map.json against GT.json boxes (Scan2CAD protocol)"},
+    {"oracle", odam::cli::cmd_oracle, "detections from a sequence's ground truth, with seeded noise (--detections format)"},
+    {"gt-from-scan2cad", odam::cli::cmd_gt_from_scan2cad, "one scene's Scan2CAD annotations as GT.json boxes"},
 };
 
 void usage(FILE* f) {

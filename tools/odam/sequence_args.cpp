@@ -1,0 +1,23 @@
+#include "tools/odam/sequence_args.h"
+
+#include <stdexcept>
+
+namespace odam::cli {
+
+io::SequenceOptions sequence_options(const Args& a) {
+  const int stride = a.get_int("stride", 1), max_frames = a.get_int("max-frames", 0);
+  if (stride < 1) throw std::invalid_argument("--stride expects an integer >= 1, got " + std::to_string(stride));
+  if (max_frames < 0)
+    throw std::invalid_argument("--max-frames expects an integer >= 0 (0: all), got " + std::to_string(max_frames));
+  return {uint32_t(stride), uint32_t(max_frames)};
+}
+
+std::string describe(const io::Sequence& s) {
+  std::string out = s.name() + ": " + std::to_string(s.size()) + " of " + std::to_string(s.total_frames()) +
+                    " frames (" + std::to_string(s.skipped_invalid()) + " skipped: inf/NaN pose), " +
+                    std::to_string(s.width()) + "x" + std::to_string(s.height()) + ", axis alignment ";
+  return out + (s.axis_alignment_file().empty() ? "identity (none given)"
+                                                : "from " + s.axis_alignment_file().filename().string());
+}
+
+}  // namespace odam::cli
