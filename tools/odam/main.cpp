@@ -26,11 +26,13 @@ const Verb kVerbs[] = {
     {"associate", odam::cli::cmd_associate, "match tracks to detections with the association GNN (log assignment, matches)"},
     {"eval", odam::cli::cmd_eval, "precision/recall/F1 of a map.json against GT.json boxes (Scan2CAD protocol)"},
     {"synth", odam::cli::cmd_synth, "render synthetic rooms (or a mesh) as sequences with exact ground truth"},
+    {"oracle", odam::cli::cmd_oracle, "detections from a sequence's ground truth, with seeded noise (--detections format)"},
+    {"gt-from-scan2cad", odam::cli::cmd_gt_from_scan2cad, "one scene's Scan2CAD annotations as GT.json boxes"},
 };
 
 void usage(FILE* f) {
   std::fprintf(f, "usage: odam VERB [options]   (odam VERB --help for its options)\n\nverbs:\n");
-  for (const auto& v : kVerbs) std::fprintf(f, "  %-10s %s\n", v.name, v.summary);
+  for (const auto& v : kVerbs) std::fprintf(f, "  %-17s %s\n", v.name, v.summary);
 }
 
 }  // namespace
