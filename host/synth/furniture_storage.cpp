@@ -46,11 +46,10 @@ Mesh build_cabinet(const Eigen::Vector3f& size, Rng& rng) {
   for (int c = 0; c < columns; ++c) {
     const float y0 = -hy + cw * float(c), y1 = y0 + cw;
     const float split = layout == 0 ? plinth : layout == 1 ? front_top : front_top - std::min(0.2f, 0.3f * top);
-    if (split > plinth) {  // drawers above `split`
+    if (layout != 0) {  // drawers: all the way down (1) or one above the doors (2)
       const int drawers = layout == 1 ? std::clamp(int((front_top - plinth) / 0.2f), 2, 6) : 1;
-      const float dh = (front_top - split) / float(layout == 1 ? drawers : 1);
-      const float base = layout == 1 ? plinth : split;
-      for (int d = 0; d < (layout == 1 ? drawers : 1); ++d)
+      const float base = layout == 1 ? plinth : split, dh = (front_top - base) / float(drawers);
+      for (int d = 0; d < drawers; ++d)
         front_panel(m, hx, y0, y1, base + dh * float(d), base + dh * float(d + 1), true, 0, fronts, handle);
     }
     if (layout != 1)

@@ -17,6 +17,7 @@ constexpr int kDisplay = 0, kTable = 1, kBathtub = 2, kTrashbin = 3, kSofa = 4, 
               kBookshelf = 7;
 constexpr int kMaxObjects = 12;
 constexpr float kClearance = 0.04f;  // between footprints of neighbouring objects
+constexpr float kWallSlack = 0.002f;  // how close to a wall a footprint may come
 
 // Places objects one by one, each only where it fits in the room and clears everything else.
 class Placer {
@@ -30,7 +31,8 @@ class Placer {
   std::optional<PlacedObject> add(PlacedObject o, int support = -1) {
     if (full()) return std::nullopt;
     const Footprint f = o.footprint();
-    if (!inside(f, {0.01f, 0.01f}, room_.extent.head<2>() - Eigen::Vector2f(0.01f, 0.01f))) return std::nullopt;
+    if (!inside(f, {kWallSlack, kWallSlack}, room_.extent.head<2>() - Eigen::Vector2f(kWallSlack, kWallSlack)))
+      return std::nullopt;
     for (const auto& other : room_.objects) {
       if (other.instance == support) continue;
       // Displays on tables share their footprint with the table, not with others at other heights.
@@ -49,7 +51,8 @@ class Placer {
 
   bool add_clutter(const Clutter& c) {
     const Footprint f = c.footprint();
-    if (!inside(f, {0.01f, 0.01f}, room_.extent.head<2>() - Eigen::Vector2f(0.01f, 0.01f))) return false;
+    if (!inside(f, {kWallSlack, kWallSlack}, room_.extent.head<2>() - Eigen::Vector2f(kWallSlack, kWallSlack)))
+      return false;
     for (const auto& o : room_.objects)
       if (overlaps(f, o.footprint(), kClearance / 2)) return false;
     for (const auto& other : room_.clutter)
@@ -58,12 +61,23 @@ class Placer {
     return true;
   }
 
+  float wall_length(int w) const { return w % 2 == 0 ? room_.extent.x() : room_.extent.y(); }
+  // The length of wall `w` along which an object `width` wide can slide, off the side walls.
+  float free_length(int w, float width) const { return std::max(wall_length(w) - width - 4 * kWallSlack, 0.f); }
+
+  // A size of the class that fits under the ceiling (a set shares one).
+  Eigen::Vector3f size_of(int class_id) {
+    Eigen::Vector3f s = sample_size(class_id, rng_);
+    s.z() = std::min(s.z(), room_.extent.z() - 0.2f);
+    return s;
+  }
+
   // A pose with the object's back against wall `w` (0: y = 0, 1: x = X, 2: y = Y, 3: x = 0), its
-  // width along the wall at fraction `along` of the free length, `gap` metres off the wall.
+  // width along the wall at fraction `along` of the free length (kept off the side walls), `gap`
+  // metres off the wall.
   PlacedObject against_wall(int class_id, const Eigen::Vector3f& size, int w, float along, float gap) const {
     const float lx = room_.extent.x(), ly = room_.extent.y();
-    const float length = (w % 2 == 0) ? lx : ly;
-    const float s = size.y() / 2 + along * std::max(length - size.y(), 0.f);
+    const float s = size.y() / 2 + 2 * kWallSlack + along * free_length(w, size.y());
     const float d = size.x() / 2 + gap;
     Eigen::Vector2f c;
     float yaw = 0;
@@ -115,8 +129,6 @@ class Placer {
   Rng& rng_;
 };
 
-Eigen::Vector3f size_of(int class_id, Rng& rng) { return sample_size(class_id, rng); }
-
 // Tries a few poses from `make` until one fits.
 template <typename Make>
 std::optional<PlacedObject> try_place(Placer& p, Make make, int tries = 25) {
@@ -132,14 +144,14 @@ PlacedObject wall_pose(Placer& p, int class_id, const Eigen::Vector3f& size) {
 // Chairs around a table, identical, facing it.
 void dining_set(Placer& p) {
   Rng& rng = p.rng();
-  const Eigen::Vector3f table_size = size_of(kTable, rng);
+  const Eigen::Vector3f table_size = p.size_of(kTable);
   const auto table = try_place(p, [&] {
     auto o = p.free_standing(kTable, table_size, 0.75f);
     o.style = rng.next();
     return o;
   });
   if (!table) return;
-  const Eigen::Vector3f chair = size_of(kChair, rng);
+  const Eigen::Vector3f chair = p.size_of(kChair);
   const uint64_t style = rng.next();
   // Slots: along both long sides (the table's +-x sides), then at the ends.
   std::vector<std::pair<Eigen::Vector2f, float>> slots;
@@ -168,7 +180,7 @@ void dining_set(Placer& p) {
 // A desk against a wall with one or two identical displays on it and a chair in front.
 void desk_set(Placer& p) {
   Rng& rng = p.rng();
-  Eigen::Vector3f desk_size = size_of(kTable, rng);
+  Eigen::Vector3f desk_size = p.size_of(kTable);
   desk_size.x() = std::min(desk_size.x(), 0.9f);
   const auto desk = try_place(p, [&] {
     auto o = wall_pose(p, kTable, desk_size);
@@ -176,7 +188,7 @@ void desk_set(Placer& p) {
     return o;
   });
   if (!desk) return;
-  const Eigen::Vector3f screen = size_of(kDisplay, rng);
+  const Eigen::Vector3f screen = p.size_of(kDisplay);
   const uint64_t style = rng.next();
   const int n = (rng.chance(0.4) && 2 * screen.y() + 0.1f < desk_size.y()) ? 2 : 1;
   for (int i = 0; i < n; ++i) {
@@ -190,7 +202,7 @@ void desk_set(Placer& p) {
     p.add(o, desk->instance);
   }
   if (rng.chance(0.7)) {
-    const Eigen::Vector3f chair = size_of(kChair, rng);
+    const Eigen::Vector3f chair = p.size_of(kChair);
     auto o = Placer::relative(*desk, kChair, chair, {desk_size.x() / 2 + chair.x() / 2 + float(rng.uniform(0.05, 0.3)), 0},
                               kPi + float(rng.normal(0, 0.3)));
     o.style = rng.next();
@@ -201,7 +213,7 @@ void desk_set(Placer& p) {
 // A sofa (against a wall or free), maybe a coffee table in front and a second identical sofa.
 void lounge(Placer& p) {
   Rng& rng = p.rng();
-  const Eigen::Vector3f sofa = size_of(kSofa, rng);
+  const Eigen::Vector3f sofa = p.size_of(kSofa);
   const uint64_t style = rng.next();
   const bool wall = rng.chance(0.7);
   const auto first = try_place(p, [&] {
@@ -212,7 +224,7 @@ void lounge(Placer& p) {
   if (!first) return;
   float reach = sofa.x() / 2 + float(rng.uniform(0.3, 0.5));
   if (rng.chance(0.6)) {
-    Eigen::Vector3f table = size_of(kTable, rng);
+    Eigen::Vector3f table = p.size_of(kTable);
     table.z() = std::min(table.z(), float(rng.uniform(0.4, 0.55)));  // a coffee table
     auto o = Placer::relative(*first, kTable, table, {reach + table.x() / 2, 0}, float(rng.normal(0, 0.05)));
     o.style = rng.next();
@@ -233,22 +245,22 @@ void lounge(Placer& p) {
 // One to three identical pieces side by side against a wall.
 void wall_row(Placer& p, int class_id) {
   Rng& rng = p.rng();
-  const Eigen::Vector3f size = size_of(class_id, rng);
+  const Eigen::Vector3f size = p.size_of(class_id);
   const uint64_t style = rng.next();
   const int n = rng.integer(1, 3);
   for (int attempt = 0; attempt < 20; ++attempt) {
     const int w = rng.integer(0, 3);
-    const float length = (w % 2 == 0) ? p.room().extent.x() : p.room().extent.y();
+    const float free = p.free_length(w, size.y());
     const float gap = float(rng.uniform(0.0, 0.03));
-    const float total = float(n) * size.y() + float(n - 1) * gap;
-    if (total > length - 0.1f) continue;
-    const float start = float(rng.uniform()) * (length - total);
+    const float span = float(n - 1) * (size.y() + gap);  // from the first piece's place to the last's
+    if (span > free) continue;
+    const float start = float(rng.uniform()) * (free - span);
     const float off_wall = float(rng.uniform(0.01, 0.04));
     std::vector<PlacedObject> row;
     bool ok = true;
     for (int i = 0; i < n && ok; ++i) {
       const float s = start + float(i) * (size.y() + gap);
-      auto o = p.against_wall(class_id, size, w, s / std::max(length - size.y(), 1e-3f), off_wall);
+      auto o = p.against_wall(class_id, size, w, free > 0 ? s / free : 0.f, off_wall);
       o.style = style;
       auto placed = p.add(o);
       ok = placed.has_value();
@@ -257,7 +269,7 @@ void wall_row(Placer& p, int class_id) {
     if (row.empty()) continue;
     // A television on a low cabinet now and then.
     if (class_id == kCabinet && size.z() < 1.1f && rng.chance(0.4)) {
-      Eigen::Vector3f screen = size_of(kDisplay, rng);
+      Eigen::Vector3f screen = p.size_of(kDisplay);
       screen.x() = std::min(screen.x(), size.x() - 0.05f);
       if (screen.y() < size.y()) {
         auto o = Placer::relative(row.front(), kDisplay, screen, {0, 0}, float(rng.normal(0, 0.05)));
@@ -273,7 +285,7 @@ void wall_row(Placer& p, int class_id) {
 void bins(Placer& p) {
   Rng& rng = p.rng();
   const int n = rng.integer(1, 2);
-  const Eigen::Vector3f size = size_of(kTrashbin, rng);
+  const Eigen::Vector3f size = p.size_of(kTrashbin);
   const uint64_t style = rng.next();
   for (int i = 0; i < n; ++i)
     try_place(p, [&] {
@@ -286,7 +298,7 @@ void bins(Placer& p) {
 
 void bath(Placer& p) {
   Rng& rng = p.rng();
-  const Eigen::Vector3f size = size_of(kBathtub, rng);
+  const Eigen::Vector3f size = p.size_of(kBathtub);
   const uint64_t style = rng.next();
   try_place(p, [&] {
     // Often in a corner: the end of the wall.
@@ -299,7 +311,7 @@ void bath(Placer& p) {
 
 void lone_chairs(Placer& p) {
   Rng& rng = p.rng();
-  const Eigen::Vector3f size = size_of(kChair, rng);
+  const Eigen::Vector3f size = p.size_of(kChair);
   const uint64_t style = rng.next();
   const int n = rng.integer(1, 2);
   for (int i = 0; i < n; ++i)
@@ -368,7 +380,8 @@ RoomLayout generate_layout(uint64_t seed) {
   dress(p);
   // Groups by weight until the room holds its share of objects (4 to 12).
   const int target = rng.integer(4, kMaxObjects);
-  constexpr std::array<double, 9> weights{1.0, 1.3, 1.1, 1.0, 1.1, 0.9, 0.8, 0.3, 0.7};
+  // Weights chosen for class balance (tests/host/synth/layout_test.cpp prints the histogram).
+  constexpr std::array<double, 8> weights{1.0, 1.0, 1.0, 1.5, 1.5, 0.8, 1.2, 0.4};
   const double total = [&] {
     double s = 0;
     for (double w : weights) s += w;
@@ -386,16 +399,7 @@ RoomLayout generate_layout(uint64_t seed) {
       case 4: wall_row(p, kCabinet); break;
       case 5: bins(p); break;
       case 6: bath(p); break;
-      case 7: lone_chairs(p); break;
-      default: {
-        // A lone display on a cabinet-height stand is rare; a lone table is not.
-        const Eigen::Vector3f size = size_of(kTable, rng);
-        try_place(p, [&] {
-          auto o = p.free_standing(kTable, size, 0.3f);
-          o.style = rng.next();
-          return o;
-        });
-      }
+      default: lone_chairs(p); break;
     }
   }
   dress_floor(p);

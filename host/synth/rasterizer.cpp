@@ -7,7 +7,7 @@
 namespace odam::synth {
 namespace {
 
-constexpr int kSubpixelBits = 8;
+constexpr int kSubpixelBits = 12;
 constexpr double kSubpixel = 1 << kSubpixelBits;
 // The guard band: clipped triangles stay within this many image sizes of the image, which
 // bounds the fixed-point coordinates (and so the edge functions) well inside 64 bits.

@@ -1,7 +1,7 @@
 #pragma once
 // A CPU z-buffer rasterizer. Triangles are clipped against the near plane (and a guard band
 // around the image) in camera space, so geometry behind the camera never reaches the screen;
-// vertices are snapped to 1/256 pixel and covered pixels found with exact integer edge
+// vertices are snapped to 1/4096 pixel and covered pixels found with exact integer edge
 // functions and a tie rule, so triangles sharing an edge leave neither gaps nor double hits.
 // A pixel is covered when its centre (see camera.h) is inside a triangle. Each pixel keeps the
 // nearest triangle and its perspective-correct barycentric coordinates; shading happens later,

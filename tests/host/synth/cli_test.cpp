@@ -1,0 +1,108 @@
+// `odam synth` end to end: the sequence layout it writes, the same bytes for the same seed
+// whatever the thread count, --mesh with --gt, and one-line errors (exit 2) on bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/host/synth/tiny_mesh.h"
+#include "tests/support/cli_test.h"
+
+namespace odam {
+namespace {
+
+namespace fs = std::filesystem;
+using SynthCli = test::CliTest;
+
+// Every file under `root`, by relative path, with its bytes.
+std::map<std::string, std::string> tree(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) {
+      std::ifstream in(e.path(), std::ios::binary);
+      files[fs::relative(e.path(), root).string()] = {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    }
+  return files;
+}
+
+TEST_F(SynthCli, WritesTheSequenceLayoutAndTheSameBytesForTheSameSeed) {
+  const std::string common = " --scenes 2 --frames 4 --resolution 96x72 --seed 3";
+  ASSERT_EQ(odam("synth --out " + (dir() / "a").string() + common + " --threads 1"), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "b").string() + common + " --threads 3"), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "c").string() + " --scenes 1 --frames 4 --resolution 96x72 --seed 4"), 0) << err;
+  const auto a = tree(dir() / "a"), b = tree(dir() / "b"), c = tree(dir() / "c");
+  for (const char* scene : {"synth3_0000", "synth3_0001"}) {
+    const std::string s = scene;
+    for (int i = 0; i < 4; ++i)
+      for (const std::string& f : {"/color/" + std::to_string(i) + ".jpg", "/pose/" + std::to_string(i) + ".txt",
+                                  "/gt/instances/" + std::to_string(i) + ".png"})
+        EXPECT_TRUE(a.count(s + f)) << s + f;
+    EXPECT_TRUE(a.count(s + "/intrinsic/intrinsic_color.txt"));
+    const auto gt = nlohmann::json::parse(a.at(s + "/gt/objects.json"));
+    EXPECT_EQ(gt["scene"], s);
+    EXPECT_GE(gt["objects"].size(), 4u);
+    for (size_t k = 0; k < gt["objects"].size(); ++k) EXPECT_EQ(gt["objects"][k]["instance"], k + 1);
+  }
+  EXPECT_EQ(a.size(), 2u * (3 * 4 + 2));
+  EXPECT_TRUE(a == b) << "the bytes depend on --threads";
+  // Scene 0 of seed 4 is another room.
+  EXPECT_NE(a.at("synth3_0000/gt/objects.json"), c.at("synth4_0000/gt/objects.json"));
+  // ScanNet's colour intrinsics (1170.19 at 1296 wide) scaled to 96 x 72.
+  std::istringstream k(a.at("synth3_0000/intrinsic/intrinsic_color.txt"));
+  double fx = 0, zero = 0, cx = 0;
+  k >> fx >> zero >> cx;
+  EXPECT_NEAR(fx, 1170.187988 * 96 / 1296, 1e-6);
+  EXPECT_NEAR(cx, 647.75 * 96 / 1296, 1e-6);
+}
+
+TEST_F(SynthCli, RendersAMeshAndCopiesItsGroundTruth) {
+  const auto ascii = write("scan.ply", synth::test::tiny_ply(false)), binary = write("scan_b.ply", synth::test::tiny_ply(true));
+  const std::string gt_text = R"({"scene": "tiny", "objects": [{"class": "cabinet", "center": [2, 2, 0.3], "size": [0.6, 0.6, 0.6], "yaw": 0}]})";
+  const auto gt = write("GT.json", gt_text);
+  ASSERT_EQ(odam("synth --out " + (dir() / "a").string() + " --mesh " + ascii.string() + " --gt " + gt.string() +
+                 " --frames 3 --resolution 64x48"), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "b").string() + " --mesh " + binary.string() + " --frames 3 --resolution 64x48"), 0) << err;
+  const auto a = tree(dir() / "a"), b = tree(dir() / "b");
+  EXPECT_EQ(a.at("tiny/gt/objects.json"), gt_text);
+  for (const char* f : {"color/2.jpg", "pose/2.txt", "gt/instances/2.png", "intrinsic/intrinsic_color.txt"})
+    EXPECT_EQ(a.at(std::string("tiny/") + f), b.at(std::string("scan_b/") + f)) << f << ": ascii and binary PLY render alike";
+}
+
+TEST_F(SynthCli, BadInputIsOneLineAndExitCodeTwo) {
+  write("bad.json", "{\"objects\": [}");
+  write("bad.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n");
+  const std::string to = " --out " + (dir() / "out").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"synth --frames 3", "--out DIR is required"},
+      {"synth" + to + " --frames 0", "--frames expects 1..100000, got 0"},
+      {"synth" + to + " --resolution 320by240", "--resolution expects WIDTHxHEIGHT"},
+      {"synth" + to + " --seed -3", "--seed expects a non-negative integer, got '-3'"},
+      {"synth" + to + " --color gif", "--color expects jpg or png, got 'gif'"},
+      {"synth" + to + " --threads many", "--threads expects an integer, got 'many'"},
+      {"synth" + to + " --gt " + (dir() / "bad.json").string(), "--gt is only for --mesh"},
+      {"synth" + to + " --mesh " + (dir() / "missing.ply").string(), "missing.ply: cannot open file"},
+      {"synth" + to + " --mesh " + (dir() / "bad.ply").string(), "bad.ply: the vertex element needs x, y and z"},
+      {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --gt " + (dir() / "bad.json").string(),
+       "bad.json: not valid JSON"},
+      {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --scenes 2", "--scenes must be 1 with --mesh"},
+      {"synth" + to + " --bogus 1", "unknown option --bogus"},
+  };
+  for (const auto& [args, message] : cases) {
+    EXPECT_EQ(odam(args), 2) << args;
+    EXPECT_NE(err.find(message), std::string::npos) << args << "\n" << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << args << "\n" << err;
+    EXPECT_EQ(out, "") << args;
+  }
+  // Nothing half-written was left behind.
+  EXPECT_TRUE(!fs::exists(dir() / "out") || fs::is_empty(dir() / "out"));
+}
+
+}  // namespace
+}  // namespace odam

@@ -1,0 +1,71 @@
+// Generated rooms: 4 to 12 objects inside the walls, no two colliding (a display only shares the
+// footprint of what it stands on), repetitive sets identical, and every class well represented.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <map>
+
+#include "host/eval/box3d.h"
+#include "host/eval/classes.h"
+#include "host/synth/layout.h"
+#include "host/synth/random.h"
+
+namespace odam::synth {
+namespace {
+
+eval::Box3D box_of(const PlacedObject& o) {
+  return {{o.base.x(), o.base.y(), o.base.z() + o.size.z() / 2.0}, {o.size.x(), o.size.y(), o.size.z()}, o.yaw};
+}
+
+TEST(Layout, RoomsHoldFourToTwelveObjectsThatDoNotCollide) {
+  std::array<int, eval::kNumClasses> count{};
+  int total = 0, sets = 0;
+  const int rooms = 100;
+  for (int r = 0; r < rooms; ++r) {
+    const RoomLayout room = generate_layout(child_seed(7, uint64_t(r)));
+    const auto& objs = room.objects;
+    EXPECT_GE(objs.size(), 4u) << "room " << r;
+    EXPECT_LE(objs.size(), 12u) << "room " << r;
+    std::map<uint64_t, const PlacedObject*> by_style;
+    for (size_t i = 0; i < objs.size(); ++i) {
+      const PlacedObject& o = objs[i];
+      EXPECT_EQ(o.instance, int(i) + 1);
+      ++count[size_t(o.class_id)];
+      ++total;
+      EXPECT_TRUE(inside(o.footprint(), {0, 0}, room.extent.head<2>())) << "room " << r << " object " << i;
+      EXPECT_LE(o.base.z() + o.size.z(), room.extent.z());
+      // Members of a set share the style and the size.
+      auto [it, fresh] = by_style.emplace(o.style, &o);
+      if (!fresh) {
+        EXPECT_EQ(it->second->class_id, o.class_id);
+        EXPECT_EQ(it->second->size, o.size);
+        ++sets;
+      }
+      for (size_t j = 0; j < i; ++j) {
+        const PlacedObject& p = objs[j];
+        const double overlap = eval::iou(box_of(o), box_of(p));
+        const bool stacked = (o.base.z() > 0 && std::abs(o.base.z() - (p.base.z() + p.size.z())) < 1e-6) ||
+                             (p.base.z() > 0 && std::abs(p.base.z() - (o.base.z() + o.size.z())) < 1e-6);
+        EXPECT_TRUE(overlap == 0 || stacked) << "room " << r << ": objects " << j + 1 << " and " << i + 1 << " collide";
+        if (stacked && overlap == 0 && o.base.z() > 0) {
+          // It stands on it: its footprint overlaps the support's.
+          EXPECT_GT(eval::footprint_overlap(box_of(o), box_of(p)), 0);
+        }
+      }
+    }
+  }
+  std::string histogram;
+  for (int c = 0; c < eval::kNumClasses; ++c)
+    histogram += std::string(eval::kClassNames[size_t(c)]) + " " + std::to_string(count[size_t(c)]) + "  ";
+  std::printf("%d rooms, %d objects: %s\n", rooms, total, histogram.c_str());
+  // Balance: every class between 5% and 30% of all objects.
+  for (int c = 0; c < eval::kNumClasses; ++c) {
+    EXPECT_GE(count[size_t(c)], total / 20) << eval::kClassNames[size_t(c)] << ": " << histogram;
+    EXPECT_LE(count[size_t(c)], total * 3 / 10) << eval::kClassNames[size_t(c)] << ": " << histogram;
+  }
+  EXPECT_GT(sets, rooms) << "repetitive sets";
+}
+
+}  // namespace
+}  // namespace odam::synth
