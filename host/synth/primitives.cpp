@@ -50,6 +50,12 @@ void add_box(Mesh& mesh, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, c
   }
 }
 
+void add_quad(Mesh& mesh, const std::array<Eigen::Vector3f, 4>& corners, const Eigen::Vector3f& normal, const Surface& s) {
+  uint32_t id[4];
+  for (int k = 0; k < 4; ++k) id[k] = push(mesh, corners[size_t(k)], normal, s, Eigen::Isometry3f::Identity());
+  quad(mesh, id[0], id[1], id[2], id[3], s.material);
+}
+
 void add_cylinder(Mesh& mesh, float radius, float height, const Surface& s, const Eigen::Isometry3f& pose,
                   int segments) {
   const uint32_t first = uint32_t(mesh.vertices.size());

@@ -3,6 +3,7 @@
 // place. `pose` moves the primitive's own frame into the mesh's frame; the solid-texture
 // coordinate is the position in the mesh's frame, so a texture runs on across an object's parts.
 #include <Eigen/Geometry>
+#include <array>
 
 #include "host/synth/mesh.h"
 
@@ -16,6 +17,9 @@ struct Surface {
 // The box [lo, hi] of its own frame (flat-shaded faces).
 void add_box(Mesh& mesh, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, const Surface& s,
              const Eigen::Isometry3f& pose = Eigen::Isometry3f::Identity());
+
+// The flat quad a, b, c, d (in order around it) facing `normal`.
+void add_quad(Mesh& mesh, const std::array<Eigen::Vector3f, 4>& corners, const Eigen::Vector3f& normal, const Surface& s);
 
 // A closed cylinder of its own z axis from z = 0 to `height`, around x = y = 0.
 void add_cylinder(Mesh& mesh, float radius, float height, const Surface& s,

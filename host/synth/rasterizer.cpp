@@ -71,6 +71,20 @@ inline int64_t tie_bias(const ScreenVertex& a, const ScreenVertex& b) {
   return (dy > 0 || (dy == 0 && dx < 0)) ? 0 : -1;
 }
 
+// floor(a / b) and ceil(a / b) for b > 0, any sign of a.
+inline int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+inline int64_t ceil_div(int64_t a, int64_t b) { return a >= 0 ? (a + b - 1) / b : -(-a / b); }
+
+// Narrows [lo, hi] to the offsets t with w + t * step >= 0.
+inline void narrow_span(int64_t w, int64_t step, int64_t& lo, int64_t& hi) {
+  if (step > 0)
+    lo = std::max(lo, ceil_div(-w, step));
+  else if (step < 0)
+    hi = std::min(hi, floor_div(w, -step));
+  else if (w < 0)
+    hi = lo - 1;
+}
+
 void draw(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, int32_t triangle, GBuffer& g) {
   int64_t area = edge(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
   if (area == 0) return;
@@ -98,22 +112,33 @@ void draw(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, int32_t triangle, G
   int64_t row1 = edge(v2.x, v2.y, v0.x, v0.y, px, py);
   int64_t row2 = edge(v0.x, v0.y, v1.x, v1.y, px, py);
   const double inv_area = 1.0 / double(area);
-  for (int y = y0; y <= y1; ++y, row0 += dy0, row1 += dy1, row2 += dy2) {
-    int64_t w0 = row0, w1 = row1, w2 = row2;
-    const size_t base = size_t(y) * size_t(g.width);
-    for (int x = x0; x <= x1; ++x, w0 += dx0, w1 += dx1, w2 += dx2) {
-      if (w0 + bias0 < 0 || w1 + bias1 < 0 || w2 + bias2 < 0) continue;
-      // Screen-space weights, then the perspective-correct ones (weights / z, normalised).
-      const float q0 = float(double(w0) * inv_area) * v0.inv_z;
-      const float q1 = float(double(w1) * inv_area) * v1.inv_z;
-      const float q2 = float(double(w2) * inv_area) * v2.inv_z;
-      const float inv_z = q0 + q1 + q2;
-      const size_t i = base + size_t(x);
+  // 1/z is affine in the image: its value at the first pixel and its steps along x and y.
+  const double iz0 = v0.inv_z * inv_area, iz1 = v1.inv_z * inv_area, iz2 = v2.inv_z * inv_area;
+  const double iz_dx = double(dx0) * iz0 + double(dx1) * iz1 + double(dx2) * iz2;
+  const double iz_dy = double(dy0) * iz0 + double(dy1) * iz1 + double(dy2) * iz2;
+  double iz_row = double(row0) * iz0 + double(row1) * iz1 + double(row2) * iz2;
+  const int64_t width = x1 - x0;
+  for (int y = y0; y <= y1; ++y, row0 += dy0, row1 += dy1, row2 += dy2, iz_row += iz_dy) {
+    // The row's covered span, from the three edge inequalities w + t * dx + bias >= 0 in the
+    // pixel offset t (exact integer arithmetic, so no per-pixel edge tests are needed).
+    int64_t lo = 0, hi = width;
+    narrow_span(row0 + bias0, dx0, lo, hi);
+    narrow_span(row1 + bias1, dx1, lo, hi);
+    narrow_span(row2 + bias2, dx2, lo, hi);
+    if (lo > hi) continue;
+    const size_t base = size_t(y) * size_t(g.width) + size_t(x0);
+    double iz = iz_row + double(lo) * iz_dx;
+    for (int64_t t = lo; t <= hi; ++t, iz += iz_dx) {
+      const size_t i = base + size_t(t);
+      const float inv_z = float(iz);
       if (!(inv_z > g.inv_depth[i])) continue;
       g.inv_depth[i] = inv_z;
       g.triangle[i] = triangle;
-      const Eigen::Vector3f b = (q0 * v0.b + q1 * v1.b + q2 * v2.b) / inv_z;
-      g.barycentric[i] = {b.y(), b.z()};
+      // Perspective-correct weights: the screen-space ones divided by z, normalised.
+      const double q0 = double(row0 + t * dx0) * iz0, q1 = double(row1 + t * dx1) * iz1, q2 = double(row2 + t * dx2) * iz2;
+      const double sum = q0 + q1 + q2;
+      const Eigen::Vector3d b = (q0 * v0.b.cast<double>() + q1 * v1.b.cast<double>() + q2 * v2.b.cast<double>()) / sum;
+      g.barycentric[i] = {float(b.y()), float(b.z())};
     }
   }
 }

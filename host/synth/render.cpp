@@ -1,6 +1,7 @@
 #include "host/synth/render.h"
 
 #include "host/synth/rasterizer.h"
+#include "host/synth/shading.h"
 
 namespace odam::synth {
 
@@ -13,14 +14,12 @@ Pinhole supersampled(const Pinhole& c, int s) {
 
 Frame render_frame(const Scene& scene, const Eigen::Matrix4d& t_wc, const Pinhole& camera, int supersample) {
   thread_local GBuffer g;
-  thread_local LinearImage linear;
   Frame f;
   const Eigen::Vector3f eye = t_wc.block<3, 1>(0, 3).cast<float>();
   rasterize(scene.mesh, t_wc, camera, g);
   f.instance = instance_ids(g, scene.mesh);
   if (supersample > 1) rasterize(scene.mesh, t_wc, supersampled(camera, supersample), g);
-  shade(g, scene.mesh, scene.lighting, eye, linear);
-  f.rgb = resolve_srgb(linear, supersample);
+  f.rgb = shade_srgb(g, supersample, scene.mesh, scene.lighting, eye);
   return f;
 }
 

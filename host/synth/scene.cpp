@@ -20,7 +20,7 @@ Eigen::Isometry3f placement(const Eigen::Vector3f& base, float yaw) {
   return Eigen::Translation3f(base) * Eigen::AngleAxisf(yaw, V::UnitZ());
 }
 
-// Floor, walls (as slabs just outside the room), ceiling and skirting boards.
+// Floor, walls, ceiling and skirting boards.
 void add_shell(Mesh& m, const RoomLayout& room, Rng& rng) {
   const V e = room.extent;
   const double floor_kind = rng.uniform();
@@ -34,19 +34,20 @@ void add_shell(Mesh& m, const RoomLayout& room, Rng& rng) {
   } else {
     floor = make_surface(m, fabric_colour(rng), Pattern::Carpet);
   }
-  add_box(m, V(-0.1f, -0.1f, -0.05f), V(e.x() + 0.1f, e.y() + 0.1f, 0), floor);
+  // Single quads facing into the room: the shell covers every frame, so no hidden faces.
+  add_quad(m, {V(0, 0, 0), V(e.x(), 0, 0), V(e.x(), e.y(), 0), V(0, e.y(), 0)}, V::UnitZ(), floor);
   const V paint = wall_colour(rng);
   const int accent = rng.chance(0.25) ? rng.integer(0, 3) : -1;
   const V accent_paint = vary(fabric_colour(rng), rng, 0.1f) * 1.5f;
+  const std::array<V, 4> corner{V(0, 0, 0), V(e.x(), 0, 0), V(e.x(), e.y(), 0), V(0, e.y(), 0)};
   for (int w = 0; w < 4; ++w) {
     const Surface s = make_surface(m, w == accent ? accent_paint.cwiseMin(1.f) : paint, Pattern::Plaster);
-    const V lo = w == 0 ? V(0, -0.1f, 0) : w == 1 ? V(e.x(), 0, 0) : w == 2 ? V(0, e.y(), 0) : V(-0.1f, 0, 0);
-    const V hi = w == 0 ? V(e.x(), 0, e.z()) : w == 1 ? V(e.x() + 0.1f, e.y(), e.z())
-                 : w == 2 ? V(e.x(), e.y() + 0.1f, e.z()) : V(0, e.y(), e.z());
-    add_box(m, lo, hi, s);
+    const V a = corner[size_t(w)], b = corner[size_t((w + 1) % 4)], up(0, 0, e.z());
+    const V inward = V::UnitZ().cross(b - a).normalized();
+    add_quad(m, {a, b, b + up, a + up}, inward, s);
   }
-  add_box(m, V(-0.1f, -0.1f, e.z()), V(e.x() + 0.1f, e.y() + 0.1f, e.z() + 0.05f),
-          make_surface(m, vary(srgb(240, 240, 238), rng, 0.04f), Pattern::Plaster));
+  add_quad(m, {V(0, 0, e.z()), V(e.x(), 0, e.z()), V(e.x(), e.y(), e.z()), V(0, e.y(), e.z())}, -V::UnitZ(),
+           make_surface(m, vary(srgb(240, 240, 238), rng, 0.04f), Pattern::Plaster));
   const Surface skirting = rng.chance(0.6) ? make_surface(m, srgb(235, 235, 230)) : make_surface(m, wood_colour(rng));
   const float h = float(rng.uniform(0.06, 0.11)), t = 0.012f;
   add_box(m, V(0, 0, 0), V(e.x(), t, h), skirting);
@@ -86,9 +87,8 @@ double rounded(double v) { return std::round(v * 1e6) / 1e6; }
 
 Scene build_room_scene(const RoomLayout& room) {
   Scene scene;
-  Rng rng(room.finish);
-  add_shell(scene.mesh, room, rng);
-  add_lights(scene.mesh, scene.lighting, room, rng);
+  // Objects first and the room's shell last: the rasterizer draws in mesh order, and near things
+  // drawn first spare it writing pixels that would be covered again.
   for (const auto& c : room.clutter) {
     scene.mesh.append(build_clutter(c), placement(c.base, c.yaw), 0);
     if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp) scene.lighting.contact.push_back(c.footprint());
@@ -104,6 +104,9 @@ Scene build_room_scene(const RoomLayout& room) {
     g.box.yaw = std::remainder(double(o.yaw), 2 * std::numbers::pi);
     scene.objects.push_back(g);
   }
+  Rng rng(room.finish);
+  add_shell(scene.mesh, room, rng);
+  add_lights(scene.mesh, scene.lighting, room, rng);
   return scene;
 }
 

@@ -35,55 +35,64 @@ std::array<uint8_t, 4096> srgb_table() {
   return t;
 }
 
-}  // namespace
-
-void shade(const GBuffer& g, const Mesh& mesh, const Lighting& lighting, const Eigen::Vector3f& eye,
-           LinearImage& out) {
-  out.width = g.width;
-  out.height = g.height;
-  out.rgb.assign(g.triangle.size(), Eigen::Vector3f::Zero());
-  for (size_t i = 0; i < g.triangle.size(); ++i) {
-    if (g.triangle[i] < 0) continue;
-    const Triangle& t = mesh.triangles[size_t(g.triangle[i])];
-    const Vertex& a = mesh.vertices[t.v[0]];
-    const Vertex& b = mesh.vertices[t.v[1]];
-    const Vertex& c = mesh.vertices[t.v[2]];
-    const float w1 = g.barycentric[i].x(), w2 = g.barycentric[i].y(), w0 = 1 - w1 - w2;
-    const Material& m = mesh.materials[t.material];
-    const Eigen::Vector3f colour = w0 * a.colour + w1 * b.colour + w2 * c.colour;
-    if (m.pattern == Pattern::Unlit || m.pattern == Pattern::Emissive) {
-      out.rgb[i] = colour;
-      continue;
-    }
-    const Eigen::Vector3f p = w0 * a.position + w1 * b.position + w2 * c.position;
-    const Eigen::Vector3f tex = w0 * a.tex + w1 * b.tex + w2 * c.tex;
-    Eigen::Vector3f n = (w0 * a.normal + w1 * b.normal + w2 * c.normal).normalized();
-    if (n.dot(eye - p) < 0) n = -n;  // surfaces are two-sided: light the side we see
-    float ambient = (0.8f + 0.2f * n.z()) * crease_factor(p);
-    if (n.z() > 0.9f && p.z() < 0.02f) ambient *= contact_factor(lighting.contact, p);
-    Eigen::Vector3f light = lighting.ambient * ambient;
-    for (const PointLight& l : lighting.lights) {
-      const Eigen::Vector3f d = l.position - p;
-      const float dist2 = d.squaredNorm();
-      const float lambert = std::max(0.f, n.dot(d) / std::sqrt(dist2));
-      light += l.colour * (lambert / (1.f + dist2 / (l.reach * l.reach)));
-    }
-    out.rgb[i] = albedo(m, colour, tex).cwiseProduct(light) * lighting.exposure;
+// The linear colour of the surface seen at barycentric (w1, w2) of triangle `tri`.
+Eigen::Vector3f shade_point(const Mesh& mesh, const Lighting& lighting, const Eigen::Vector3f& eye, int32_t tri,
+                            float w1, float w2) {
+  const Triangle& t = mesh.triangles[size_t(tri)];
+  const Vertex& a = mesh.vertices[t.v[0]];
+  const Vertex& b = mesh.vertices[t.v[1]];
+  const Vertex& c = mesh.vertices[t.v[2]];
+  const float w0 = 1 - w1 - w2;
+  const Material& m = mesh.materials[t.material];
+  const Eigen::Vector3f colour = w0 * a.colour + w1 * b.colour + w2 * c.colour;
+  if (m.pattern == Pattern::Unlit || m.pattern == Pattern::Emissive) return colour;
+  const Eigen::Vector3f p = w0 * a.position + w1 * b.position + w2 * c.position;
+  const Eigen::Vector3f tex = w0 * a.tex + w1 * b.tex + w2 * c.tex;
+  Eigen::Vector3f n = (w0 * a.normal + w1 * b.normal + w2 * c.normal).normalized();
+  if (n.dot(eye - p) < 0) n = -n;  // surfaces are two-sided: light the side we see
+  float ambient = (0.8f + 0.2f * n.z()) * crease_factor(p);
+  if (n.z() > 0.9f && p.z() < 0.02f) ambient *= contact_factor(lighting.contact, p);
+  Eigen::Vector3f light = lighting.ambient * ambient;
+  for (const PointLight& l : lighting.lights) {
+    const Eigen::Vector3f d = l.position - p;
+    const float dist2 = d.squaredNorm();
+    const float lambert = std::max(0.f, n.dot(d) / std::sqrt(dist2));
+    light += l.colour * (lambert / (1.f + dist2 / (l.reach * l.reach)));
   }
+  return albedo(m, colour, tex).cwiseProduct(light) * lighting.exposure;
 }
 
-std::vector<uint8_t> resolve_srgb(const LinearImage& in, int factor) {
+}  // namespace
+
+std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, const Lighting& lighting,
+                                const Eigen::Vector3f& eye) {
   static const std::array<uint8_t, 4096> table = srgb_table();
-  const int w = in.width / factor, h = in.height / factor;
+  const int w = g.width / factor, h = g.height / factor, n = factor * factor;
   std::vector<uint8_t> out(size_t(w) * size_t(h) * 3);
-  const float norm = 4095.f / float(factor * factor);
+  std::vector<size_t> samples(static_cast<size_t>(n));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
+      bool uniform = true;
+      for (int k = 0; k < n; ++k) {
+        samples[size_t(k)] = size_t(y * factor + k / factor) * size_t(g.width) + size_t(x * factor + k % factor);
+        uniform = uniform && g.triangle[samples[size_t(k)]] == g.triangle[samples[0]];
+      }
       Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-      for (int dy = 0; dy < factor; ++dy)
-        for (int dx = 0; dx < factor; ++dx) sum += in.rgb[size_t(y * factor + dy) * size_t(in.width) + size_t(x * factor + dx)];
+      const int32_t tri = g.triangle[samples[0]];
+      if (uniform) {
+        // One triangle under the whole pixel: shade once, where the samples' mean is.
+        if (tri >= 0) {
+          Eigen::Vector2f b = Eigen::Vector2f::Zero();
+          for (size_t s : samples) b += g.barycentric[s];
+          sum = float(n) * shade_point(mesh, lighting, eye, tri, b.x() / float(n), b.y() / float(n));
+        }
+      } else {
+        // An edge: every sample, averaged (anti-aliasing).
+        for (size_t s : samples)
+          if (g.triangle[s] >= 0) sum += shade_point(mesh, lighting, eye, g.triangle[s], g.barycentric[s].x(), g.barycentric[s].y());
+      }
       for (int ch = 0; ch < 3; ++ch) {
-        const int q = int(std::clamp(sum[ch] * norm + 0.5f, 0.f, 4095.f));
+        const int q = int(std::clamp(sum[ch] * (4095.f / float(n)) + 0.5f, 0.f, 4095.f));
         out[(size_t(y) * size_t(w) + size_t(x)) * 3 + size_t(ch)] = table[size_t(q)];
       }
     }

@@ -24,18 +24,11 @@ struct Lighting {
   float exposure = 1;
 };
 
-// Linear RGB, row-major.
-struct LinearImage {
-  int width = 0, height = 0;
-  std::vector<Eigen::Vector3f> rgb;
-};
-
-// Shades every covered pixel of `g`; empty pixels are black.
-void shade(const GBuffer& g, const Mesh& mesh, const Lighting& lighting, const Eigen::Vector3f& eye,
-           LinearImage& out);
-
-// 8-bit sRGB, each output pixel the mean of a factor x factor block of `in`.
-std::vector<uint8_t> resolve_srgb(const LinearImage& in, int factor);
+// 8-bit sRGB of the frame (width / factor x height / factor): each pixel from its factor x factor
+// samples of `g`, shaded once where one triangle covers them all and each one at edges, so
+// silhouettes are anti-aliased at little cost. Empty samples are black.
+std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, const Lighting& lighting,
+                                const Eigen::Vector3f& eye);
 
 // The instance id of each pixel's triangle (0 where none).
 std::vector<uint16_t> instance_ids(const GBuffer& g, const Mesh& mesh);
