@@ -10,10 +10,10 @@ namespace {
 
 using V = Eigen::Vector3f;
 
-// Four legs standing at the corners of [-hx, hx] x [-hy, hy], from z = 0 to `top`.
-void add_legs(Mesh& m, float hx, float hy, float top, float thick, bool round, const Surface& s) {
+// Four legs standing at the corners of [x0 - hx, x0 + hx] x [-hy, hy], from z = 0 to `top`.
+void add_legs(Mesh& m, float hx, float hy, float top, float thick, bool round, const Surface& s, float x0 = 0) {
   for (int i = 0; i < 4; ++i) {
-    const float x = (i & 1) ? hx - thick : -hx, y = (i & 2) ? hy - thick : -hy;
+    const float x = x0 + ((i & 1) ? hx - thick : -hx), y = (i & 2) ? hy - thick : -hy;
     if (round)
       add_cylinder(m, thick / 2, top, s, at(x + thick / 2, y + thick / 2, 0), 10);
     else
@@ -105,30 +105,48 @@ Mesh build_sofa(const Eigen::Vector3f& size, Rng& rng) {
   const float foot = float(rng.uniform(0.04, 0.12));
   const float arm_w = float(rng.uniform(0.08, 0.2)), arm_h = top * float(rng.uniform(0.5, 0.72));
   const float back_d = float(rng.uniform(0.14, 0.24)), seat_h = std::min(0.44f, top * 0.55f);
-  const float cushion = float(rng.uniform(0.1, 0.16));
-  add_legs(m, hx * 0.95f, hy * 0.95f, foot, 0.05f, rng.chance(0.5), feet);
-  add_box(m, V(-hx, -hy + arm_w, foot), V(hx, hy - arm_w, seat_h - cushion), cloth);
+  const float cushion = float(rng.uniform(0.1, 0.16)), back_t = float(rng.uniform(0.1, 0.16));
+  const Surface pillows = rng.chance(0.7) ? cloth : make_surface(m, vary(cloth.colour, rng, 0.3f), Pattern::Fabric);
+  // A deep sofa is an L: a normal seat `depth` deep and a chaise running to the front on one side.
+  const bool chaise = size.x() > 1.25f;
+  const float depth = chaise ? float(rng.uniform(0.8, 1.0)) : size.x();
+  const float side = rng.chance(0.5) ? 1.f : -1.f, inner = hy - arm_w;
+  const float chaise_w = chaise ? std::min(float(rng.uniform(0.6, 0.9)), inner) : 0.f;
+  // The seat's y range outside the chaise, and the chaise's.
+  const float y_lo = side > 0 ? -inner : -inner + chaise_w, y_hi = side > 0 ? inner - chaise_w : inner;
+  const float front = -hx + depth;
+  add_legs(m, depth / 2 * 0.95f, hy * 0.95f, foot, 0.05f, false, feet, -hx + depth / 2);
+  add_box(m, V(-hx, -inner, foot), V(front, inner, seat_h - cushion), cloth);
+  if (chaise) {
+    const float c0 = side > 0 ? inner - chaise_w : -inner, c1 = side > 0 ? inner : -inner + chaise_w;
+    add_box(m, V(front, c0, foot), V(hx, c1, seat_h - cushion), cloth);
+    for (float y : {c0, c1 - 0.05f}) add_box(m, V(hx - 0.06f, y, 0), V(hx - 0.01f, y + 0.05f, foot), feet);
+    const float chaise_depth = size.x() - back_d;
+    add_superquadric(m, V(chaise_depth / 2, chaise_w / 2 - 0.005f, cushion / 2), 0.25f, 0.25f, cloth,
+                     at(hx - chaise_depth / 2, (c0 + c1) / 2, seat_h - cushion / 2));
+  }
   const bool rounded_arms = rng.chance(0.5);
   for (float y : {-hy + arm_w / 2, hy - arm_w / 2}) {
+    // The arm on the chaise side runs its full length.
+    const float x1 = (chaise && (y > 0) == (side > 0)) ? hx : front;
     if (rounded_arms)
-      add_superquadric(m, V(hx, arm_w / 2, (arm_h - foot) / 2), 0.3f, 0.3f, cloth, at(0, y, (arm_h + foot) / 2));
+      add_superquadric(m, V((x1 + hx) / 2, arm_w / 2, (arm_h - foot) / 2), 0.3f, 0.3f, cloth,
+                       at((x1 - hx) / 2, y, (arm_h + foot) / 2));
     else
-      add_box(m, V(-hx, y - arm_w / 2, foot), V(hx, y + arm_w / 2, arm_h), cloth);
+      add_box(m, V(-hx, y - arm_w / 2, foot), V(x1, y + arm_w / 2, arm_h), cloth);
   }
-  add_box(m, V(-hx, -hy + arm_w, foot), V(-hx + back_d, hy - arm_w, top * 0.8f), cloth);
-  // Seat and back cushions, side by side between the arms.
-  const int n = size.y() > 1.5f ? rng.integer(2, 3) : rng.integer(1, 2);
-  const float inner = 2 * (hy - arm_w) / float(n), back_t = float(rng.uniform(0.1, 0.16));
-  const Surface pillows = rng.chance(0.7) ? cloth : make_surface(m, vary(cloth.colour, rng, 0.3f), Pattern::Fabric);
-  for (int i = 0; i < n; ++i) {
-    const float y = -hy + arm_w + inner * (float(i) + 0.5f);
-    const float seat_depth = 2 * hx - back_d;
-    add_superquadric(m, V(seat_depth / 2, inner / 2 - 0.005f, cushion / 2), 0.25f, 0.25f, cloth,
-                     at(hx - seat_depth / 2, y, seat_h - cushion / 2));
-    const float lo = seat_h, hi = top;
-    add_superquadric(m, V(back_t / 2, inner / 2 - 0.005f, (hi - lo) / 2), 0.3f, 0.3f, pillows,
-                     at(-hx + back_d + back_t / 2 - 0.02f, y, (hi + lo) / 2));
-  }
+  add_box(m, V(-hx, -inner, foot), V(-hx + back_d, inner, top * 0.8f), cloth);
+  // Seat cushions side by side beside the chaise, back cushions along the whole back.
+  const int n = (y_hi - y_lo) > 1.3f ? rng.integer(2, 3) : rng.integer(1, 2);
+  const float w = (y_hi - y_lo) / float(n), seat_depth = depth - back_d;
+  for (int i = 0; i < n; ++i)
+    add_superquadric(m, V(seat_depth / 2, w / 2 - 0.005f, cushion / 2), 0.25f, 0.25f, cloth,
+                     at(front - seat_depth / 2, y_lo + w * (float(i) + 0.5f), seat_h - cushion / 2));
+  const int nb = chaise ? n + 1 : n;
+  const float wb = 2 * inner / float(nb);
+  for (int i = 0; i < nb; ++i)
+    add_superquadric(m, V(back_t / 2, wb / 2 - 0.005f, (top - seat_h) / 2), 0.3f, 0.3f, pillows,
+                     at(-hx + back_d + back_t / 2 - 0.02f, -inner + wb * (float(i) + 0.5f), (top + seat_h) / 2));
   return m;
 }
 

@@ -25,11 +25,11 @@ Mesh build_table(const Eigen::Vector3f& size, Rng& rng) {
   const Surface frame = rng.chance(0.5) ? wood : make_surface(m, metal_colour(rng));
   const float t = float(rng.uniform(0.025, 0.05));
   const int variant = rng.integer(0, 3);
-  if (variant == 2) {
-    // A pedestal table: round (or oval) top on a column and a foot.
-    const bool round = std::abs(hx - hy) < 0.25f * std::max(hx, hy);
-    add_superquadric(m, V(hx, hy, t / 2), 0.1f, round ? 1.f : 0.4f, wood, at(0, 0, top - t / 2), 4, 32);
-    const float r = 0.3f * std::min(hx, hy);
+  const bool roundish = std::abs(hx - hy) < 0.3f * std::max(hx, hy);
+  if (variant == 2 && roundish) {
+    // A pedestal table: a round (or oval) top on a column and a foot.
+    add_superquadric(m, V(hx, hy, t / 2), 0.1f, rng.chance(0.7) ? 1.f : 0.4f, wood, at(0, 0, top - t / 2), 4, 32);
+    const float r = 0.45f * std::min(hx, hy);
     add_cylinder(m, 0.05f, top - t, frame, at(0, 0, 0.03f), 12);
     add_superquadric(m, V(r, r, 0.015f), 0.2f, 1.f, frame, at(0, 0, 0.015f), 4, 20);
     return m;

@@ -16,7 +16,9 @@ struct Frame {
 
 // `supersample` s renders the colour at s x s samples per pixel and averages them (anti-aliased
 // edges); the instance image always samples the pixel centre, exactly once.
-Frame render_frame(const Scene& scene, const Eigen::Matrix4d& t_wc, const Pinhole& camera, int supersample);
+// `frame` (the frame id) varies the sensor's exposure drift and noise.
+Frame render_frame(const Scene& scene, const Eigen::Matrix4d& t_wc, const Pinhole& camera, int supersample,
+                   int frame = 0);
 
 // The camera with s x s pixels in place of each pixel, sample centres spread evenly inside it.
 Pinhole supersampled(const Pinhole& camera, int s);

@@ -78,7 +78,18 @@ void add_lights(Mesh& m, Lighting& lighting, const RoomLayout& room, Rng& rng) {
       lighting.lights.push_back({centre, V(0.9f, 0.95f, 1.05f) * float(rng.uniform(0.15, 0.4)), 2.0f});
     }
   lighting.ambient = V(1, 1, 1) * float(rng.uniform(0.25, 0.4));
-  lighting.exposure = float(rng.uniform(0.85, 1.1));
+}
+
+Sensor random_sensor(Rng& rng) {
+  Sensor s;
+  s.exposure = float(rng.uniform(0.85, 1.15));
+  s.drift = float(rng.uniform(0.0, 0.12));
+  s.drift_period = float(rng.uniform(80, 300));
+  s.drift_phase = float(rng.uniform(0, 6.2831853));
+  s.white_balance = Eigen::Vector3f(float(rng.uniform(0.92, 1.08)), 1.f, float(rng.uniform(0.9, 1.1)));
+  s.vignetting = float(rng.uniform(0.0, 0.3));
+  s.noise = float(rng.uniform(1.0, 4.0));
+  return s;
 }
 
 double rounded(double v) { return std::round(v * 1e6) / 1e6; }
@@ -107,6 +118,8 @@ Scene build_room_scene(const RoomLayout& room) {
   Rng rng(room.finish);
   add_shell(scene.mesh, room, rng);
   add_lights(scene.mesh, scene.lighting, room, rng);
+  scene.sensor = random_sensor(rng);
+  for (const auto& l : scene.lighting.lights) scene.lighting.shadows.push_back(render_shadow_cube(scene.mesh, l.position));
   return scene;
 }
 

@@ -19,6 +19,7 @@ struct GtObject {
 struct Scene {
   Mesh mesh;
   Lighting lighting;
+  Sensor sensor;
   std::vector<GtObject> objects;
 };
 

@@ -26,7 +26,7 @@ std::string encode(const std::string& ext, const cv::Mat& image, const std::vect
 
 void write_frame(const std::filesystem::path& dir, int i, const Scene& scene, const Eigen::Matrix4d& pose,
                  const SequenceOptions& o) {
-  const Frame f = render_frame(scene, pose, o.camera, o.supersample);
+  const Frame f = render_frame(scene, pose, o.camera, o.supersample, i);
   const int w = o.camera.width, h = o.camera.height;
   const std::string id = std::to_string(i);
   cv::Mat bgr(h, w, CV_8UC3);

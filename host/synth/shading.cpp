@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "host/synth/noise.h"
 #include "host/synth/textures.h"
 
 namespace odam::synth {
@@ -53,21 +54,28 @@ Eigen::Vector3f shade_point(const Mesh& mesh, const Lighting& lighting, const Ei
   float ambient = (0.8f + 0.2f * n.z()) * crease_factor(p);
   if (n.z() > 0.9f && p.z() < 0.02f) ambient *= contact_factor(lighting.contact, p);
   Eigen::Vector3f light = lighting.ambient * ambient;
-  for (const PointLight& l : lighting.lights) {
+  for (size_t k = 0; k < lighting.lights.size(); ++k) {
+    const PointLight& l = lighting.lights[k];
     const Eigen::Vector3f d = l.position - p;
     const float dist2 = d.squaredNorm();
     const float lambert = std::max(0.f, n.dot(d) / std::sqrt(dist2));
-    light += l.colour * (lambert / (1.f + dist2 / (l.reach * l.reach)));
+    if (lambert == 0) continue;
+    const float reach = k < lighting.shadows.size() ? lighting.shadows[k].light_reaching(p, n) : 1.f;
+    light += l.colour * (reach * lambert / (1.f + dist2 / (l.reach * l.reach)));
   }
-  return albedo(m, colour, tex).cwiseProduct(light) * lighting.exposure;
+  return albedo(m, colour, tex).cwiseProduct(light);
 }
 
 }  // namespace
 
 std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, const Lighting& lighting,
-                                const Eigen::Vector3f& eye) {
+                                const Sensor& sensor, int frame, const Eigen::Vector3f& eye) {
   static const std::array<uint8_t, 4096> table = srgb_table();
   const int w = g.width / factor, h = g.height / factor, n = factor * factor;
+  const float exposure = sensor.exposure * (1 + sensor.drift * std::sin(6.2831853f * float(frame) / sensor.drift_period +
+                                                                          sensor.drift_phase));
+  const Eigen::Vector3f gain = sensor.white_balance * (exposure * 4095.f / float(n));
+  const float cx = 0.5f * float(w - 1), cy = 0.5f * float(h - 1), corner2 = cx * cx + cy * cy;
   std::vector<uint8_t> out(size_t(w) * size_t(h) * 3);
   std::vector<size_t> samples(static_cast<size_t>(n));
   for (int y = 0; y < h; ++y)
@@ -91,9 +99,13 @@ std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, 
         for (size_t s : samples)
           if (g.triangle[s] >= 0) sum += shade_point(mesh, lighting, eye, g.triangle[s], g.barycentric[s].x(), g.barycentric[s].y());
       }
+      const float r2 = ((float(x) - cx) * (float(x) - cx) + (float(y) - cy) * (float(y) - cy)) / corner2;
+      const float falloff = 1 - sensor.vignetting * r2 * r2;
       for (int ch = 0; ch < 3; ++ch) {
-        const int q = int(std::clamp(sum[ch] * (4095.f / float(n)) + 0.5f, 0.f, 4095.f));
-        out[(size_t(y) * size_t(w) + size_t(x)) * 3 + size_t(ch)] = table[size_t(q)];
+        const int q = int(std::clamp(sum[ch] * gain[ch] * falloff + 0.5f, 0.f, 4095.f));
+        const float noise = sensor.noise * (2 * lattice_hash(x, y, frame, uint32_t(ch)) - 1);
+        out[(size_t(y) * size_t(w) + size_t(x)) * 3 + size_t(ch)] =
+            uint8_t(std::clamp(std::lround(float(table[size_t(q)]) + noise), 0l, 255l));
       }
     }
   return out;

@@ -8,6 +8,7 @@
 #include "host/synth/footprint.h"
 #include "host/synth/mesh.h"
 #include "host/synth/rasterizer.h"
+#include "host/synth/shadows.h"
 
 namespace odam::synth {
 
@@ -20,15 +21,28 @@ struct PointLight {
 struct Lighting {
   Eigen::Vector3f ambient{0.3f, 0.3f, 0.3f};
   std::vector<PointLight> lights;
+  std::vector<ShadowCube> shadows;  // one per light, or none (no shadows)
   std::vector<Footprint> contact;  // the floor darkens under and around these (contact shadows)
-  float exposure = 1;
 };
 
-// 8-bit sRGB of the frame (width / factor x height / factor): each pixel from its factor x factor
-// samples of `g`, shaded once where one triangle covers them all and each one at edges, so
-// silhouettes are anti-aliased at little cost. Empty samples are black.
+// The camera's own look: an exposure that drifts slowly over the scan (auto exposure), a white
+// balance, darker image corners, and sensor noise that differs from frame to frame.
+struct Sensor {
+  float exposure = 1;
+  float drift = 0;            // relative amplitude of the exposure drift
+  float drift_period = 200;   // frames
+  float drift_phase = 0;      // radians
+  Eigen::Vector3f white_balance{1, 1, 1};
+  float vignetting = 0;       // relative darkening in the image corners
+  float noise = 0;            // amplitude of the per-pixel noise, in 8-bit levels
+};
+
+// 8-bit sRGB of frame `frame` (width / factor x height / factor): each pixel from its factor x
+// factor samples of `g`, shaded once where one triangle covers them all and each one at edges,
+// so silhouettes are anti-aliased at little cost; then the sensor's gain and noise. Empty
+// samples are black.
 std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, const Lighting& lighting,
-                                const Eigen::Vector3f& eye);
+                                const Sensor& sensor, int frame, const Eigen::Vector3f& eye);
 
 // The instance id of each pixel's triangle (0 where none).
 std::vector<uint16_t> instance_ids(const GBuffer& g, const Mesh& mesh);

@@ -93,9 +93,10 @@ std::vector<Knot> waypoints(const ScanArea& a, int count, Rng& rng) {
     const bool object = !a.targets.empty() && (a.backdrops.empty() || rng.chance(0.8));
     if (object) {
       size_t pick = size_t(rng.integer(0, int(a.targets.size()) - 1));
-      for (int t = 0; t < 8; ++t) {
+      // Scans look at things from a step or two away: prefer targets 1.2 m off or more.
+      for (int t = 0; t < 12; ++t) {
         const double d = (a.targets[pick].head<2>().cast<double>() - knot.p.head<2>()).norm();
-        if (pick != last_target && d > 0.9) break;
+        if (pick != last_target && d > (t < 8 ? 1.2 : 0.7)) break;
         pick = size_t(rng.integer(0, int(a.targets.size()) - 1));
       }
       last_target = pick;
