@@ -8,4 +8,7 @@ if(host_sources)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
   target_include_directories(odam_host PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(odam_host PRIVATE ${OpenCV_LIBS})
+  # The back-end's least squares (backend/fit.cpp).
+  find_package(Ceres REQUIRED)
+  target_link_libraries(odam_host PUBLIC Ceres::ceres)
 endif()

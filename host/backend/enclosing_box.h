@@ -1,0 +1,25 @@
+#pragma once
+// The minimum yaw-oriented box around a super-quadric, as the released code reports it: its z
+// extent is the surface's z range, and its footprint is the minimum-area rectangle among those
+// aligned with an edge of the footprint's convex hull (the minimum-area rectangle has a side on
+// the hull). The box is turned to the one of its four equivalent yaws nearest the object's.
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "host/backend/superquadric.h"
+#include "host/eval/box3d.h"
+
+namespace odam::backend {
+
+// Convex hull of 2D points, counter-clockwise, without repeated or collinear points.
+std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);
+
+// The box of world points; `yaw_hint` picks among the four equivalent yaws and wins ties within
+// 1% of the area (so that a round footprint, or sampling noise in the hull, does not turn the box).
+eval::Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hint);
+
+// The box of the super-quadric, from a dense equal-distance grid plus the six axis tips.
+eval::Box3D enclosing_box(const SuperQuadric& q);
+
+}  // namespace odam::backend

@@ -1,0 +1,158 @@
+#include "host/backend/fit.h"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "host/backend/box_cost.h"
+#include "host/backend/enclosing_box.h"
+#include "host/backend/prior_cost.h"
+#include "host/backend/sampling.h"
+
+namespace odam::backend {
+namespace {
+
+constexpr double kMinAxis = 0.01;  // m: semi-axes stay above 1 cm
+constexpr double kMaxAxis = 10;    // m
+
+Eigen::Vector2d representation_epsilon(Representation r) {
+  switch (r) {
+    case Representation::Cuboid: return {kMinEpsilon, kMinEpsilon};
+    case Representation::Ellipsoid: return {1, 1};
+    case Representation::SuperQuadric: break;
+  }
+  return {0.9, 0.9};
+}
+
+bool finite(const std::array<double, 4>& b) {
+  return std::isfinite(b[0]) && std::isfinite(b[1]) && std::isfinite(b[2]) && std::isfinite(b[3]);
+}
+
+bool finite(const SuperQuadric& q) {
+  return q.center.allFinite() && q.rotation.allFinite() && q.axes.allFinite() && q.epsilon.allFinite();
+}
+
+template <int kRotationSize>
+ceres::CostFunction* box_cost(std::vector<SurfaceAngle> angles, std::vector<ViewGeometry> views,
+                              const Eigen::Matrix3d& k, SideLoss loss, double min_depth) {
+  auto* f = new BoxSidesCost<kRotationSize>(std::move(angles), std::move(views), k, loss, min_depth);
+  const int residuals = f->num_residuals();
+  return new ceres::AutoDiffCostFunction<BoxSidesCost<kRotationSize>, ceres::DYNAMIC, 3, kRotationSize, 3, 2>(
+      f, residuals);
+}
+
+}  // namespace
+
+std::array<bool, 4> kept_sides(const std::array<double, 4>& box, const mapping::CameraModel& cam, double border) {
+  return {box[0] > border, box[1] > border, box[2] < cam.width - border, box[3] < cam.height - border};
+}
+
+bool usable(const View& v, const mapping::CameraModel& cam, double border) {
+  if (!v.t_wc.allFinite() || !finite(v.box) || !(v.box[2] > v.box[0]) || !(v.box[3] > v.box[1])) return false;
+  const std::array<bool, 4> kept = kept_sides(v.box, cam, border);
+  return kept[0] || kept[1] || kept[2] || kept[3];
+}
+
+SuperQuadric initial_shape(const mapping::TrackEstimate& average, Representation r) {
+  const Eigen::Vector3d dims(average.dims[0], average.dims[1], average.dims[2]);
+  return upright({average.t_wo[0], average.t_wo[1], average.t_wo[2]}, average.yaw_wo,
+                 (dims / 2).cwiseMax(kMinAxis), representation_epsilon(r));
+}
+
+FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, std::span<const View> views,
+                     const mapping::CameraModel& cam, const ScalePrior* prior, const FitOptions& o,
+                     const SuperQuadric* start) {
+  FitResult result;
+  result.shape = start && finite(*start) ? *start : initial_shape(average, o.representation);
+  if (o.representation != Representation::SuperQuadric) result.shape.epsilon = representation_epsilon(o.representation);
+  result.shape.axes = result.shape.axes.cwiseMax(kMinAxis).cwiseMin(kMaxAxis);
+  result.shape.epsilon = result.shape.epsilon.cwiseMax(kMinEpsilon).cwiseMin(kMaxEpsilon);
+  if (!o.full_rotation) result.shape.rotation = {0, 0, result.shape.yaw()};
+
+  std::vector<ViewGeometry> geometry;
+  for (const View& v : views) {
+    if (!usable(v, cam, o.border)) continue;
+    ViewGeometry g;
+    g.r_cw = v.t_wc.block<3, 3>(0, 0).transpose();
+    g.t_cw = -g.r_cw * v.t_wc.block<3, 1>(0, 3);
+    g.box = v.box;
+    g.kept = kept_sides(v.box, cam, o.border);
+    geometry.push_back(g);
+  }
+  result.usable_views = int(geometry.size());
+  if (result.usable_views < o.min_views || geometry.empty() || !finite(result.shape)) {
+    result.box = enclosing_box(result.shape);
+    return result;
+  }
+
+  SideLoss loss;
+  loss.kind = o.loss;
+  loss.sigma = std::sqrt(o.sigma2);
+  loss.l1_weight = 1.0 / double(geometry.size());
+  loss.cauchy_scale = o.cauchy_scale;
+
+  // Parameter blocks, optimised in place.
+  SuperQuadric& q = result.shape;
+  double yaw = q.yaw();
+  double* rotation = o.full_rotation ? q.rotation.data() : &yaw;
+  std::vector<SurfaceAngle> angles = sample_surface(q.axes, q.epsilon, o.points);
+  ceres::Problem problem;
+  ceres::CostFunction* cost = o.full_rotation ? box_cost<3>(std::move(angles), std::move(geometry), cam.k, loss, o.min_depth)
+                                              : box_cost<1>(std::move(angles), std::move(geometry), cam.k, loss, o.min_depth);
+  problem.AddResidualBlock(cost, nullptr, q.center.data(), rotation, q.axes.data(), q.epsilon.data());
+
+  const ClassPrior* p = prior && o.prior != PriorKind::None ? prior->find(class_id) : nullptr;
+  const Eigen::Vector3d mean_dims(average.dims[0], average.dims[1], average.dims[2]);
+  if (p && o.prior == PriorKind::Paper) {
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PaperPriorCost, 3, 3>(
+                                 new PaperPriorCost{p->sqrt_information, mean_dims}),
+                             nullptr, q.axes.data());
+  } else if (p && o.prior == PriorKind::Released) {
+    const Eigen::Vector3d s0 = (mean_dims.cwiseMax(2 * kMinAxis) / 2).cwiseSqrt();
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ReleasedPriorCost, 3, 3>(
+                                 new ReleasedPriorCost{p->sqrt_information, s0}),
+                             nullptr, q.axes.data());
+  }
+  for (int a = 0; a < 3; ++a) {
+    problem.SetParameterLowerBound(q.axes.data(), a, kMinAxis);
+    problem.SetParameterUpperBound(q.axes.data(), a, kMaxAxis);
+  }
+  if (o.representation == Representation::SuperQuadric) {
+    for (int e = 0; e < 2; ++e) {
+      problem.SetParameterLowerBound(q.epsilon.data(), e, kMinEpsilon);
+      problem.SetParameterUpperBound(q.epsilon.data(), e, kMaxEpsilon);
+    }
+  } else {
+    problem.SetParameterBlockConstant(q.epsilon.data());
+  }
+
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = o.iterations;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  const SuperQuadric before = q;
+  ceres::Solver::Summary summary;
+  // Pose and size first with the exponents held, then everything: from a yaw far off, free
+  // exponents would rather turn the section into a diamond (e2 -> 1.6) than turn the object.
+  int iterations = 0;
+  if (o.representation == Representation::SuperQuadric) {
+    problem.SetParameterBlockConstant(q.epsilon.data());
+    ceres::Solve(solver, &problem, &summary);
+    iterations += int(summary.iterations.size()) - 1;
+    problem.SetParameterBlockVariable(q.epsilon.data());
+  }
+  ceres::Solve(solver, &problem, &summary);
+  iterations += int(summary.iterations.size()) - 1;
+  if (!o.full_rotation) q.rotation = {0, 0, std::remainder(yaw, 2 * std::numbers::pi)};
+  if (!finite(q)) q = before;  // never hand back NaN, whatever the views were
+  result.optimised = true;
+  result.iterations = iterations;
+  result.box = enclosing_box(q);
+  return result;
+}
+
+}  // namespace odam::backend

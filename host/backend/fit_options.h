@@ -1,0 +1,49 @@
+#pragma once
+// The choices of a back-end fit: representation, scale prior, loss on the box sides, and the
+// constants of the objective (ODAM-REFERENCE.md, "Back-end"; docs/backend.md).
+#include <string>
+#include <string_view>
+
+namespace odam::backend {
+
+enum class Representation {
+  SuperQuadric,  // e1, e2 free in [0.2, 1.6]
+  Cuboid,        // e1 = e2 = 0.2
+  Ellipsoid,     // e1 = e2 = 1
+};
+
+enum class PriorKind {
+  Paper,     // -log N(dims | detector average, Sigma0): 0.5 (2a - mu0)^T Sigma0^-1 (2a - mu0)
+  Released,  // 20 (s0 - s)^T Sigma0^-1 (s0 - s), s = sqrt(a), s0 = sqrt(mu0 / 2)
+  None,
+};
+
+enum class LossKind {
+  Gaussian,  // the paper's MAP term: r^2 / (2 sigma^2) per side
+  L1,        // the released term: |r| per side, averaged over the views (smoothed within 0.5 px)
+  Robust,    // Cauchy: (c^2 / 2) log(1 + (r / (c sigma))^2), quadratic like Gaussian for small r
+};
+
+struct FitOptions {
+  Representation representation = Representation::SuperQuadric;
+  PriorKind prior = PriorKind::Paper;
+  LossKind loss = LossKind::Robust;  // chosen by measurement (docs/backend.md)
+  int iterations = 50;         // Levenberg-Marquardt iterations at most
+  int points = 1000;           // surface samples
+  int min_views = 10;          // fewer usable views: keep the detector average, not optimised
+  bool full_rotation = false;  // rotate about all three axes instead of yaw about world z
+  double sigma2 = 20;          // px^2, the assumed box-side noise (Gaussian and robust)
+  double cauchy_scale = 3;     // the robust loss's scale, in sigmas (measured: docs/backend.md)
+  double border = 20;          // px: a detected side this close to the image border is truncated
+  double min_depth = 0.5;      // m: surface points closer to the camera are not projected
+};
+
+// Names as the CLI spells them; parse_* throw std::invalid_argument listing the choices.
+std::string_view name(Representation r);
+std::string_view name(PriorKind p);
+std::string_view name(LossKind l);
+Representation parse_representation(std::string_view s);
+PriorKind parse_prior(std::string_view s);
+LossKind parse_loss(std::string_view s);
+
+}  // namespace odam::backend
