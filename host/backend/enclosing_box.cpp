@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "host/backend/mesh.h"
+#include "host/backend/sampling.h"
 
 namespace odam::backend {
 namespace {
@@ -71,12 +72,13 @@ eval::Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hi
     z_hi = std::max(z_hi, p.z());
   }
   const std::vector<Eigen::Vector2d> hull = convex_hull(std::move(xy));
-  Rectangle best = rectangle_at(hull, yaw_hint);
+  Rectangle best;
   for (size_t i = 0; i < hull.size(); ++i) {
     const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
     const Rectangle r = rectangle_at(hull, std::atan2(edge.y(), edge.x()));
-    if (r.area < best.area * (1 - kTie)) best = r;
+    if (r.area < best.area) best = r;
   }
+  if (const Rectangle hinted = rectangle_at(hull, yaw_hint); !(hinted.area > best.area * (1 + kTie))) best = hinted;
   // The rectangle turned by k * 90 degrees is the same one with its sides swapped: take the
   // turn nearest the hint.
   const double quarter = std::numbers::pi / 2;
@@ -90,7 +92,15 @@ eval::Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hi
 }
 
 eval::Box3D enclosing_box(const SuperQuadric& q) {
-  std::vector<Eigen::Vector3d> points = mesh(q, 64, 256).vertices;
+  std::vector<Eigen::Vector3d> points;
+  if (std::abs(q.rotation.x()) < 1e-12 && std::abs(q.rotation.y()) < 1e-12) {
+    // Upright: every latitude's section is the equator's shrunk by |f(cos eta, e1)| <= 1, so the
+    // footprint is the equator's, sampled densely; the z range is +-a3.
+    for (const double omega : equal_distance_grid(q.axes, q.epsilon, 2, 4096).omegas)
+      points.push_back(q.to_world(surface_point(q, SurfaceAngle::of(0, omega))));
+  } else {
+    points = mesh(q, 64, 256).vertices;
+  }
   for (int a = 0; a < 3; ++a)
     for (const double s : {-1.0, 1.0}) {
       Eigen::Vector3d tip = Eigen::Vector3d::Zero();

@@ -19,7 +19,8 @@ std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);
 // 1% of the area (so that a round footprint, or sampling noise in the hull, does not turn the box).
 eval::Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hint);
 
-// The box of the super-quadric, from a dense equal-distance grid plus the six axis tips.
+// The box of the super-quadric: of its equator's section (4096 equal-distance points) and axis
+// tips when it is upright, of a dense equal-distance grid and the tips when it is tilted.
 eval::Box3D enclosing_box(const SuperQuadric& q);
 
 }  // namespace odam::backend
