@@ -6,15 +6,14 @@
 #include <limits>
 #include <numbers>
 
+#include "host/backend/sampling.h"
+
 namespace odam::mapping {
 namespace {
 
-constexpr double kEpsilon = 0.9;    // the released super-quadric shape, both exponents
-constexpr int kEtaSteps = 24;       // latitude samples, poles included
-constexpr int kOmegaSteps = 48;     // longitude samples
-constexpr double kMinDepth = 1e-3;  // points closer than this (or behind) are not projected
-
-double signed_pow(double x, double e) { return std::copysign(std::pow(std::abs(x), e), x); }
+constexpr int kSurfacePoints = 1000;  // as the back-end samples it
+constexpr double kMinAxis = 1e-3;     // m: a degenerate size still samples
+constexpr double kMinDepth = 1e-3;    // points closer than this (or behind) are not projected
 
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 std::array<double, 3> arr(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -93,24 +92,18 @@ std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matr
   const Eigen::Vector3d t_cw = -r_cw * t_wc.block<3, 1>(0, 3);
   const Eigen::Matrix3d r_co = r_cw * r_wo;
   const Eigen::Vector3d t_co = r_cw * vec(e.t_wo) + t_cw;
-  const Eigen::Vector3d half = vec(e.dims) / 2;
+  const Eigen::Vector3d half = (vec(e.dims) / 2).cwiseMax(kMinAxis);
+  const Eigen::Vector2d epsilon(e.epsilon[0], e.epsilon[1]);
   constexpr double inf = std::numeric_limits<double>::infinity();
   double x1 = inf, y1 = inf, x2 = -inf, y2 = -inf;
-  for (int i = 0; i < kEtaSteps; ++i) {
-    const double eta = -std::numbers::pi / 2 + std::numbers::pi * i / (kEtaSteps - 1);
-    const double ce = signed_pow(std::cos(eta), kEpsilon), se = signed_pow(std::sin(eta), kEpsilon);
-    for (int j = 0; j < kOmegaSteps; ++j) {
-      const double omega = -std::numbers::pi + 2 * std::numbers::pi * j / kOmegaSteps;
-      const Eigen::Vector3d p_o(half.x() * ce * signed_pow(std::cos(omega), kEpsilon),
-                                half.y() * ce * signed_pow(std::sin(omega), kEpsilon), half.z() * se);
-      const Eigen::Vector3d p_c = r_co * p_o + t_co;
-      if (p_c.z() < kMinDepth) continue;
-      const Eigen::Vector3d uv = cam.k * (p_c / p_c.z());
-      x1 = std::min(x1, uv.x());
-      y1 = std::min(y1, uv.y());
-      x2 = std::max(x2, uv.x());
-      y2 = std::max(y2, uv.y());
-    }
+  for (const backend::SurfaceAngle& a : backend::sample_surface(half, epsilon, kSurfacePoints)) {
+    const Eigen::Vector3d p_c = r_co * backend::surface_point<double>(a, half.data(), epsilon.data()) + t_co;
+    if (p_c.z() < kMinDepth) continue;
+    const Eigen::Vector3d uv = cam.k * (p_c / p_c.z());
+    x1 = std::min(x1, uv.x());
+    y1 = std::min(y1, uv.y());
+    x2 = std::max(x2, uv.x());
+    y2 = std::max(y2, uv.y());
   }
   if (x1 > x2) return {-1, -1, -1, -1};
   return {x1, y1, x2, y2};
@@ -118,7 +111,12 @@ std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matr
 
 associator::Track reexpress(const MapTrack& track, const Eigen::Matrix4d& t_wc, const CameraModel& cam,
                             size_t max_rows) {
-  const std::array<double, 4> box = project_estimate(estimate(track), t_wc, cam);
+  return reexpress(track, estimate(track), t_wc, cam, max_rows);
+}
+
+associator::Track reexpress(const MapTrack& track, const TrackEstimate& estimate, const Eigen::Matrix4d& t_wc,
+                            const CameraModel& cam, size_t max_rows) {
+  const std::array<double, 4> box = project_estimate(estimate, t_wc, cam);
   const double azimuth = camera_azimuth(t_wc);
   const size_t first = track.observations.size() - std::min(max_rows, track.observations.size());
   associator::Track rows;

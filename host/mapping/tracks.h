@@ -30,10 +30,13 @@ struct WorldObservation {
   uint32_t frame = 0;
 };
 
+// A track's current estimate as a super-quadric: the mean of its detections (epsilon 0.9, as
+// released) or, once the back-end has fitted it, the fitted shape (host/backend/online.h).
 struct TrackEstimate {
   std::array<double, 3> t_wo{};
-  std::array<double, 3> dims{};
+  std::array<double, 3> dims{};  // full extents: semi-axes dims / 2
   double yaw_wo = 0;
+  std::array<double, 2> epsilon{0.9, 0.9};
 };
 
 struct MapTrack {
@@ -61,15 +64,18 @@ uint32_t track_class(const MapTrack& track);
 
 eval::Box3D to_box(const TrackEstimate& e);
 
-// The estimate as an epsilon = 0.9 super-quadric (semi-axes dims / 2), its surface sampled and
-// the points in front of the camera projected: min/max in pixels. All -1 when no point is in
-// front of the camera.
+// The estimate as a super-quadric (semi-axes dims / 2, its epsilon), its surface sampled at equal
+// distances (host/backend/sampling.h) and the points in front of the camera projected: min/max in
+// pixels. All -1 when no point is in front of the camera.
 std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matrix4d& t_wc, const CameraModel& cam);
 
 // The track's last `max_rows` observations in the current camera frame, each row's box replaced
-// by the projected estimate normalised by W, H and clipped to [-1, 2].
+// by the projected estimate normalised by W, H and clipped to [-1, 2]. Without an estimate, the
+// track's mean (estimate(track)) is projected.
 associator::Track reexpress(const MapTrack& track, const Eigen::Matrix4d& t_wc, const CameraModel& cam,
                             size_t max_rows = associator::kWindow);
+associator::Track reexpress(const MapTrack& track, const TrackEstimate& estimate, const Eigen::Matrix4d& t_wc,
+                            const CameraModel& cam, size_t max_rows = associator::kWindow);
 
 // Back to the world frame: the inverse of reexpress for t_wo and yaw_wo (used to check it).
 std::array<double, 3> camera_to_world(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_co);

@@ -163,7 +163,7 @@ void bench_dispatch(rt::Device& dev, int repeats) {
 int cmd_bench(const std::vector<std::string>& argv) {
   const Args a = parse(argv, {"help", "quick", "fp16"}, {"device", "repeat", "weights", "config", "python"});
   const std::string what = a.positional.size() == 1 ? a.positional[0] : "";
-  if (a.has("help") || (what != "kernels" && what != "associate")) {
+  if (a.has("help") || (what != "kernels" && what != "associate" && what != "fit")) {
     std::printf("usage: odam bench kernels [--device NAME|INDEX] [--repeat N] [--quick] [--fp16]\n"
                 "GFLOP/s of gemm, conv and attention at DETR-R50 shapes (800x1071 input) on the device, beside\n"
                 "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes;\n"
@@ -171,12 +171,17 @@ int cmd_bench(const std::vector<std::string>& argv) {
                 "usage: odam bench associate [--weights W [--config YAML]] [--python PY] [--device NAME|INDEX] [--repeat N]\n"
                 "Milliseconds per association step (60 tracks x 30 detections, 100-step histories) on the device,\n"
                 "beside the PyTorch reference (tools/python/bench_associator.py, CPU, 2 threads) in the same run;\n"
-                "random released-size weights from the reference unless --weights.\n");
+                "random released-size weights from the reference unless --weights.\n"
+                "usage: odam bench fit [--python PY] [--repeat N]\n"
+                "Milliseconds per full back-end fit of one object (1000 surface points, 100 views) with Ceres, beside\n"
+                "a PyTorch Adam implementation of the released loss (tools/python/bench_fit_adam.py) in the same run,\n"
+                "with the 3D IoU of both results.\n");
     return a.has("help") ? kExitOk : kExitBadInput;
   }
   const int repeats = a.get_int("repeat", 5);
   if (repeats < 1) throw std::invalid_argument("--repeat expects a positive integer");
   if (what == "associate") return bench_associate(a, repeats);
+  if (what == "fit") return bench_fit(a, repeats);
   Eigen::setNbThreads(2);
   rt::DeviceOptions o;
   o.device = a.get("device");

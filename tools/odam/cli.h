@@ -33,5 +33,8 @@ int cmd_detect(const std::vector<std::string>& argv);
 int cmd_profile(const std::vector<std::string>& argv);
 int cmd_eval(const std::vector<std::string>& argv);
 int cmd_associate(const std::vector<std::string>& argv);
+int cmd_fit(const std::vector<std::string>& argv);
+// The `fit` part of odam bench (tools/odam/bench_fit.cpp).
+int bench_fit(const Args& a, int repeats);
 
 }  // namespace odam::cli

@@ -20,10 +20,11 @@ struct Verb {
 const Verb kVerbs[] = {
     {"devices", odam::cli::cmd_devices, "list Vulkan devices and their capabilities"},
     {"demo", odam::cli::cmd_demo, "run a small conv + attention network on the device and check it against the CPU"},
-    {"bench", odam::cli::cmd_bench, "benchmarks: odam bench kernels|associate (beside an Eigen or PyTorch baseline)"},
+    {"bench", odam::cli::cmd_bench, "benchmarks: odam bench kernels|associate|fit (beside an Eigen or PyTorch baseline)"},
     {"detect", odam::cli::cmd_detect, "run the detector on one image: detections, and its raw outputs with --raw"},
     {"profile", odam::cli::cmd_profile, "per-dispatch GPU time of the detector on one image"},
     {"associate", odam::cli::cmd_associate, "match tracks to detections with the association GNN (log assignment, matches)"},
+    {"fit", odam::cli::cmd_fit, "fit one super-quadric per object to its posed 2D boxes (the back-end alone): map.json"},
     {"eval", odam::cli::cmd_eval, "precision/recall/F1 of a map.json against GT.json boxes (Scan2CAD protocol)"},
 };
 

@@ -192,4 +192,28 @@ inline Simulated simulate_class(int class_id, int n_views, uint32_t seed, double
   return s;
 }
 
+// A track of the views as the tracker would hold it: every observation carries the view's box and
+// frame and the detector's estimate (the average with a little per-frame jitter, seeded).
+inline mapping::MapTrack track_of(const std::vector<View>& views, const mapping::TrackEstimate& average, uint32_t class_id,
+                                  uint32_t id, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> jitter(0, 0.02);
+  mapping::MapTrack track;
+  track.id = id;
+  for (const View& v : views) {
+    mapping::WorldObservation o;
+    o.class_id = class_id;
+    o.score = 0.9;
+    o.box = v.box;
+    o.frame = v.frame;
+    for (size_t a = 0; a < 3; ++a) {
+      o.t_wo[a] = average.t_wo[a] + jitter(rng);
+      o.dims[a] = average.dims[a] * (1 + jitter(rng));
+    }
+    o.yaw_wo = average.yaw_wo + jitter(rng);
+    track.observations.push_back(o);
+  }
+  return track;
+}
+
 }  // namespace odam::backend::test

@@ -1,0 +1,50 @@
+#include "host/backend/sequence_end.h"
+
+#include <algorithm>
+
+#include "host/mapping/tracker.h"
+
+namespace odam::backend {
+namespace {
+
+double mean_score(const mapping::MapTrack& track) {
+  double sum = 0;
+  for (const mapping::WorldObservation& o : track.observations) sum += o.score;
+  return sum / double(track.observations.size());
+}
+
+}  // namespace
+
+std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, const FramePoses& poses,
+                                          const mapping::CameraModel& camera, const ScalePrior* prior,
+                                          const SequenceOptions& options, const OnlineFitter* online) {
+  const std::span<const mapping::MapTrack> tracks = store.tracks();
+  std::vector<FitResult> fits;
+  std::vector<eval::Box3D> boxes;
+  for (size_t t = 0; t < tracks.size(); ++t) {
+    const FitResult* warm = online ? online->fitted(t) : nullptr;
+    fits.push_back(fit_object(mapping::track_class(tracks[t]), mapping::estimate(tracks[t]), track_views(tracks[t], poses),
+                              camera, prior, options.fit, warm ? &warm->shape : nullptr));
+    boxes.push_back(fits.back().box);
+  }
+
+  std::vector<MappedObject> map;
+  for (const std::vector<size_t>& group : merge_groups(tracks, boxes, options.merge)) {
+    MappedObject o;
+    o.id = uint32_t(map.size());
+    o.class_id = majority_class(tracks, group);
+    const mapping::MapTrack merged = group.size() == 1 ? tracks[group[0]] : merge_tracks(tracks, group);
+    // A merged track starts again from its own detector mean, as released.
+    o.fit = group.size() == 1 ? fits[group[0]]
+                              : fit_object(o.class_id, mapping::estimate(merged), track_views(merged, poses), camera, prior,
+                                           options.fit);
+    o.frames = mapping::frame_ids(merged);
+    std::sort(o.frames.begin(), o.frames.end());
+    for (size_t t : group) o.tracks.push_back(tracks[t].id);
+    o.score = mean_score(merged);
+    map.push_back(std::move(o));
+  }
+  return map;
+}
+
+}  // namespace odam::backend

@@ -1,0 +1,26 @@
+#pragma once
+// The back-end at the end of a sequence, as one call: a full solve of every track (from its
+// online fit when there is one), merging of split tracks, and a fresh fit of each merged track.
+#include <span>
+#include <vector>
+
+#include "host/backend/fit.h"
+#include "host/backend/mapped_object.h"
+#include "host/backend/merge.h"
+#include "host/backend/online.h"
+#include "host/backend/track_views.h"
+
+namespace odam::backend {
+
+struct SequenceOptions {
+  FitOptions fit;  // the full solve
+  MergeOptions merge;
+};
+
+// The map, one object per merged group, in the order of the groups' first tracks; ids 0, 1, ...
+// `online` (optional) supplies warm starts; `poses` the pose of every frame the tracks saw.
+std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, const FramePoses& poses,
+                                          const mapping::CameraModel& camera, const ScalePrior* prior,
+                                          const SequenceOptions& options = {}, const OnlineFitter* online = nullptr);
+
+}  // namespace odam::backend

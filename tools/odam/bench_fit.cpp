@@ -1,0 +1,131 @@
+// odam bench fit: the full fit of one object (1000 surface points, 100 views) with Ceres, beside
+// a PyTorch Adam implementation of the released loss (tools/python/bench_fit_adam.py, 200
+// iterations, the released learning rates, CPU, 2 threads) on the same observations and the same
+// surface samples, in the same run. Both results are scored by their box's 3D IoU with the truth.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "host/backend/enclosing_box.h"
+#include "host/backend/fit.h"
+#include "host/backend/sampling.h"
+#include "host/backend/scale_prior.h"
+#include "tests/host/backend/scene.h"
+#include "tools/odam/bench_timing.h"
+#include "tools/odam/cli.h"
+
+namespace odam::cli {
+namespace {
+
+constexpr int kViews = 100;
+constexpr uint32_t kChair = 5;
+
+std::string adam_script() {
+  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "python" / "bench_fit_adam.py").string();
+}
+
+nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// OBS.json of the object (../shared/DESIGN.md), plus what the Adam baseline needs beyond it:
+// the surface angles, the border and depth cut, and the class's inverse covariance.
+nlohmann::json bench_input(const backend::test::Simulated& s, const mapping::CameraModel& cam,
+                           const std::vector<backend::SurfaceAngle>& angles, const backend::ClassPrior& prior,
+                           const backend::FitOptions& o, int repeats) {
+  nlohmann::json obs = nlohmann::json::array();
+  for (const backend::View& v : s.views) obs.push_back({{"T_wc", matrix_json(v.t_wc)}, {"box", v.box}, {"frame", v.frame}});
+  nlohmann::json eta = nlohmann::json::array(), omega = nlohmann::json::array();
+  for (const backend::SurfaceAngle& a : angles) eta.push_back(a.eta), omega.push_back(a.omega);
+  return {{"K", matrix_json(cam.k)},
+          {"width", cam.width},
+          {"height", cam.height},
+          {"objects",
+           {{{"class", "chair"},
+             {"init", {{"center", s.average.t_wo}, {"yaw", s.average.yaw_wo}, {"size", s.average.dims}}},
+             {"observations", obs}}}},
+          {"bench", {{"eta", eta}, {"omega", omega}, {"border", o.border}, {"min_depth", o.min_depth},
+                     {"inverse_covariance", matrix_json(prior.inverse_covariance)}, {"iterations", 200}, {"repeat", repeats}}}};
+}
+
+// Runs the Adam baseline; its last line is `adam_result {json}`. Empty (with the reason) when unavailable.
+nlohmann::json run_adam(const std::string& command, std::string& report) {
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen((command + " 2>&1").c_str(), "r"), pclose);
+  if (!p) {
+    report = "unavailable (cannot start " + command + ")";
+    return {};
+  }
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p.get())) out.append(buf, n);
+  const int status = pclose(p.release());
+  const size_t at = out.rfind("adam_result ");
+  if (status != 0 || at == std::string::npos) {
+    report = "unavailable (" + command + " failed: " + out.substr(0, out.find('\n')) + ")";
+    return {};
+  }
+  return nlohmann::json::parse(out.substr(at + 12));
+}
+
+void row(const char* what, double ms, double iou) {
+  std::printf("%-46s %9.1f ms per fit | IoU %.3f\n", what, ms, iou);
+}
+
+}  // namespace
+
+int bench_fit(const Args& a, int repeats) {
+  using namespace backend;
+  const mapping::CameraModel cam = test::camera();
+  test::Simulated s = test::simulate_class(int(kChair), kViews, 7);
+  test::add_box_noise(s.views, 5, cam, 8);
+  const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+
+  std::printf("one chair (true size %.2f x %.2f x %.2f m), %d views of %ux%u px with 5 px box noise, %d surface points;\n"
+              "start 20%% off in size, 0.3 m in position, 30 degrees in yaw (IoU %.3f)\n",
+              s.truth.size[0], s.truth.size[1], s.truth.size[2], kViews, cam.width, cam.height, FitOptions{}.points,
+              eval::iou(mapping::to_box(s.average), s.truth));
+  FitOptions released;
+  released.loss = LossKind::L1;
+  released.prior = PriorKind::Released;
+  for (const auto& [what, o] : {std::pair{"Ceres LM, robust loss + paper prior (default)", FitOptions{}},
+                               std::pair{"Ceres LM, released loss (L1 + released prior)", released}}) {
+    FitResult r;
+    const double ms = median_ms(repeats, [&] { r = fit_object(kChair, s.average, s.views, cam, &prior, o); });
+    row(what, ms, eval::iou(r.box, s.truth));
+    std::printf("%-46s %d iterations\n", "", r.iterations);
+  }
+
+  // The Adam baseline on the same observations and the same 1000 surface angles.
+  const std::string python = a.get("python", "/usr/bin/python3");
+  const auto dir = std::filesystem::temp_directory_path() / ("odam_bench_fit_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const SuperQuadric start = initial_shape(s.average, Representation::SuperQuadric);
+  const std::vector<SurfaceAngle> angles = sample_surface(start.axes, start.epsilon, FitOptions{}.points);
+  std::ofstream(dir / "bench.json") << bench_input(s, cam, angles, *prior.find(kChair), FitOptions{}, repeats).dump();
+  std::string report;
+  const nlohmann::json adam = run_adam(python + " " + adam_script() + " " + (dir / "bench.json").string(), report);
+  std::filesystem::remove_all(dir);
+  if (adam.is_null()) {
+    std::printf("%-46s %s\n", "PyTorch Adam, released loss, 200 iterations", report.c_str());
+    return kExitOk;
+  }
+  const auto v = [&](const char* key, int i) { return adam[key][size_t(i)].get<double>(); };
+  const SuperQuadric q = upright({v("center", 0), v("center", 1), v("center", 2)}, adam["yaw"].get<double>(),
+                                 {v("axes", 0), v("axes", 1), v("axes", 2)}, {v("epsilon", 0), v("epsilon", 1)});
+  row("PyTorch Adam, released loss, 200 iterations", adam["ms"].get<double>(), eval::iou(enclosing_box(q), s.truth));
+  std::printf("%-46s %s\n", "", adam["threads"].get<std::string>().c_str());
+  return kExitOk;
+}
+
+}  // namespace odam::cli

@@ -1,0 +1,59 @@
+// odam fit: the back-end alone on given observations (../shared/DESIGN.md): one super-quadric per
+// object of OBS.json, fitted to its boxes, printed as map.json.
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "host/backend/map_file.h"
+#include "host/backend/observations_file.h"
+#include "host/backend/ply_file.h"
+#include "host/backend/scale_prior.h"
+#include "tools/odam/cli.h"
+
+namespace odam::cli {
+
+int cmd_fit(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, {"help", "full-rotation", "ascii-ply"},
+                       {"input", "representation", "prior", "loss", "iterations", "points", "prior-file", "ply"});
+  if (a.has("help") || !a.has("input") || !a.positional.empty()) {
+    std::printf(
+        "usage: odam fit --input OBS.json [--representation superquadric|cuboid|ellipsoid] [--prior paper|released|none]\n"
+        "                [--loss robust|gaussian|l1] [--iterations N] [--points N] [--full-rotation]\n"
+        "                [--prior-file scale_prior.json] [--ply objects.ply [--ascii-ply]]\n"
+        "Fits one super-quadric per object of OBS.json ({\"K\", \"width\", \"height\", \"objects\": [{\"class\",\n"
+        "\"init\": {\"center\", \"yaw\", \"size\"}, \"observations\": [{\"T_wc\", \"box\"}]}]}) to its boxes and prints\n"
+        "map.json. Objects with fewer than 10 usable views keep their init. See docs/backend.md.\n");
+    return a.has("help") ? kExitOk : kExitBadInput;
+  }
+  backend::FitOptions o;
+  o.representation = backend::parse_representation(a.get("representation", "superquadric"));
+  o.prior = backend::parse_prior(a.get("prior", "paper"));
+  o.loss = backend::parse_loss(a.get("loss", std::string(backend::name(o.loss))));
+  o.iterations = a.get_int("iterations", o.iterations);
+  o.points = a.get_int("points", o.points);
+  o.full_rotation = a.has("full-rotation");
+  if (o.iterations < 1) throw std::invalid_argument("--iterations expects a positive integer");
+  if (o.points < 4) throw std::invalid_argument("--points expects an integer >= 4");
+
+  const backend::FitInput in = backend::read_fit_input(a.get("input"));
+  const backend::ScalePrior prior = backend::read_scale_prior(a.get("prior-file", backend::default_scale_prior_path().string()));
+  std::vector<backend::MappedObject> map;
+  for (const backend::ObjectObservations& obj : in.objects) {
+    backend::MappedObject m;
+    m.id = uint32_t(map.size());
+    m.class_id = obj.class_id;
+    m.fit = backend::fit_object(obj.class_id, obj.average, obj.views, in.camera, &prior, o);
+    for (const backend::View& v : obj.views) m.frames.push_back(v.frame);
+    std::sort(m.frames.begin(), m.frames.end());
+    map.push_back(std::move(m));
+  }
+  const nlohmann::ordered_json meta = {{"representation", backend::name(o.representation)},
+                                       {"prior", backend::name(o.prior)},
+                                       {"loss", backend::name(o.loss)}};
+  if (a.has("ply"))
+    backend::write_ply(a.get("ply"), map, a.has("ascii-ply") ? backend::PlyEncoding::Ascii : backend::PlyEncoding::Binary);
+  std::printf("%s\n", backend::map_json(map, meta).dump(2).c_str());
+  return kExitOk;
+}
+
+}  // namespace odam::cli
