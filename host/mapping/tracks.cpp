@@ -11,7 +11,7 @@
 namespace odam::mapping {
 namespace {
 
-constexpr int kSurfacePoints = 1000;  // as the back-end samples it
+constexpr int kRings = 24, kSegments = 48;  // the equal-distance grid, symmetric about the object's axes
 constexpr double kMinAxis = 1e-3;     // m: a degenerate size still samples
 constexpr double kMinDepth = 1e-3;    // points closer than this (or behind) are not projected
 
@@ -96,15 +96,18 @@ std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matr
   const Eigen::Vector2d epsilon(e.epsilon[0], e.epsilon[1]);
   constexpr double inf = std::numeric_limits<double>::infinity();
   double x1 = inf, y1 = inf, x2 = -inf, y2 = -inf;
-  for (const backend::SurfaceAngle& a : backend::sample_surface(half, epsilon, kSurfacePoints)) {
-    const Eigen::Vector3d p_c = r_co * backend::surface_point<double>(a, half.data(), epsilon.data()) + t_co;
-    if (p_c.z() < kMinDepth) continue;
-    const Eigen::Vector3d uv = cam.k * (p_c / p_c.z());
-    x1 = std::min(x1, uv.x());
-    y1 = std::min(y1, uv.y());
-    x2 = std::max(x2, uv.x());
-    y2 = std::max(y2, uv.y());
-  }
+  const backend::SurfaceGrid grid = backend::equal_distance_grid(half, epsilon, kRings, kSegments);
+  for (const double eta : grid.etas)
+    for (const double omega : grid.omegas) {
+      const backend::SurfaceAngle a = backend::SurfaceAngle::of(eta, omega);
+      const Eigen::Vector3d p_c = r_co * backend::surface_point<double>(a, half.data(), epsilon.data()) + t_co;
+      if (p_c.z() < kMinDepth) continue;
+      const Eigen::Vector3d uv = cam.k * (p_c / p_c.z());
+      x1 = std::min(x1, uv.x());
+      y1 = std::min(y1, uv.y());
+      x2 = std::max(x2, uv.x());
+      y2 = std::max(y2, uv.y());
+    }
   if (x1 > x2) return {-1, -1, -1, -1};
   return {x1, y1, x2, y2};
 }

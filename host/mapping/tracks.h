@@ -64,9 +64,9 @@ uint32_t track_class(const MapTrack& track);
 
 eval::Box3D to_box(const TrackEstimate& e);
 
-// The estimate as a super-quadric (semi-axes dims / 2, its epsilon), its surface sampled at equal
-// distances (host/backend/sampling.h) and the points in front of the camera projected: min/max in
-// pixels. All -1 when no point is in front of the camera.
+// The estimate as a super-quadric (semi-axes dims / 2, its epsilon), its surface sampled on the
+// equal-distance latitude-longitude grid (host/backend/sampling.h) and the points in front of the
+// camera projected: min/max in pixels. All -1 when no point is in front of the camera.
 std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matrix4d& t_wc, const CameraModel& cam);
 
 // The track's last `max_rows` observations in the current camera frame, each row's box replaced
