@@ -82,6 +82,48 @@ Mesh window(const V& s, Rng& rng) {
   return m;
 }
 
+// Something on a table: a stack of books, a cup, a box, a bowl or an open laptop.
+Mesh table_item(const V& s, Rng& rng) {
+  Mesh m;
+  switch (rng.integer(0, 4)) {
+    case 0: {
+      const Surface books = make_surface(m, V(1, 1, 1));
+      float z = 0;
+      for (int i = 0, n = rng.integer(1, 4); i < n && z < s.z(); ++i) {
+        Surface cover = books;
+        cover.colour = bright_colour(rng);
+        const float h = float(rng.uniform(0.015, 0.05));
+        const float shrink = float(rng.uniform(0.75, 1.0));
+        add_box(m, V(-s.x() / 2 * shrink, -s.y() / 2 * shrink, z), V(s.x() / 2 * shrink, s.y() / 2 * shrink, z + h), cover);
+        z += h;
+      }
+      break;
+    }
+    case 1:
+      add_cylinder(m, std::min({s.x(), s.y(), 0.12f}) / 2, std::min(s.z(), 0.2f) + 0.05f,
+                   make_surface(m, rng.chance(0.5) ? paint_colour(rng) : bright_colour(rng)), Eigen::Isometry3f::Identity(), 12);
+      break;
+    case 2:
+      add_box(m, -V(s.x(), s.y(), 0) / 2, V(s.x(), s.y(), 2 * s.z()) / 2, make_surface(m, rng.chance(0.5) ? srgb(180, 140, 95) : bright_colour(rng)));
+      break;
+    case 3:
+      add_superquadric(m, V(s.x(), s.y(), std::min(s.z(), 0.08f)) / 2, 0.6f, 1.f, make_surface(m, paint_colour(rng)),
+                       at(0, 0, std::min(s.z(), 0.08f) / 2), 6, 14);
+      break;
+    default: {
+      // A laptop: a thin base and its lid tilted back by about 110 degrees.
+      const Surface shell = make_surface(m, metal_colour(rng));
+      const float w = std::max(s.y(), 0.28f), d = std::max(s.x(), 0.2f);
+      add_box(m, V(-d / 2, -w / 2, 0), V(d / 2, w / 2, 0.015f), shell);
+      const Eigen::Isometry3f hinge = at(-d / 2, 0, 0.015f) * Eigen::AngleAxisf(-0.35f, V::UnitY());
+      add_box(m, V(-0.008f, -w / 2, 0), V(0, w / 2, d), shell, hinge);
+      add_box(m, V(0, -w / 2 + 0.01f, 0.01f), V(0.001f, w / 2 - 0.01f, d - 0.01f),
+              make_surface(m, rng.chance(0.5) ? srgb(15, 18, 25) : bright_colour(rng), Pattern::Emissive), hinge);
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 Mesh build_clutter(const Clutter& item) {
@@ -93,6 +135,7 @@ Mesh build_clutter(const Clutter& item) {
     case ClutterKind::Picture: return picture(item.size, rng);
     case ClutterKind::Door: return door(item.size, rng);
     case ClutterKind::Window: return window(item.size, rng);
+    case ClutterKind::TableItem: return table_item(item.size, rng);
   }
   return {};
 }

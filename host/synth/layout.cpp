@@ -369,9 +369,48 @@ void dress_floor(Placer& p) {
   }
 }
 
-}  // namespace
+// Books, cups, boxes and laptops on the tables, clear of the displays and of each other.
+void dress_tables(Placer& p) {
+  Rng& rng = p.rng();
+  RoomLayout& room = p.room();
+  const std::vector<PlacedObject> objects = room.objects;
+  for (const PlacedObject& table : objects) {
+    if (table.class_id != kTable) continue;
+    const int n = rng.integer(0, 4);
+    std::vector<Footprint> taken;
+    for (const auto& o : objects)
+      if (o.base.z() > 0 && std::abs(o.base.z() - table.size.z()) < 1e-4f && overlaps(o.footprint(), table.footprint(), 0))
+        taken.push_back(o.footprint());
+    for (int k = 0; k < n; ++k)
+      for (int t = 0; t < 10; ++t) {
+        const Eigen::Vector3f size(float(rng.uniform(0.08, 0.35)), float(rng.uniform(0.08, 0.35)), float(rng.uniform(0.03, 0.25)));
+        const Eigen::Vector2f half = table.size.head<2>() / 2 - size.head<2>() / 2 - Eigen::Vector2f(0.03f, 0.03f);
+        if (half.minCoeff() <= 0) break;
+        const Eigen::Vector2f at = table.footprint().world(
+            {float(rng.uniform(-half.x(), half.x())), float(rng.uniform(-half.y(), half.y()))});
+        const Clutter item{ClutterKind::TableItem, size, {at.x(), at.y(), table.size.z()},
+                           table.yaw + float(rng.uniform(-0.5, 0.5)), rng.next()};
+        // All of it on the table top (it may be turned against the table).
+        bool on_top = true;
+        for (int c = 0; c < 4; ++c) {
+          const Eigen::Vector2f corner = item.footprint().world(
+              {(c & 1 ? 0.5f : -0.5f) * size.x(), (c & 2 ? 0.5f : -0.5f) * size.y()});
+          const Eigen::Vector2f q = table.footprint().local(corner);
+          on_top = on_top && std::abs(q.x()) < table.size.x() / 2 - 0.01f && std::abs(q.y()) < table.size.y() / 2 - 0.01f;
+        }
+        if (!on_top) continue;
+        bool clear = true;
+        for (const auto& f : taken) clear = clear && !overlaps(item.footprint(), f, 0.01f);
+        if (!clear) continue;
+        taken.push_back(item.footprint());
+        room.clutter.push_back(item);
+        break;
+      }
+  }
+}
 
-RoomLayout generate_layout(uint64_t seed) {
+// One draw of a room (generate_layout keeps the first that leaves room to walk).
+RoomLayout draw_layout(uint64_t seed) {
   Rng rng(seed);
   RoomLayout room;
   room.extent = {float(rng.uniform(3.6, 7.0)), float(rng.uniform(3.2, 6.0)), float(rng.uniform(2.5, 3.0))};
@@ -403,7 +442,38 @@ RoomLayout generate_layout(uint64_t seed) {
     }
   }
   dress_floor(p);
+  dress_tables(p);
   return room;
+}
+
+// At least 1 m^2 of floor (25 points of a 20 cm grid) where the camera keeps 0.5 m from everything,
+// the clearance its waypoints need (trajectory.cpp).
+bool leaves_room_to_walk(const RoomLayout& room) {
+  const auto obstacles = floor_obstacles(room);
+  int free = 0;
+  for (float x = 0.1f; x < room.extent.x(); x += 0.2f)
+    for (float y = 0.1f; y < room.extent.y(); y += 0.2f) free += camera_can_stand(room, obstacles, {x, y}, 0.5f);
+  return free >= 25;
+}
+
+}  // namespace
+
+RoomLayout generate_layout(uint64_t seed) {
+  RoomLayout room;
+  for (uint64_t attempt = 0; attempt < 100; ++attempt) {
+    room = draw_layout(child_seed(seed, attempt));
+    if (room.objects.size() >= 4 && leaves_room_to_walk(room)) return room;
+  }
+  return room;
+}
+
+bool camera_can_stand(const RoomLayout& room, const std::vector<Footprint>& obstacles, const Eigen::Vector2f& p,
+                      float margin) {
+  if (p.x() < margin || p.y() < margin || p.x() > room.extent.x() - margin || p.y() > room.extent.y() - margin)
+    return false;
+  for (const auto& f : obstacles)
+    if (f.near(p, margin)) return false;
+  return true;
 }
 
 std::vector<Footprint> floor_obstacles(const RoomLayout& room) {

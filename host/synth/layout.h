@@ -22,7 +22,7 @@ struct PlacedObject {
   Footprint footprint() const { return {base.head<2>(), size.head<2>() / 2, yaw}; }
 };
 
-enum class ClutterKind { Plant, FloorLamp, Rug, Picture, Door, Window };
+enum class ClutterKind { Plant, FloorLamp, Rug, Picture, Door, Window, TableItem };
 
 // Background things that occlude, distract and dress the room (instance 0).
 struct Clutter {
@@ -42,10 +42,15 @@ struct RoomLayout {
   uint64_t finish = 0;  // seed of the floor, wall and lighting choices
 };
 
-// The layout of one room; the same seed gives the same room.
+// The layout of one room; the same seed gives the same room. A room always has at least 4
+// objects and 1 m^2 of floor where the camera can walk (rooms that do not are drawn again).
 RoomLayout generate_layout(uint64_t seed);
 
 // Everything standing on the floor that the camera must keep clear of.
 std::vector<Footprint> floor_obstacles(const RoomLayout& room);
+
+// Whether the camera may stand at p: `margin` metres from the walls and from every obstacle.
+bool camera_can_stand(const RoomLayout& room, const std::vector<Footprint>& obstacles, const Eigen::Vector2f& p,
+                      float margin);
 
 }  // namespace odam::synth

@@ -10,11 +10,8 @@ ScanArea room_scan_area(const RoomLayout& room, uint64_t seed) {
   a.hi = room.extent.head<2>();
   const std::vector<Footprint> obstacles = floor_obstacles(room);
   const Eigen::Vector2f extent = room.extent.head<2>();
-  a.free = [obstacles, extent](const Eigen::Vector2f& p, float margin) {
-    if (p.x() < margin || p.y() < margin || p.x() > extent.x() - margin || p.y() > extent.y() - margin) return false;
-    for (const auto& f : obstacles)
-      if (f.near(p, margin)) return false;
-    return true;
+  a.free = [room, obstacles](const Eigen::Vector2f& p, float margin) {
+    return camera_can_stand(room, obstacles, p, margin);
   };
   for (const auto& o : room.objects) a.targets.push_back(o.base + Eigen::Vector3f(0, 0, o.size.z() / 2));
   // Backdrops: points on the walls, to look past the objects now and then.
