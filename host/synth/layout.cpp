@@ -231,12 +231,12 @@ void lounge(Placer& p) {
     if (p.add(o)) reach += table.x() + float(rng.uniform(0.3, 0.5));
   }
   if (rng.chance(0.4)) {
-    const bool facing = rng.chance(0.5);
-    auto o = facing ? Placer::relative(*first, kSofa, sofa, {reach + sofa.x() / 2, 0}, kPi)
-                    : Placer::relative(*first, kSofa, sofa,
-                                       {reach * 0.5f + sofa.y() * 0.1f, (sofa.y() / 2 + sofa.x() / 2 + 0.2f) *
-                                                                            (rng.chance(0.5) ? 1.f : -1.f)},
-                                       0);
+    // Facing the first across the table, or at a right angle to it at one end (an L).
+    const float side = rng.chance(0.5) ? 1.f : -1.f;
+    auto o = rng.chance(0.5)
+                 ? Placer::relative(*first, kSofa, sofa, {reach + sofa.x() / 2, 0}, kPi)
+                 : Placer::relative(*first, kSofa, sofa, {sofa.x() / 2 + 0.2f + sofa.y() / 2, side * (sofa.y() - sofa.x()) / 2},
+                                    -side * kPi / 2);
     o.style = style;
     p.add(o);
   }
