@@ -331,7 +331,7 @@ void dress(Placer& p) {
     Clutter c{kind, size, {pose.base.x(), pose.base.y(), z}, pose.yaw, rng.next()};
     return c;
   };
-  // The door and window go in first: furniture then keeps out of the door's way.
+  // The door goes in first, so nothing is placed against the wall in front of it.
   for (int i = 0; i < 10; ++i)
     if (p.add_clutter(wall_item(ClutterKind::Door, {0.04f, float(rng.uniform(0.8, 0.95)), 2.05f}, 0, 0))) break;
   room.clutter.push_back(wall_item(ClutterKind::Window,
