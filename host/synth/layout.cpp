@@ -296,7 +296,10 @@ void bins(Placer& p) {
     });
 }
 
+// One bathtub at most: a room with three is no room.
 void bath(Placer& p) {
+  for (const auto& o : p.room().objects)
+    if (o.class_id == kBathtub) return;
   Rng& rng = p.rng();
   const Eigen::Vector3f size = p.size_of(kBathtub);
   const uint64_t style = rng.next();
@@ -420,7 +423,7 @@ RoomLayout draw_layout(uint64_t seed) {
   // Groups by weight until the room holds its share of objects (4 to 12).
   const int target = rng.integer(4, kMaxObjects);
   // Weights chosen for class balance (tests/host/synth/layout_test.cpp prints the histogram).
-  constexpr std::array<double, 8> weights{1.0, 1.0, 1.0, 1.5, 1.5, 0.8, 1.2, 0.4};
+  constexpr std::array<double, 8> weights{1.0, 1.0, 1.0, 1.5, 1.5, 0.8, 2.0, 0.4};
   const double total = [&] {
     double s = 0;
     for (double w : weights) s += w;

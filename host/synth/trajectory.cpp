@@ -16,7 +16,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 // Waypoints keep this far from obstacles (and so does every straight path between two); the
 // spline through them stays within kFrameMargin or the trajectory is drawn again.
-constexpr float kWaypointMargin = 0.5f, kFrameMargin = 0.3f;
+constexpr float kWaypointMargin = 0.5f, kFrameMargin = 0.3f, kRoomyMargin = 0.8f;
 
 // One knot of the path: position and viewing angles.
 struct Knot {
@@ -79,7 +79,8 @@ std::vector<Knot> waypoints(const ScanArea& a, int count, Rng& rng) {
       const Eigen::Vector2f q = centre + Eigen::Vector2f(float(std::cos(angle)) * half.x() * f,
                                                          float(std::sin(angle)) * half.y() * f) +
                                 Eigen::Vector2f(float(rng.normal(0, 0.15)), float(rng.normal(0, 0.15)));
-      if (!a.free(q, kWaypointMargin)) continue;
+      // Rather a step back from the furniture (more of the room in view), else just clear of it.
+      if (!a.free(q, t < 25 ? kRoomyMargin : kWaypointMargin)) continue;
       if (k > 0 && !segment_free(a, prev, q, kWaypointMargin)) continue;
       p = q;
       found = true;
@@ -102,7 +103,11 @@ std::vector<Knot> waypoints(const ScanArea& a, int count, Rng& rng) {
       last_target = pick;
       target = a.targets[pick].cast<double>();
     } else if (!a.backdrops.empty()) {
-      target = a.backdrops[size_t(rng.integer(0, int(a.backdrops.size()) - 1))].cast<double>();
+      // Looking past the objects means looking across the room, not at the nearest wall.
+      for (int t = 0; t < 8; ++t) {
+        target = a.backdrops[size_t(rng.integer(0, int(a.backdrops.size()) - 1))].cast<double>();
+        if ((target.head<2>() - knot.p.head<2>()).norm() > 2.0) break;
+      }
     } else {
       target = knot.p + Eigen::Vector3d(std::cos(angle + kPi), std::sin(angle + kPi), -0.5);
     }
