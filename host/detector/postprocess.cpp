@@ -42,6 +42,12 @@ double yaw_from_bins(std::span<const float> logits) {
   return double(best) * (std::numbers::pi / double(logits.size()));
 }
 
+double camera_yaw(double bin_yaw, const std::array<double, 3>& center, YawFrame frame) {
+  if (frame == YawFrame::Camera) return bin_yaw;
+  const double yaw = std::fmod(bin_yaw + std::atan2(center[2], center[0]) - std::numbers::pi / 2, std::numbers::pi);
+  return yaw < 0 ? yaw + std::numbers::pi : yaw;
+}
+
 double iou_2d(const std::array<double, 4>& a, const std::array<double, 4>& b) {
   const double inter = overlap(a[0], a[2], b[0], b[2]) * overlap(a[1], a[3], b[1], b[3]);
   const double area_a = std::max(0.0, a[2] - a[0]) * std::max(0.0, a[3] - a[1]);
@@ -89,7 +95,8 @@ std::vector<Detection> decode(const RawOutputs& raw, uint32_t width, uint32_t he
     const double u = (box[0] + raw.offset.at(i, 0)) * width, v = (box[1] + raw.offset.at(i, 1)) * height;
     d.center = unproject(k, u, v, d.depth);
     for (int c = 0; c < 3; ++c) d.size[size_t(c)] = raw.size.at(i, uint32_t(c));
-    d.yaw = yaw_from_bins(std::span(&raw.angle.values[size_t(i) * raw.angle.cols], raw.angle.cols));
+    d.yaw = camera_yaw(yaw_from_bins(std::span(&raw.angle.values[size_t(i) * raw.angle.cols], raw.angle.cols)),
+                       d.center, options.yaw_frame);
     out.push_back(d);
   }
   std::stable_sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });

@@ -2,7 +2,8 @@
 // From the raw per-query outputs to detections, as in the reference: softmax over all classes
 // and no-object, a score threshold, 2D boxes in original pixels, the 3D center unprojected
 // from the offset-shifted box center at the predicted depth, yaw from the angle bins, then 3D
-// and 2D non-maximum suppression.
+// and 2D non-maximum suppression. A checkpoint whose bins measure yaw relative to the viewing
+// ray (allocentric, odam's trained defaults) has it turned back into the camera frame here.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -20,15 +21,20 @@ struct Detection {
   std::array<double, 4> box{};      // x1, y1, x2, y2 in pixels of the original image
   std::array<double, 3> center{};   // camera frame (x right, y down, z forward), metres
   std::array<double, 3> size{};     // pred_size as it is, metres
-  double yaw = 0;                   // radians: the arg-max bin times the bin width
+  double yaw = 0;                   // radians in [0, pi): camera frame (host/mapping/tracks.h)
   double depth = 0;                 // metres
 };
+
+// What the angle bins measure: the camera-frame yaw (released checkpoints), or the yaw relative to
+// the viewing ray to the object's centre (yaw_co - ray + pi/2, equal for an object straight ahead).
+enum class YawFrame { Camera, Allocentric };
 
 struct PostprocessOptions {
   double score_threshold = 0.6;  // on the best class probability, no-object excluded
   double iou_3d = 0.25;          // same class, camera-frame axis-aligned 3D IoU above this: suppressed
   double iou_2d = 0.5;           // any class, 2D IoU above this: suppressed
   size_t max_detections = 30;
+  YawFrame yaw_frame = YawFrame::Camera;
 };
 
 // (cx, cy, w, h) normalised to the image -> (x1, y1, x2, y2) in pixels of width x height.
@@ -37,6 +43,9 @@ std::array<double, 4> box_to_pixels(std::span<const float, 4> cxcywh, uint32_t w
 std::array<double, 3> unproject(const Eigen::Matrix3d& k, double u, double v, double depth);
 // The arg-max bin times 180 / bins degrees, in radians (30 bins: 6 degrees each).
 double yaw_from_bins(std::span<const float> logits);
+// The camera-frame yaw in [0, pi) of a bin angle: itself, or for allocentric bins
+// bin_yaw + atan2(center.z, center.x) - pi/2 (the ray's angle measured as yaw_co is), modulo pi.
+double camera_yaw(double bin_yaw, const std::array<double, 3>& center, YawFrame frame);
 // IoU of two xyxy boxes; 0 when their union is empty.
 double iou_2d(const std::array<double, 4>& a, const std::array<double, 4>& b);
 // IoU of two axis-aligned boxes of the given sizes centred at the given points (a negative

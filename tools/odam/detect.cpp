@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "host/detector/checkpoint_meta.h"
 #include "host/detector/detector.h"
 #include "host/detector/intrinsics.h"
 #include "host/detector/output_files.h"
@@ -31,8 +32,8 @@ int cmd_detect(const std::vector<std::string>& argv) {
         "usage: odam detect --weights W --image IMG [--short-side S --max-size M] [--raw R.json] [--json D.json]\n"
         "                   [--intrinsics K.txt] [--device NAME|INDEX] [--fp16-weights]\n"
         "Runs ODAM's detector (a DETR checkpoint, .pth or .safetensors) on one image and prints its detections.\n"
-        "  --short-side, --max-size  resize so the shorter side is S (800) and the longer at most M (1333), bilinear;\n"
-        "                            an image that already has that size is not resampled\n"
+        "  --short-side, --max-size  resize so the shorter side is S and the longer at most M, bilinear (default: the\n"
+        "                            checkpoint's odam_meta, else 800 and 1333); an image of that size is not resampled\n"
         "  --raw R.json              the last decoder layer's per-query outputs before post-processing: pred_logits,\n"
         "                            pred_boxes (cxcywh normalised), pred_angle, pred_offset, pred_size, pred_depth\n"
         "  --json D.json             the detections (score > 0.6, 3D and 2D NMS, at most 30; docs/detector.md)\n"
@@ -44,12 +45,13 @@ int cmd_detect(const std::vector<std::string>& argv) {
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
   if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
   if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
-  const uint32_t short_side = positive(a, "short-side", 800), max_size = positive(a, "max-size", 1333);
-
   const detector::RgbImage image = detector::load_rgb(a.get("image"));
   const Eigen::Matrix3d k = a.has("intrinsics") ? detector::read_intrinsics(a.get("intrinsics"))
                                                 : detector::default_intrinsics(image.width, image.height);
   const io::Checkpoint ckpt = io::read_checkpoint(a.get("weights"));
+  const detector::CheckpointMeta meta = detector::read_meta(ckpt);
+  const uint32_t short_side = positive(a, "short-side", int(meta.short_side));
+  const uint32_t max_size = positive(a, "max-size", int(meta.max_size));
   rt::DeviceOptions o;
   o.device = a.get("device");
   rt::Device dev(o);
@@ -60,7 +62,9 @@ int cmd_detect(const std::vector<std::string>& argv) {
 
   const detector::NetworkInput input = detector::preprocess(image, short_side, max_size);
   const detector::RawOutputs raw = det.run(input.nhwc, input.height, input.width);
-  const auto detections = detector::postprocess(raw, image.width, image.height, k);
+  detector::PostprocessOptions post;
+  post.yaw_frame = meta.yaw;
+  const auto detections = detector::postprocess(raw, image.width, image.height, k, post);
 
   if (a.has("raw")) detector::write_json_file(a.get("raw"), detector::raw_to_json(raw));
   if (a.has("json"))

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "host/detector/checkpoint_meta.h"
 #include "host/detector/detector.h"
 #include "host/detector/output_files.h"
 #include "host/detector/preprocess.h"
@@ -57,14 +58,16 @@ int cmd_profile(const std::vector<std::string>& argv) {
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
   if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
   if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
-  const int repeat = a.get_int("repeat", 3), short_side = a.get_int("short-side", 800);
-  const int max_size = a.get_int("max-size", 1333);
+  const int repeat = a.get_int("repeat", 3);
   if (repeat < 1) throw std::invalid_argument("--repeat expects a positive integer");
-  if (short_side < 1 || max_size < 1)
-    throw std::invalid_argument("--short-side and --max-size expect positive integers");
 
   const detector::RgbImage image = detector::load_rgb(a.get("image"));
   const io::Checkpoint ckpt = io::read_checkpoint(a.get("weights"));
+  const detector::CheckpointMeta meta = detector::read_meta(ckpt);  // the default input size
+  const int short_side = a.get_int("short-side", int(meta.short_side));
+  const int max_size = a.get_int("max-size", int(meta.max_size));
+  if (short_side < 1 || max_size < 1)
+    throw std::invalid_argument("--short-side and --max-size expect positive integers");
   rt::DeviceOptions o;
   o.device = a.get("device");
   rt::Device dev(o);

@@ -1,0 +1,42 @@
+#include "host/detector/checkpoint_meta.h"
+
+#include "runtime/error.h"
+
+namespace odam::detector {
+
+namespace {
+
+uint32_t positive(const io::pickle::Value& meta, const char* key, uint32_t fallback, const std::string& file) {
+  const io::pickle::Value* v = meta.find(key);
+  if (!v) return fallback;
+  const auto* i = v->get_if<int64_t>();
+  if (!i || *i <= 0 || *i > 100000)
+    throw rt::Error(file + ": odam_meta." + key + " is " + (i ? std::to_string(*i) : std::string(v->describe())) +
+                    ", expected a positive int");
+  return uint32_t(*i);
+}
+
+}  // namespace
+
+CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file) {
+  CheckpointMeta m;
+  const io::pickle::Value* meta = root.get_if<io::pickle::Dict>() ? root.find("odam_meta") : nullptr;
+  if (!meta) return m;
+  if (!meta->get_if<io::pickle::Dict>())
+    throw rt::Error(file + ": odam_meta is " + meta->describe() + ", expected a dict");
+  m.short_side = positive(*meta, "short_side", m.short_side, file);
+  m.max_size = positive(*meta, "max_size", m.max_size, file);
+  if (const io::pickle::Value* yaw = meta->find("yaw")) {
+    const auto* s = yaw->get_if<io::pickle::String>();
+    if (s && s->text == "camera")
+      m.yaw = YawFrame::Camera;
+    else if (s && s->text == "allocentric")
+      m.yaw = YawFrame::Allocentric;
+    else
+      throw rt::Error(file + ": odam_meta.yaw is " + (s ? "'" + s->text + "'" : std::string(yaw->describe())) +
+                      ", expected 'camera' or 'allocentric'");
+  }
+  return m;
+}
+
+}  // namespace odam::detector

@@ -1,0 +1,24 @@
+#pragma once
+// odam's own entry in a detector checkpoint, `odam_meta` (a dict written by tools/python/train):
+// the input size the network was trained at and what its angle bins measure. Released
+// checkpoints have none and keep the released meaning: 800 / 1333 and camera-frame yaw.
+#include <cstdint>
+#include <string>
+
+#include "host/detector/postprocess.h"
+#include "host/io/checkpoint.h"
+
+namespace odam::detector {
+
+struct CheckpointMeta {
+  uint32_t short_side = 800;  // the default resize (preprocess), when the caller gives none
+  uint32_t max_size = 1333;
+  YawFrame yaw = YawFrame::Camera;
+};
+
+// `root`: the checkpoint's whole pickled object; `file` names it in errors. Keys: short_side,
+// max_size (positive ints), yaw ("camera" | "allocentric"); each is optional, others are ignored.
+CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file);
+inline CheckpointMeta read_meta(const io::Checkpoint& ckpt) { return read_meta(ckpt.root(), ckpt.path().string()); }
+
+}  // namespace odam::detector
