@@ -38,6 +38,7 @@ class Config:
     ffn: int = 2048
     num_queries: int = 100
     num_classes: int = 18  # object classes; class_embed has one more row, for no-object
+    backbone_width: int = 64  # stem channels; the four stages have 1, 2, 4, 8 times as many (64: torchvision's)
 
 
 FULL = Config()
@@ -54,15 +55,43 @@ def preprocess(rgb):
     return ((x - mean) / std)[None]
 
 
-class Backbone(nn.Module):
-    """torchvision ResNet up to layer4 (stride 32, no dilation) with frozen batch norm; held as `body`."""
+def narrow_resnet(depth, width, norm_layer):
+    """A BasicBlock ResNet (18 or 34) with stem `width` and stages width x (1, 2, 4, 8), with torchvision's
+    module names (conv1, bn1, layer1..4.N.{conv1,bn1,conv2,bn2,downsample.0,downsample.1})."""
+    blocks = {18: (2, 2, 2, 2), 34: (3, 4, 6, 3)}[depth]
+    net = nn.Module()
+    net.conv1 = nn.Conv2d(3, width, kernel_size=7, stride=2, padding=3, bias=False)
+    net.bn1 = norm_layer(width)
+    net.relu = nn.ReLU(inplace=True)
+    net.maxpool = nn.MaxPool2d(kernel_size=3, stride=2, padding=1)
+    inplanes = width
+    for i, n in enumerate(blocks):
+        planes, stride = width * 2 ** i, 1 if i == 0 else 2
+        layers = []
+        for b in range(n):
+            down = None
+            if b == 0 and (stride != 1 or inplanes != planes):
+                down = nn.Sequential(nn.Conv2d(inplanes, planes, 1, stride=stride, bias=False), norm_layer(planes))
+            layers.append(BasicBlock(inplanes, planes, stride if b == 0 else 1, down, norm_layer=norm_layer))
+            inplanes = planes
+        setattr(net, f"layer{i + 1}", nn.Sequential(*layers))
+    return net, inplanes
 
-    def __init__(self, depth):
+
+class Backbone(nn.Module):
+    """torchvision ResNet up to layer4 (stride 32, no dilation) with frozen batch norm; held as `body`.
+
+    width != 64 gives a narrow BasicBlock ResNet with the same key names (norm_layer: BatchNorm2d to train one)."""
+
+    def __init__(self, depth, width=64, norm_layer=FrozenBatchNorm2d):
         super().__init__()
-        resnet = getattr(torchvision.models, f"resnet{depth}")(
-            weights=None, replace_stride_with_dilation=[False, False, False], norm_layer=FrozenBatchNorm2d)
+        if width == 64:
+            resnet = getattr(torchvision.models, f"resnet{depth}")(
+                weights=None, replace_stride_with_dilation=[False, False, False], norm_layer=norm_layer)
+            self.num_channels = 512 if depth in (18, 34) else 2048
+        else:
+            resnet, self.num_channels = narrow_resnet(depth, width, norm_layer)
         self.body = IntermediateLayerGetter(resnet, return_layers={"layer4": "0"})
-        self.num_channels = 512 if depth in (18, 34) else 2048
 
     def forward(self, x):
         return self.body(x)["0"]
@@ -194,7 +223,7 @@ class MLP(nn.Module):
 class Detector(nn.Module):
     # Registration order follows DETR's (transformer, class/bbox heads, query_embed, input_proj, backbone), so a
     # saved state dict lists its keys in the same order as a DETR checkpoint.
-    def __init__(self, cfg):
+    def __init__(self, cfg, norm_layer=FrozenBatchNorm2d):
         super().__init__()
         self.cfg = cfg
         d = cfg.d_model
@@ -203,7 +232,7 @@ class Detector(nn.Module):
         for name, _, width in HEADS:
             setattr(self, name, MLP(d, d, width, 3))
         self.query_embed = nn.Embedding(cfg.num_queries, d)
-        backbone = Backbone(cfg.backbone_depth)
+        backbone = Backbone(cfg.backbone_depth, cfg.backbone_width, norm_layer)
         self.input_proj = nn.Conv2d(backbone.num_channels, d, kernel_size=1)
         # "backbone.0.": DETR's Joiner holds the backbone as .0 and its weightless position encoding as .1
         self.backbone = nn.Sequential(backbone)

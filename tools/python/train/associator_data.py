@@ -1,0 +1,148 @@
+"""Training problems for the associator, from sequences with ground-truth instance ids.
+
+Each sequence's frames are labelled (labels.frame_labels); a simulated detector turns every frame's visible objects
+into noisy detections (box pixels, depth, size, yaw in 6-degree bins modulo pi, class flips, drops, spurious
+ones). Tracks are built by ground-truth id from the earlier frames' detections in the world frame; at a frame the
+tracks are re-expressed in the current camera (a mirror of host/mapping/tracks.cpp: the last 100 observations,
+t_co and yaw_co in the current camera, every row's box replaced by the projected epsilon = 0.9 super-quadric of the
+track's estimate) and the ground truth is which track each detection belongs to, or none.
+"""
+import math
+import os
+
+import numpy as np
+import torch
+
+import labels as L
+
+EPSILON, ETA_STEPS, OMEGA_STEPS, MIN_DEPTH = 0.9, 24, 48, 1e-3
+WINDOW, OBS_DIM, PAD = 100, 79, -1.0
+
+
+def scene_labels(seq):
+    """{"k": 3x3, "width", "height", "frames": [(frame id, T_wc, [objects])]} for one sequence."""
+    from PIL import Image
+    objects = L.load_objects(seq)
+    k = L.read_matrix(os.path.join(seq, "intrinsic", "intrinsic_color.txt"))
+    ids = L.frame_ids(seq)
+    w, h = Image.open(os.path.join(seq, "color", f"{ids[0]}.jpg")).size
+    frames = []
+    for f in ids:
+        objs, t_wc = L.frame_labels(seq, f, objects, k, "camera")
+        frames.append((f, t_wc, objs))
+    return {"k": k[:3, :3], "width": w, "height": h, "frames": frames}
+
+
+def signed_pow(x, e):
+    return np.sign(x) * np.abs(x) ** e
+
+
+def estimate(obs):
+    """Mean t_wo, mean dims, circular mean of yaw with period pi (host/mapping/tracks.cpp estimate)."""
+    t = np.mean([o["t_wo"] for o in obs], axis=0)
+    dims = np.mean([o["dims"] for o in obs], axis=0)
+    yaws = np.array([o["yaw_wo"] for o in obs])
+    return t, dims, math.atan2(np.sin(2 * yaws).sum(), np.cos(2 * yaws).sum()) / 2
+
+
+def project_estimate(t_wo, dims, yaw_wo, t_wc, k):
+    """Pixel box (x1, y1, x2, y2) of the sampled epsilon = 0.9 super-quadric, or all -1 when nothing is in front."""
+    eta = -math.pi / 2 + math.pi * np.arange(ETA_STEPS) / (ETA_STEPS - 1)
+    omega = -math.pi + 2 * math.pi * np.arange(OMEGA_STEPS) / OMEGA_STEPS
+    ce, se = signed_pow(np.cos(eta), EPSILON)[:, None], signed_pow(np.sin(eta), EPSILON)[:, None]
+    half = np.asarray(dims) / 2
+    p_o = np.stack([half[0] * ce * signed_pow(np.cos(omega), EPSILON)[None],
+                    half[1] * ce * signed_pow(np.sin(omega), EPSILON)[None],
+                    np.broadcast_to(half[2] * se, (ETA_STEPS, OMEGA_STEPS))], -1).reshape(-1, 3)
+    c, s = math.cos(yaw_wo), math.sin(yaw_wo)
+    r_wo = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+    r_cw = t_wc[:3, :3].T
+    p_c = p_o @ (r_cw @ r_wo).T + r_cw @ (np.asarray(t_wo) - t_wc[:3, 3])
+    p_c = p_c[p_c[:, 2] >= MIN_DEPTH]
+    if len(p_c) == 0:
+        return np.full(4, -1.0)
+    uv = (p_c / p_c[:, 2:]) @ k.T
+    return np.array([uv[:, 0].min(), uv[:, 1].min(), uv[:, 0].max(), uv[:, 1].max()])
+
+
+def reexpress(obs, t_wc, k, width, height):
+    """A track's last WINDOW observations as 79-value rows in the current camera (host/mapping/tracks.cpp)."""
+    box = project_estimate(*estimate(obs), t_wc, k)
+    box = np.clip(box / np.array([width, height, width, height]), -1, 2)
+    azimuth = L.camera_azimuth(t_wc)
+    rows = np.full((min(len(obs), WINDOW), OBS_DIM), PAD, dtype=np.float32)
+    for r, o in enumerate(obs[-WINDOW:]):
+        t_co = t_wc[:3, :3].T @ (o["t_wo"] - t_wc[:3, 3])
+        yaw_co = o["yaw_wo"] - azimuth
+        rows[r, :15] = [o["frame"], o["class_id"], *box, *o["dims"], *t_co, math.sin(yaw_co), math.cos(yaw_co),
+                        o["score"]]
+    return rows
+
+
+def detection_row(d, frame, width, height):
+    box = np.asarray(d["box_px"]) / np.array([width, height, width, height])
+    row = np.full(OBS_DIM, PAD, dtype=np.float32)
+    row[:15] = [frame, d["class_id"], *box, *d["dims"], *d["t_co"], math.sin(d["yaw"]), math.cos(d["yaw"]),
+                d["score"]]
+    return row
+
+
+def simulate_detections(objs, k, width, height, rng):
+    """Noisy detections of one frame's labelled objects ("instance" -1 for spurious ones)."""
+    out = []
+    for o in objs:
+        if rng.random() < 0.1:
+            continue
+        cx, cy, w, h = np.asarray(o["box"]) * np.array([width, height, width, height])
+        w, h = w * math.exp(rng.normal(0, 0.08)), h * math.exp(rng.normal(0, 0.08))
+        cx, cy = cx + rng.normal(0, 0.04 * w + 1), cy + rng.normal(0, 0.04 * h + 1)
+        t_co = np.asarray(o["t_co"]) * math.exp(rng.normal(0, 0.08)) + rng.normal(0, 0.04, 3)
+        yaw = o["yaw_co"] + rng.normal(0, math.radians(8)) if rng.random() < 0.7 else rng.uniform(0, math.pi)
+        yaw = round((yaw % math.pi) / (math.pi / 30)) % 30 * (math.pi / 30)  # the detector's bins
+        cls = o["class_id"] if rng.random() > 0.05 else int(rng.integers(8))
+        out.append({"instance": o["instance"], "class_id": cls, "box_px": [cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2],
+                    "t_co": t_co, "dims": np.asarray(o["size"]) * np.exp(rng.normal(0, 0.1, 3)), "yaw": yaw,
+                    "score": rng.uniform(0.6, 1.0)})
+    for _ in range(rng.poisson(0.3)):
+        w, h = rng.uniform(15, 0.5 * width), rng.uniform(15, 0.5 * height)
+        cx, cy = rng.uniform(0, width), rng.uniform(0, height)
+        depth = rng.uniform(1, 5)
+        t_co = np.linalg.inv(k) @ np.array([cx, cy, 1.0]) * depth
+        out.append({"instance": -1, "class_id": int(rng.integers(8)), "box_px": [cx - w / 2, cy - h / 2, cx + w / 2,
+                                                                                 cy + h / 2],
+                    "t_co": t_co, "dims": rng.uniform(0.3, 1.5, 3), "yaw": int(rng.integers(30)) * math.pi / 30,
+                    "score": rng.uniform(0.6, 0.9)})
+    return out
+
+
+def sequence_problems(scene, rng):
+    """Every frame (after the first with detections) of one simulated pass over the scene: (tracks [m, W, 79],
+    detections [n, 79], target [n] = matching track index or -1)."""
+    k, width, height = scene["k"], scene["width"], scene["height"]
+    frame_offset, stride = int(rng.integers(0, 2000)), int(rng.integers(1, 11))  # frame ids as real sequences have
+    tracks = {}  # key: instance, or ("spurious", n) for a spurious detection's own track
+    problems = []
+    for f, t_wc, objs in scene["frames"]:
+        frame = frame_offset + stride * f
+        dets = simulate_detections(objs, k, width, height, rng)
+        if tracks and dets:
+            keys = list(tracks)
+            rows = [reexpress(tracks[key], t_wc, k, width, height) for key in keys]
+            det_rows = np.stack([detection_row(d, frame, width, height) for d in dets])
+            target = [keys.index(d["instance"]) if d["instance"] in tracks else -1 for d in dets]
+            window = np.full((len(rows), WINDOW, OBS_DIM), PAD, dtype=np.float32)
+            for i, r in enumerate(rows):
+                window[i, :len(r)] = r
+            problems.append((torch.from_numpy(window), torch.from_numpy(det_rows), torch.tensor(target)))
+        azimuth = L.camera_azimuth(t_wc)
+        for j, d in enumerate(dets):
+            if d["instance"] >= 0:
+                key = d["instance"]
+            elif rng.random() < 0.5:  # half the spurious detections start a track of their own
+                key = ("spurious", f, j)
+            else:
+                continue
+            tracks.setdefault(key, []).append({
+                "frame": frame, "class_id": d["class_id"], "score": d["score"], "dims": np.asarray(d["dims"]),
+                "t_wo": t_wc[:3, :3] @ np.asarray(d["t_co"]) + t_wc[:3, 3], "yaw_wo": d["yaw"] + azimuth})
+    return problems

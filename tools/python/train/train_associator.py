@@ -1,0 +1,135 @@
+"""Trains the default associator (odam_associator.Associator, CONFIG below) with ODAM's negative log-likelihood of
+the ground-truth assignment, dustbin row and column included, on problems from associator_data.
+
+  python3 train_associator.py --train SEQ_LIST.txt --val SEQ_LIST.txt --out RUN_DIR [--minutes 30] [--seed 0]
+
+SEQ_LIST.txt: one sequence directory per line. The sequences' labels are cached in RUN_DIR/*_labels.pt. Seeded
+and resumable (RUN_DIR/last.pt, every --ckpt-every steps); the model is exported to RUN_DIR/associator.pth at every
+evaluation. The held-out metric is the matching accuracy: the share of detections whose decision (odam_associator.
+decide: Hungarian, p > 0.1) is the right track, or no track for a new object.
+"""
+import argparse
+import os
+import random
+import sys
+import time
+
+import numpy as np
+import torch
+
+import associator_data as D
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import odam_associator as A  # noqa: E402
+
+# Narrower than released (descriptor 256) to fit the bundled-asset budget; written to assets/associator.yaml.
+CONFIG = {**A.DEFAULTS, "descriptor_dim": 128, "keypoint_encoder": [128]}
+PROBLEMS_PER_STEP = 8
+
+
+def nll(log_assignment, target):
+    """Mean negative log-likelihood of the assignment: matched pairs, new detections (dustbin row) and tracks
+    no detection belongs to (dustbin column)."""
+    m, n = log_assignment.shape[0] - 1, log_assignment.shape[1] - 1
+    rows = torch.where(target >= 0, target, torch.full_like(target, m))
+    terms = [log_assignment[rows, torch.arange(n)]]
+    unmatched = torch.ones(m, dtype=torch.bool)
+    unmatched[target[target >= 0]] = False
+    terms.append(log_assignment[:m][unmatched, n])
+    return -torch.cat(terms).mean()
+
+
+def labels_cache(list_file, out):
+    if os.path.exists(out):
+        return torch.load(out)
+    with open(list_file) as f:
+        scenes = [D.scene_labels(line.strip()) for line in f if line.strip()]
+    torch.save(scenes, out + ".tmp")
+    os.replace(out + ".tmp", out)
+    return scenes
+
+
+@torch.no_grad()
+def evaluate(model, problems):
+    model.eval()
+    right = total = 0
+    for tracks, dets, target in problems:
+        decision = A.decide(model(tracks, dets), CONFIG["match_threshold"])
+        right += sum(int(d == t) for d, t in zip(decision, target.tolist()))
+        total += len(decision)
+    model.train()
+    return right / max(total, 1), total
+
+
+def export(model, path, step):
+    tmp = path + ".tmp"
+    torch.save({"model": model.state_dict(), "epoch": step, "config": CONFIG}, tmp)
+    os.replace(tmp, path)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--train", required=True)
+    p.add_argument("--val", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--minutes", type=float, default=30)
+    p.add_argument("--lr", type=float, default=1e-4)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--eval-every", type=int, default=200)
+    p.add_argument("--ckpt-every", type=int, default=50)
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    os.makedirs(a.out, exist_ok=True)
+    torch.manual_seed(a.seed)
+    random.seed(a.seed)
+    rng = np.random.default_rng(a.seed)
+    train = labels_cache(a.train, os.path.join(a.out, "train_labels.pt"))
+    val = labels_cache(a.val, os.path.join(a.out, "val_labels.pt"))
+    val_rng = np.random.default_rng(12345)  # the same held-out problems every time
+    val_problems = [pr for scene in val for pr in D.sequence_problems(scene, val_rng)]
+    model = A.Associator(CONFIG)
+    opt = torch.optim.Adam(model.parameters(), lr=a.lr)
+    step, elapsed = 0, 0.0
+    last = os.path.join(a.out, "last.pt")
+    if os.path.exists(last):
+        s = torch.load(last)
+        model.load_state_dict(s["model"])
+        opt.load_state_dict(s["opt"])
+        step, elapsed = s["step"], s["elapsed"]
+        torch.set_rng_state(s["torch_rng"])
+        random.setstate(s["py_rng"])
+        rng = s["np_rng"]
+        print(f"resumed at step {step}, {elapsed / 60:.1f} min", flush=True)
+    print(f"{len(train)} training sequences, {len(val_problems)} held-out problems, "
+          f"{sum(p.numel() for p in model.parameters())} parameters", flush=True)
+    t0, avg = time.time() - elapsed, None
+    pool = []
+    while time.time() - t0 < a.minutes * 60:
+        while len(pool) < PROBLEMS_PER_STEP:
+            pool += D.sequence_problems(train[int(rng.integers(len(train)))], rng)
+            random.shuffle(pool)
+        batch, pool = pool[:PROBLEMS_PER_STEP], pool[PROBLEMS_PER_STEP:]
+        loss = sum(nll(model(t, d), g) for t, d, g in batch) / len(batch)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        step += 1
+        avg = float(loss) if avg is None else 0.95 * avg + 0.05 * float(loss)
+        if step % 20 == 0:
+            print(f"step {step} {(time.time() - t0) / 60:.1f} min nll {avg:.4f}", flush=True)
+        if step % a.ckpt_every == 0:
+            state = {"model": model.state_dict(), "opt": opt.state_dict(), "step": step, "elapsed": time.time() - t0,
+                     "torch_rng": torch.get_rng_state(), "py_rng": random.getstate(), "np_rng": rng}
+            torch.save(state, last + ".tmp")
+            os.replace(last + ".tmp", last)
+        if step % a.eval_every == 0:
+            acc, n = evaluate(model, val_problems)
+            print(f"eval step {step}: matching accuracy {acc:.4f} over {n} detections", flush=True)
+            export(model, os.path.join(a.out, "associator.pth"), step)
+    export(model, os.path.join(a.out, "associator.pth"), step)
+    acc, n = evaluate(model, val_problems)
+    print(f"final step {step}: nll {avg:.4f} matching accuracy {acc:.4f} over {n} detections", flush=True)
+
+
+if __name__ == "__main__":
+    main()
