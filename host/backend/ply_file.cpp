@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "host/backend/mesh.h"
+#include "host/eval/class_colors.h"
 #include "host/io/atomic_file.h"
 
 namespace odam::backend {
@@ -21,20 +22,6 @@ void put(std::string& out, T v) {
 }
 
 }  // namespace
-
-std::array<uint8_t, 3> class_color(uint32_t class_id) {
-  static constexpr std::array<std::array<uint8_t, 3>, 8> kColors{{
-      {31, 119, 180},   // display
-      {255, 127, 14},   // table
-      {44, 160, 44},    // bathtub
-      {214, 39, 40},    // trashbin
-      {148, 103, 189},  // sofa
-      {140, 86, 75},    // chair
-      {227, 119, 194},  // cabinet
-      {188, 189, 34},   // bookshelf
-  }};
-  return class_id < kColors.size() ? kColors[class_id] : std::array<uint8_t, 3>{128, 128, 128};
-}
 
 std::string ply_contents(std::span<const MappedObject> objects, PlyEncoding encoding) {
   std::vector<Mesh> meshes;
@@ -52,7 +39,7 @@ std::string ply_contents(std::span<const MappedObject> objects, PlyEncoding enco
                     "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int object\n"
                     "element face " + std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
   for (size_t i = 0; i < objects.size(); ++i) {
-    const std::array<uint8_t, 3> c = class_color(objects[i].class_id);
+    const eval::Rgb c = eval::class_color(objects[i].class_id);
     for (const Eigen::Vector3d& v : meshes[i].vertices) {
       if (ascii) {
         char line[160];

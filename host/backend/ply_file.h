@@ -16,8 +16,6 @@ namespace odam::backend {
 
 enum class PlyEncoding { Binary, Ascii };
 
-// A fixed colour per evaluation class; grey for the others.
-std::array<uint8_t, 3> class_color(uint32_t class_id);
 
 std::string ply_contents(std::span<const MappedObject> objects, PlyEncoding encoding);
 

@@ -36,7 +36,10 @@ std::vector<int> Tracker::step(const FrameInput& in) {
 // Matches as iou_associate gives them, plus kDropped.
 std::vector<int> Tracker::associate_gnn(const FrameInput& in, std::span<const size_t> kept) {
   std::vector<associator::Track> tracks;
-  for (const MapTrack& t : store_.tracks()) tracks.push_back(reexpress(t, in.t_wc, in.camera));
+  for (size_t i = 0; i < store_.size(); ++i) {
+    const MapTrack& t = store_.tracks()[i];
+    tracks.push_back(estimates_ ? reexpress(t, estimates_(i), in.t_wc, in.camera) : reexpress(t, in.t_wc, in.camera));
+  }
   std::vector<associator::Observation> dets;
   for (size_t d : kept) dets.push_back(detection_observation(in.detections[d], in.frame, in.camera));
   const std::vector<Decision> decisions = decide(gnn_(tracks, dets), decide_);

@@ -38,10 +38,16 @@ class Tracker {
 
   const TrackStore& store() const { return store_; }
 
+  // The estimate the GNN's re-expression projects for track i (e.g. the back-end's online fit,
+  // host/backend/online.h); without one, the track's detection mean.
+  using EstimateOf = std::function<TrackEstimate(size_t track)>;
+  void set_estimates(EstimateOf estimates) { estimates_ = std::move(estimates); }
+
  private:
   std::vector<int> associate_gnn(const FrameInput& in, std::span<const size_t> kept);
 
   GnnAssociate gnn_;  // empty: the IoU baseline
+  EstimateOf estimates_;
   IouOptions iou_;
   DecideOptions decide_;
   TrackStore store_;

@@ -10,7 +10,7 @@
 
 #include "host/eval/classes.h"
 #include "host/io/atomic_file.h"
-#include "host/pipeline/class_colors.h"
+#include "host/eval/class_colors.h"
 #include "runtime/error.h"
 
 namespace odam::pipeline {
@@ -35,7 +35,7 @@ std::array<Eigen::Vector3d, 8> corners(const eval::Box3D& b) {
 constexpr std::array<std::array<int, 2>, 12> kEdges = {
     {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
 
-cv::Scalar scalar(const Rgb& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
+cv::Scalar scalar(const eval::Rgb& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
 
 cv::Mat as_mat(detector::RgbImage& image) {
   return cv::Mat(int(image.height), int(image.width), CV_8UC3, image.rgb.data());
@@ -63,7 +63,7 @@ void draw_boxes(detector::RgbImage& frame, std::span<const ObjectView> objects, 
     std::array<Eigen::Vector3d, 8> cam;
     const auto world = corners(o.box);
     for (size_t i = 0; i < 8; ++i) cam[i] = (t_cw * world[i].homogeneous()).head<3>();
-    const cv::Scalar color = scalar(class_color(o.class_id));
+    const cv::Scalar color = scalar(eval::class_color(o.class_id));
     bool any = false;
     cv::Point top(int(frame.width), int(frame.height));
     for (const auto& e : kEdges) {
@@ -122,7 +122,7 @@ detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
   };
   for (const auto& o : in.objects) {
     const auto poly = footprint(o.box);
-    cv::fillConvexPoly(m, poly, scalar(class_color(o.class_id)), cv::LINE_AA);
+    cv::fillConvexPoly(m, poly, scalar(eval::class_color(o.class_id)), cv::LINE_AA);
     cv::polylines(m, poly, true, {40, 40, 40}, 1, cv::LINE_AA);
     // The facing direction (+x of the box) as a tick from the centre.
     const double c = std::cos(o.box.yaw), s = std::sin(o.box.yaw), r = o.box.size[0] / 2;
@@ -138,7 +138,7 @@ detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
   int x = 4;
   const int y = int(image.height) - 8;
   for (int c = 0; c < eval::kNumClasses && x < int(image.width) - 60; ++c) {
-    cv::rectangle(m, {x, y - 9}, {x + 10, y + 1}, scalar(class_color(c)), cv::FILLED);
+    cv::rectangle(m, {x, y - 9}, {x + 10, y + 1}, scalar(eval::class_color(c)), cv::FILLED);
     const std::string name(eval::kClassNames[size_t(c)]);
     cv::putText(m, name, {x + 13, y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1, cv::LINE_AA);
     x += 16 + int(name.size()) * 7;

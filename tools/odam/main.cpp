@@ -18,6 +18,7 @@ struct Verb {
 };
 
 const Verb kVerbs[] = {
+    {"run", odam::cli::cmd_run, "the main job: a posed RGB sequence in, an object map (map.json, objects.ply, pictures) out"},
     {"devices", odam::cli::cmd_devices, "list Vulkan devices and their capabilities"},
     {"demo", odam::cli::cmd_demo, "run a small conv + attention network on the device and check it against the CPU"},
     {"bench", odam::cli::cmd_bench, "benchmarks: odam bench kernels|associate|fit (beside an Eigen or PyTorch baseline)"},
@@ -29,6 +30,7 @@ const Verb kVerbs[] = {
     {"synth", odam::cli::cmd_synth, "render synthetic rooms (or a mesh) as sequences with exact ground truth"},
     {"oracle", odam::cli::cmd_oracle, "detections from a sequence's ground truth, with seeded noise (--detections format)"},
     {"gt-from-scan2cad", odam::cli::cmd_gt_from_scan2cad, "one scene's Scan2CAD annotations as GT.json boxes"},
+    {"ablate", odam::cli::cmd_ablate, "the paper's ablations (representation, prior, optimisation, association, oracle) on sequences"},
 };
 
 void usage(FILE* f) {

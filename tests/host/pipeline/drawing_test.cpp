@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "host/pipeline/class_colors.h"
+#include "host/eval/class_colors.h"
 #include "runtime/error.h"
 #include "tests/support/scratch_dir.h"
 
@@ -13,7 +13,7 @@ namespace {
 
 detector::RgbImage black(uint32_t w, uint32_t h) { return {h, w, std::vector<uint8_t>(size_t(w) * h * 3, 0)}; }
 
-Rgb pixel(const detector::RgbImage& im, int x, int y) {
+eval::Rgb pixel(const detector::RgbImage& im, int x, int y) {
   const size_t i = (size_t(y) * im.width + size_t(x)) * 3;
   return {im.rgb[i], im.rgb[i + 1], im.rgb[i + 2]};
 }
@@ -27,11 +27,11 @@ TEST(Drawing, BoxEdgesLandWhereThePinholePutsThem) {
   k << 350, 0, 160, 0, 350, 120, 0, 0, 1;
   const ObjectView cube{{{0, 0, 4}, {1, 1, 1}, 0}, 5, 1};
   draw_boxes(im, std::span(&cube, 1), k, Eigen::Matrix4d::Identity());
-  EXPECT_EQ(pixel(im, 160, 70), class_color(5));   // top edge of the near face
-  EXPECT_EQ(pixel(im, 160, 170), class_color(5));  // bottom edge
-  EXPECT_EQ(pixel(im, 110, 120), class_color(5));  // left edge
-  EXPECT_EQ(pixel(im, 160, 120), (Rgb{0, 0, 0}));  // the face's inside stays untouched
-  EXPECT_EQ(pixel(im, 20, 220), (Rgb{0, 0, 0}));
+  EXPECT_EQ(pixel(im, 160, 70), eval::class_color(5));   // top edge of the near face
+  EXPECT_EQ(pixel(im, 160, 170), eval::class_color(5));  // bottom edge
+  EXPECT_EQ(pixel(im, 110, 120), eval::class_color(5));  // left edge
+  EXPECT_EQ(pixel(im, 160, 120), (eval::Rgb{0, 0, 0}));  // the face's inside stays untouched
+  EXPECT_EQ(pixel(im, 20, 220), (eval::Rgb{0, 0, 0}));
 }
 
 TEST(Drawing, BoxBehindTheCameraDrawsNothing) {
@@ -51,9 +51,9 @@ TEST(Drawing, TopdownFillsFootprintsInTheClassColour) {
   const auto at = [&](double x, double y) {
     return pixel(im, int(std::lround((x + 1.0) * scale)), int(std::lround((1.0 - y) * scale)));
   };
-  EXPECT_EQ(at(0.2, 0.2), class_color(1));
-  EXPECT_EQ(at(3.2, -0.2), class_color(6));
-  const Rgb gap = at(1.6, 0.3);
+  EXPECT_EQ(at(0.2, 0.2), eval::class_color(1));
+  EXPECT_EQ(at(3.2, -0.2), eval::class_color(6));
+  const eval::Rgb gap = at(1.6, 0.3);
   EXPECT_GE(gap[0], 220);
 }
 

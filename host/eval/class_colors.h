@@ -1,17 +1,17 @@
 #pragma once
-// One colour per evaluation class, shared by the overlays, the top-down plot and objects.ply, so
+// One colour per evaluation class, shared by objects.ply, the overlays and the top-down plot, so
 // a class looks the same everywhere. Other classes are grey.
 #include <array>
 #include <cstdint>
 
 #include "host/eval/classes.h"
 
-namespace odam::pipeline {
+namespace odam::eval {
 
 using Rgb = std::array<uint8_t, 3>;
 
-inline Rgb class_color(int class_id) {
-  static constexpr std::array<Rgb, eval::kNumClasses> kPalette = {{
+inline Rgb class_color(int64_t class_id) {
+  static constexpr std::array<Rgb, kNumClasses> kPalette = {{
       {66, 135, 245},   // display
       {245, 166, 35},   // table
       {80, 200, 220},   // bathtub
@@ -21,8 +21,8 @@ inline Rgb class_color(int class_id) {
       {60, 180, 75},    // cabinet
       {150, 90, 40},    // bookshelf
   }};
-  if (class_id < 0 || class_id >= eval::kNumClasses) return {160, 160, 160};
+  if (class_id < 0 || class_id >= kNumClasses) return {160, 160, 160};
   return kPalette[size_t(class_id)];
 }
 
-}  // namespace odam::pipeline
+}  // namespace odam::eval

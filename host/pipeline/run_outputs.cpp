@@ -1,0 +1,45 @@
+#include "host/pipeline/run_outputs.h"
+
+#include "host/backend/map_file.h"
+#include "host/backend/ply_file.h"
+#include "host/pipeline/drawing.h"
+
+namespace odam::pipeline {
+
+namespace {
+
+std::vector<ObjectView> views(std::span<const backend::MappedObject> objects) {
+  std::vector<ObjectView> out;
+  for (const auto& o : objects) out.push_back({o.fit.box, int(o.class_id), o.id});
+  return out;
+}
+
+}  // namespace
+
+void write_map_files(const std::filesystem::path& dir, std::span<const backend::MappedObject> objects,
+                     const nlohmann::ordered_json& meta) {
+  std::filesystem::create_directories(dir);
+  backend::write_map(dir / "map.json", objects, meta);
+  backend::write_ply(dir / "objects.ply", objects);
+}
+
+void write_pictures(const std::filesystem::path& dir, const io::Sequence& sequence,
+                    std::span<const backend::MappedObject> objects, std::span<const eval::GroundTruth> ground_truth,
+                    const OutputOptions& options) {
+  const std::vector<ObjectView> map = views(objects);
+  std::vector<ObjectView> gt;
+  for (const auto& g : ground_truth) gt.push_back({g.box, g.class_id, 0});
+  std::vector<Eigen::Vector3d> path;
+  for (const auto& f : sequence.frames()) path.push_back(f.t_wc.block<3, 1>(0, 3));
+  std::filesystem::create_directories(dir);
+  write_image(dir / "topdown.png", draw_topdown({map, gt, path}));
+  if (options.overlay_every == 0) return;
+  std::filesystem::create_directories(dir / "overlays");
+  for (size_t k = 0; k < sequence.size(); k += options.overlay_every) {
+    detector::RgbImage frame = sequence.load_rgb(k);
+    draw_boxes(frame, map, sequence.k(), sequence.frames()[k].t_wc);
+    write_image(dir / "overlays" / (sequence.frames()[k].stem + ".jpg"), frame);
+  }
+}
+
+}  // namespace odam::pipeline

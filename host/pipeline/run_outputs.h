@@ -1,0 +1,27 @@
+#pragma once
+// The files `odam run` writes into its output folder (DESIGN.md, "odam run"): map.json,
+// objects.ply, overlays/<frame>.jpg (the final map's boxes projected into the frames) and
+// topdown.png (with the ground truth, when the sequence has it, and the camera path).
+#include <filesystem>
+#include <span>
+
+#include <nlohmann/json.hpp>
+
+#include "host/backend/mapped_object.h"
+#include "host/eval/protocol.h"
+#include "host/io/sequence.h"
+
+namespace odam::pipeline {
+
+struct OutputOptions {
+  size_t overlay_every = 1;  // every n-th frame of the run gets an overlay; 0: none
+};
+
+void write_map_files(const std::filesystem::path& dir, std::span<const backend::MappedObject> objects,
+                     const nlohmann::ordered_json& meta);
+
+void write_pictures(const std::filesystem::path& dir, const io::Sequence& sequence,
+                    std::span<const backend::MappedObject> objects, std::span<const eval::GroundTruth> ground_truth,
+                    const OutputOptions& options = {});
+
+}  // namespace odam::pipeline

@@ -1,0 +1,77 @@
+#include "host/pipeline/sequence_mapper.h"
+
+#include <limits>
+#include <optional>
+
+#include "host/eval/association.h"
+
+namespace odam::pipeline {
+
+namespace {
+
+// Keeps the detector average: no track has enough views to be optimised.
+backend::FitOptions without_optimisation(backend::FitOptions o) {
+  o.min_views = std::numeric_limits<int>::max();
+  return o;
+}
+
+}  // namespace
+
+SequenceMapper::SequenceMapper(const mapping::CameraModel& camera, const backend::ScalePrior* prior,
+                               MapperOptions options, RunProfile* profile)
+    : camera_(camera), prior_(prior), options_(options), profile_(profile) {
+  if (options_.gnn) {
+    associator::Associator* gnn = options_.gnn;
+    tracker_ = std::make_unique<mapping::Tracker>(
+        [gnn](std::span<const associator::Track> t, std::span<const associator::Observation> d) { return gnn->run(t, d); });
+  } else {
+    tracker_ = std::make_unique<mapping::Tracker>();
+  }
+  if (options_.optimise) {
+    backend::OnlineOptions online;
+    online.fit.representation = options_.fit.representation;
+    online.fit.prior = options_.fit.prior;
+    online.fit.loss = options_.fit.loss;
+    online_ = std::make_unique<backend::OnlineFitter>(tracker_->store(), camera_, prior_, online);
+    const backend::OnlineFitter* fitter = online_.get();
+    tracker_->set_estimates([fitter](size_t track) { return fitter->estimate(track); });
+  }
+}
+
+SequenceMapper::~SequenceMapper() = default;
+
+size_t SequenceMapper::tracks() const { return tracker_->store().size(); }
+
+void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
+                               std::span<const detector::Detection> detections, std::span<const int> instances) {
+  FrameAssignment a{frame, {}, {}};
+  {
+    std::optional<RunProfile::Scope> scope;
+    if (profile_) scope.emplace(*profile_, options_.gnn ? "association (GNN)" : "association (3D IoU)");
+    a.tracks = tracker_->step({frame, detections, t_wc, camera_});
+  }
+  a.instances.assign(instances.begin(), instances.end());
+  a.instances.resize(a.tracks.size(), eval::kNoInstance);
+  assignments_.push_back(std::move(a));
+  poses_.set(frame, t_wc);
+  if (online_) {
+    std::optional<RunProfile::Scope> scope;
+    if (profile_) scope.emplace(*profile_, "back-end (online refits)");
+    online_->after_frame(frame, t_wc);
+  }
+}
+
+MapResult SequenceMapper::finish() {
+  std::optional<RunProfile::Scope> scope;
+  if (profile_) scope.emplace(*profile_, "back-end (final fit, merge, re-fit)");
+  backend::SequenceOptions end;
+  end.fit = options_.optimise ? options_.fit : without_optimisation(options_.fit);
+  MapResult r;
+  r.tracks = tracker_->store().size();
+  r.objects = backend::finish_sequence(tracker_->store(), online_ ? online_->poses() : poses_, camera_, prior_, end,
+                                       online_.get());
+  r.assignments = std::move(assignments_);
+  return r;
+}
+
+}  // namespace odam::pipeline

@@ -1,0 +1,70 @@
+// odam run end to end on a small synthetic room (odam synth) with exact oracle detections
+// (odam oracle): the outputs appear, the printed scores come from the scene's ground truth, and
+// bad input gives one line and exit code 2.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli_test.h"
+
+namespace odam {
+namespace {
+
+class RunCli : public test::CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    ASSERT_EQ(odam("synth --out " + dir().string() + " --frames 30 --seed 5 --threads 1"), 0) << err;
+    seq = dir() / "synth5_0000";
+    ASSERT_EQ(odam("oracle " + seq.string() + " --out " + (dir() / "dets.json").string()), 0) << err;
+  }
+  nlohmann::json json(const std::filesystem::path& p) { return nlohmann::json::parse(std::ifstream(p)); }
+  std::filesystem::path seq;
+};
+
+TEST_F(RunCli, ExactDetectionsWithoutOptimisationRecoverTheRoom) {
+  // The average of exact camera-frame boxes taken back to the world is the ground-truth box, so
+  // every object seen well enough to be kept scores at IoU 0.5; objects the oracle never sees
+  // (too small, out of view) are the only misses.
+  const auto out_dir = dir() / "out";
+  ASSERT_EQ(odam("run " + seq.string() + " --detections " + (dir() / "dets.json").string() +
+                 " --association iou --no-optimization --out " + out_dir.string()),
+            0)
+      << err;
+  for (const char* f : {"map.json", "objects.ply", "topdown.png", "detections.json", "overlays/0.jpg", "overlays/29.jpg"})
+    EXPECT_TRUE(std::filesystem::exists(out_dir / f)) << f;
+  const auto map = json(out_dir / "map.json");
+  const auto gt = json(seq / "gt" / "objects.json");
+  ASSERT_GT(map["objects"].size(), 0u);
+  EXPECT_LE(map["objects"].size(), gt["objects"].size());
+  EXPECT_NE(out.find("IoU > 0.5"), std::string::npos) << out;
+  EXPECT_NE(out.find("association accuracy: 1.000"), std::string::npos) << out;
+  // Every mapped object is a true positive at IoU 0.5.
+  const auto scores = json(out_dir / "eval.json")["thresholds"]["0.5"]["average"];
+  EXPECT_EQ(scores["tp"], map["objects"].size());
+  EXPECT_DOUBLE_EQ(scores["precision"].get<double>(), 1.0);
+}
+
+TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
+  const std::string dets = " --detections " + (dir() / "dets.json").string();
+  EXPECT_EQ(odam("run " + (dir() / "missing").string() + " --out " + (dir() / "o").string() + dets), 2);
+  EXPECT_NE(err.find("missing"), std::string::npos) << err;
+  EXPECT_EQ(odam("run " + seq.string() + dets), 2);
+  EXPECT_NE(err.find("--out DIR is required"), std::string::npos) << err;
+  EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --representation blob"), 2);
+  EXPECT_NE(err.find("blob"), std::string::npos) << err;
+  // A detections file made for other frames' size.
+  auto j = json(dir() / "dets.json");
+  j["width"] = 640;
+  std::ofstream(dir() / "wide.json") << j.dump();
+  EXPECT_EQ(odam("run " + seq.string() + " --detections " + (dir() / "wide.json").string() +
+                 " --association iou --out " + (dir() / "o").string()),
+            2);
+  EXPECT_NE(err.find("wide.json: boxes are for 640x240"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 2) << err;  // the sequence summary, then the error
+  EXPECT_FALSE(std::filesystem::exists(dir() / "o" / "map.json"));
+}
+
+}  // namespace
+}  // namespace odam

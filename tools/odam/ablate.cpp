@@ -1,0 +1,153 @@
+// odam ablate: the paper's ablations (Tables 2 and 3) on several sequences with ground truth:
+// representation, optimisation and prior, GNN against 3D-IoU association, and oracle detections
+// against the detector, pooled over the sequences.
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "host/eval/files.h"
+#include "host/io/atomic_file.h"
+#include "host/io/oracle.h"
+#include "host/pipeline/instance_labels.h"
+#include "host/pipeline/map_scores.h"
+#include "host/pipeline/run_sequence.h"
+#include "tools/odam/run_models.h"
+#include "tools/odam/sequence_args.h"
+
+namespace odam::cli {
+
+namespace {
+
+struct Variant {
+  const char* name;
+  bool oracle = false;  // ground-truth detections instead of the detector's
+  bool gnn = true;
+  backend::Representation representation = backend::Representation::SuperQuadric;
+  backend::PriorKind prior = backend::PriorKind::Paper;
+  bool optimise = true;
+};
+
+using R = backend::Representation;
+using P = backend::PriorKind;
+const Variant kVariants[] = {
+    {"full: GNN, super-quadric, prior"},
+    {"ellipsoid", false, true, R::Ellipsoid},
+    {"cuboid", false, true, R::Cuboid},
+    {"no optimisation", false, true, R::SuperQuadric, P::Paper, false},
+    {"no prior", false, true, R::SuperQuadric, P::None},
+    {"3D-IoU association (no GNN)", false, false},
+    {"oracle detections", true},
+    {"oracle detections, 3D-IoU association", true, false},
+};
+
+struct Pooled {
+  std::vector<eval::Prediction> pred;
+  std::vector<eval::GroundTruth> gt;
+  int correct = 0, counted = 0;
+};
+
+std::string row(const std::string& name, const Pooled& p) {
+  const auto e = pipeline::score_boxes(p.pred, p.gt);
+  char line[256];
+  const auto& a = e[0].average;
+  const auto& b = e[1].average;
+  std::snprintf(line, sizeof line, "| %-40s | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %s |\n", name.c_str(),
+                100 * a.precision(), 100 * a.recall(), 100 * a.f1(), 100 * b.precision(), 100 * b.recall(),
+                100 * b.f1(), p.counted ? (std::to_string(double(p.correct) / p.counted).substr(0, 5)).c_str() : "-");
+  return line;
+}
+
+}  // namespace
+
+int cmd_ablate(const std::vector<std::string>& argv) {
+  std::vector<std::string> flags = kModelFlags, valued = kModelValued;
+  flags.push_back("help");
+  valued.insert(valued.end(), {"out", "stride", "max-frames"});
+  const Args a = parse(argv, flags, valued);
+  if (a.has("help")) {
+    std::printf(
+        "usage: odam ablate SEQ... --out DIR [options]\n"
+        "Runs the ablations of the paper's Tables 2 and 3 on sequences that have ground truth (gt/objects.json\n"
+        "and gt/instances/): the full system, ellipsoid and cuboid instead of super-quadrics, no optimisation,\n"
+        "no prior, 3D-IoU association instead of the GNN, and exact oracle detections instead of the detector.\n"
+        "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"
+        "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
+        "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json and\n"
+        "DIR/<sequence>/detections.json.\n%s%s",
+        kSequenceOptionsHelp, kModelOptionsHelp);
+    return kExitOk;
+  }
+  if (a.positional.empty()) throw std::invalid_argument("expected one or more sequence folders");
+  if (!a.has("out")) throw std::invalid_argument("--out DIR is required");
+  for (const char* k : {"association", "representation", "prior", "no-optimization"})
+    if (a.has(k)) throw std::invalid_argument(std::string("--") + k + " is set by each ablation row, not on the command line");
+  const std::filesystem::path out = a.get("out");
+
+  RunModels models(a);
+  models.load_detector(a);
+  models.gnn = true;
+  models.load_associator(a);
+  std::vector<Pooled> pooled(std::size(kVariants));
+  for (const std::string& dir : a.positional) {
+    const io::Sequence sequence(dir, sequence_options(a));
+    std::fprintf(stderr, "%s\n", describe(sequence).c_str());
+    std::vector<eval::GroundTruth> gt = eval::read_ground_truth(sequence.gt_objects_path());
+    for (auto& g : gt) g.scene = sequence.name();
+    const io::DetectionsFile oracle = io::oracle_detections(sequence, {});
+    io::DetectionsFile detected;
+    {
+      pipeline::Progress progress("detector " + sequence.name(), sequence.size());
+      const auto source = pipeline::detector_source(sequence, models.detector_run, nullptr);
+      for (size_t k = 0; k < sequence.size(); ++k) {
+        detected.frames.push_back(source(k));
+        progress.step();
+      }
+      progress.finish();
+      detected.width = sequence.width();
+      detected.height = sequence.height();
+      detected.has_3d = true;
+      pipeline::label_instances(detected, oracle);
+      io::write_detections(out / sequence.name() / "detections.json", detected, {{"source", "odam ablate"}});
+    }
+    const mapping::CameraModel camera{sequence.k(), sequence.width(), sequence.height()};
+    for (size_t v = 0; v < std::size(kVariants); ++v) {
+      const Variant& var = kVariants[v];
+      pipeline::MapperOptions mo;
+      mo.gnn = var.gnn ? models.associator.get() : nullptr;
+      mo.fit = models.fit;
+      mo.fit.representation = var.representation;
+      mo.fit.prior = var.prior;
+      mo.optimise = var.optimise;
+      pipeline::SequenceMapper mapper(camera, var.prior == P::None ? nullptr : &models.prior, mo);
+      const io::DetectionsFile& dets = var.oracle ? oracle : detected;
+      const auto run = pipeline::run_sequence(sequence, pipeline::file_source(sequence, dets, sequence.name()), mapper, nullptr);
+      for (auto& p : pipeline::predictions(run.map.objects, sequence.name())) pooled[v].pred.push_back(p);
+      pooled[v].gt.insert(pooled[v].gt.end(), gt.begin(), gt.end());
+      if (const auto s = pipeline::score_association(run.map.assignments)) {
+        pooled[v].correct += s->correct;
+        pooled[v].counted += s->counted;
+      }
+      std::fprintf(stderr, "  %-40s %zu objects\n", var.name, run.map.objects.size());
+    }
+  }
+
+  std::string table =
+      "| variant | P@0.25 | R@0.25 | F1@0.25 | P@0.5 | R@0.5 | F1@0.5 | association accuracy |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  nlohmann::ordered_json j = {{"sequences", a.positional}, {"variants", nlohmann::ordered_json::array()}};
+  for (size_t v = 0; v < std::size(kVariants); ++v) {
+    table += row(kVariants[v].name, pooled[v]);
+    const auto e = pipeline::score_boxes(pooled[v].pred, pooled[v].gt);
+    j["variants"].push_back({{"name", kVariants[v].name},
+                             {"scores", eval::results_json(e)},
+                             {"association_correct", pooled[v].correct},
+                             {"association_counted", pooled[v].counted}});
+  }
+  std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
+  io::write_file_atomically(out / "ablation.md", table);
+  io::write_file_atomically(out / "ablation.json", j.dump(1) + "\n");
+  return models.validation_status("ablate");
+}
+
+}  // namespace odam::cli

@@ -1,0 +1,120 @@
+// odam run: a posed RGB sequence in, an object map out (detector -> association -> online
+// back-end -> final fit -> merge -> re-fit), with pictures, and scores when there is ground truth.
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "host/detector/output_files.h"
+#include "host/eval/files.h"
+#include "host/eval/table.h"
+#include "host/io/atomic_file.h"
+#include "host/io/detections_file.h"
+#include "host/pipeline/map_scores.h"
+#include "host/pipeline/run_outputs.h"
+#include "host/pipeline/run_sequence.h"
+#include "tools/odam/run_models.h"
+#include "tools/odam/sequence_args.h"
+
+namespace odam::cli {
+
+namespace {
+
+// Prints the tables and writes them to `json`.
+void report_scores(const pipeline::SequenceRun& run, std::span<const eval::GroundTruth> gt,
+                   const std::filesystem::path& json) {
+  auto pred = pipeline::predictions(run.map.objects, "");
+  std::vector<eval::GroundTruth> truth(gt.begin(), gt.end());
+  eval::reconcile_scenes(pred, truth);
+  const auto scores = pipeline::score_boxes(pred, truth);
+  for (const auto& e : scores) std::printf("\n%s", eval::format_table(e, eval::Protocol::Released).c_str());
+  eval::write_results(json, scores);
+  if (const auto a = pipeline::score_association(run.map.assignments))
+    std::printf("\nassociation accuracy: %.3f (%d of %d detections with a known instance)\n", a->accuracy(), a->correct,
+                a->counted);
+}
+
+}  // namespace
+
+int cmd_run(const std::vector<std::string>& argv) {
+  std::vector<std::string> flags = kModelFlags, valued = kModelValued;
+  flags.insert(flags.end(), {"help", "profile"});
+  valued.insert(valued.end(), {"out", "detections", "stride", "max-frames", "overlays"});
+  const Args a = parse(argv, flags, valued);
+  if (a.has("help")) {
+    std::printf(
+        "usage: odam run SEQ --out DIR [options]\n"
+        "Turns a posed RGB sequence (ScanNet export layout: color/, pose/, intrinsic/; docs/files.md) into an\n"
+        "object map: detector, association GNN, super-quadric back-end with track merging. Writes DIR/map.json,\n"
+        "DIR/objects.ply, DIR/overlays/<frame>.jpg, DIR/topdown.png and DIR/detections.json; with SEQ/gt/objects.json\n"
+        "it prints the evaluation table (and writes DIR/eval.json).\n"
+        "  --detections FILE     use these per-frame detections (odam oracle, or a previous run's detections.json)\n"
+        "                        instead of the detector\n"
+        "  --overlays N          an overlay for every N-th frame (default 1; 0: none)\n"
+        "  --profile             per-stage and per-layer timing: printed, and DIR/profile.json\n"
+        "%s%s",
+        kSequenceOptionsHelp, kModelOptionsHelp);
+    return kExitOk;
+  }
+  if (a.positional.size() != 1) throw std::invalid_argument("expected one sequence folder (odam run SEQ --out DIR)");
+  if (!a.has("out")) throw std::invalid_argument("--out DIR is required");
+  const int overlays = a.get_int("overlays", 1);
+  if (overlays < 0) throw std::invalid_argument("--overlays expects 0 or a positive integer");
+  const std::filesystem::path out = a.get("out");
+
+  const io::Sequence sequence(a.positional[0], sequence_options(a));
+  std::fprintf(stderr, "%s\n", describe(sequence).c_str());
+  std::vector<eval::GroundTruth> gt;
+  if (sequence.has_gt_objects()) gt = eval::read_ground_truth(sequence.gt_objects_path());
+  std::optional<io::DetectionsFile> external;
+  if (a.has("detections")) external = io::read_detections(a.get("detections"));
+
+  RunModels models(a);
+  pipeline::RunProfile profile;
+  pipeline::RunProfile* prof = a.has("profile") ? &profile : nullptr;
+  pipeline::DetectionSource source;
+  if (external) {
+    source = pipeline::file_source(sequence, *external, a.get("detections"));
+  } else {
+    models.load_detector(a);
+    std::fprintf(stderr, "detector: %s, input short side %u, max %u\n",
+                 models.detector->architecture().summary().c_str(), models.detector_run.short_side,
+                 models.detector_run.max_size);
+    source = pipeline::detector_source(sequence, models.detector_run, prof);
+  }
+  models.load_associator(a);
+
+  pipeline::MapperOptions mo;
+  mo.gnn = models.associator.get();
+  mo.fit = models.fit;
+  mo.optimise = models.optimise;
+  pipeline::SequenceMapper mapper({sequence.k(), sequence.width(), sequence.height()}, models.prior_or_null(), mo, prof);
+  pipeline::Progress progress("odam run", sequence.size());
+  const pipeline::SequenceRun run = pipeline::run_sequence(sequence, source, mapper, &progress);
+  const double fps = progress.frames_per_second();
+
+  nlohmann::ordered_json meta = {{"sequence", sequence.name()},
+                                 {"frames", sequence.size()},
+                                 {"detections", external ? a.get("detections") : "detector"},
+                                 {"association", models.gnn ? "gnn" : "iou"},
+                                 {"representation", backend::name(models.fit.representation)},
+                                 {"prior", backend::name(models.fit.prior)},
+                                 {"optimised", models.optimise},
+                                 {"tracks", run.map.tracks}};
+  {
+    pipeline::RunProfile::Scope s(profile, "outputs");
+    pipeline::write_map_files(out, run.map.objects, meta);
+    io::write_detections(out / "detections.json", run.detections, {{"source", "odam run"}, {"sequence", sequence.name()}});
+    pipeline::write_pictures(out, sequence, run.map.objects, gt, {size_t(overlays)});
+  }
+  std::printf("%s: %zu frames at %.1f frames/s, %zu tracks, %zu objects -> %s\n", sequence.name().c_str(),
+              sequence.size(), fps, run.map.tracks, run.map.objects.size(), (out / "map.json").c_str());
+  if (!gt.empty()) report_scores(run, gt, out / "eval.json");
+  if (prof) {
+    std::printf("\n%s", profile.table().c_str());
+    io::write_file_atomically(out / "profile.json", profile.to_json().dump(1) + "\n");
+  }
+  return models.validation_status("run");
+}
+
+}  // namespace odam::cli

@@ -1,0 +1,95 @@
+#include "tools/odam/run_models.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "host/associator/config.h"
+#include "host/detector/checkpoint_meta.h"
+#include "host/io/assets.h"
+#include "host/io/checkpoint.h"
+
+namespace odam::cli {
+
+const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights"};
+const std::vector<std::string> kModelValued = {"detector",  "associator",     "config", "association", "representation",
+                                               "prior",     "loss",       "short-side",     "max-size", "device",    "scale-prior"};
+const char* const kModelOptionsHelp =
+    "  --detector W          detector checkpoint (.pth/.safetensors); default assets/detector.pth\n"
+    "  --associator W        associator checkpoint; default assets/associator.pth\n"
+    "  --config YAML         associator config (layer lists, widths); default assets/associator.yaml when the\n"
+    "                        associator is the bundled one, else the released defaults\n"
+    "  --association gnn|iou the association GNN (default) or the 3D-IoU baseline\n"
+    "  --representation R    superquadric (default), cuboid or ellipsoid\n"
+    "  --prior P             paper (default), released or none\n"
+    "  --loss L              box-side loss: gaussian (default, the paper's), l1 (released) or robust (Cauchy)\n"
+    "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
+    "  --short-side S, --max-size M   detector input size; default: the checkpoint's, else 800 / 1333\n"
+    "  --fp16-weights        store the detector's gemm/conv weights as fp16\n"
+    "  --scale-prior FILE    class scale prior; default assets/scale_prior.json\n"
+    "  --device NAME|INDEX   Vulkan device (odam devices lists them)\n";
+
+namespace {
+
+uint32_t positive(const Args& a, const std::string& key, int fallback) {
+  const int v = a.get_int(key, fallback);
+  if (v < 1) throw std::invalid_argument("--" + key + " expects a positive integer");
+  return uint32_t(v);
+}
+
+}  // namespace
+
+RunModels::RunModels(const Args& a) {
+  const std::string association = a.get("association", "gnn");
+  if (association != "gnn" && association != "iou")
+    throw std::invalid_argument("--association expects gnn or iou, got '" + association + "'");
+  gnn = association == "gnn";
+  fit.representation = backend::parse_representation(a.get("representation", "superquadric"));
+  fit.prior = backend::parse_prior(a.get("prior", "paper"));
+  fit.loss = backend::parse_loss(a.get("loss", "gaussian"));
+  optimise = !a.has("no-optimization");
+  prior = backend::read_scale_prior(a.has("scale-prior") ? std::filesystem::path(a.get("scale-prior"))
+                                                         : io::asset_path("scale_prior.json"));
+  rt::DeviceOptions o;
+  o.device = a.get("device");
+  device = std::make_unique<rt::Device>(o);
+}
+
+void RunModels::load_detector(const Args& a) {
+  const std::filesystem::path path = a.has("detector") ? std::filesystem::path(a.get("detector"))
+                                                        : io::asset_path("detector.pth");
+  const io::Checkpoint ckpt = io::read_checkpoint(path);
+  detector::DetectorOptions options;
+  options.fp16_weights = a.has("fp16-weights");
+  detector = std::make_unique<detector::Detector>(*device, ckpt, options);
+  const detector::CheckpointMeta meta = detector::read_meta(ckpt);
+  detector_run.detector = detector.get();
+  detector_run.short_side = positive(a, "short-side", int(meta.short_side));
+  detector_run.max_size = positive(a, "max-size", int(meta.max_size));
+  detector_run.postprocess.yaw_frame = meta.yaw;
+}
+
+void RunModels::load_associator(const Args& a) {
+  if (!gnn) return;
+  const bool bundled = !a.has("associator");
+  const std::filesystem::path path = bundled ? io::asset_path("associator.pth") : std::filesystem::path(a.get("associator"));
+  associator::AssociatorConfig config;
+  if (a.has("config"))
+    config = associator::read_config(a.get("config"));
+  else if (bundled && std::filesystem::exists(path.parent_path() / "associator.yaml"))
+    config = associator::read_config(path.parent_path() / "associator.yaml");
+  associator = std::make_unique<associator::Associator>(*device, io::read_checkpoint(path), config);
+}
+
+const backend::ScalePrior* RunModels::prior_or_null() const {
+  return fit.prior == backend::PriorKind::None ? nullptr : &prior;
+}
+
+int RunModels::validation_status(const char* verb) const {
+  if (device->validation_messages() == 0) return kExitOk;
+  std::fprintf(stderr, "odam %s: the Vulkan validation layer reported %llu problems\n", verb,
+               static_cast<unsigned long long>(device->validation_messages()));
+  return kExitFailure;
+}
+
+}  // namespace odam::cli

@@ -1,0 +1,43 @@
+#pragma once
+// The models and settings `odam run` and `odam ablate` share: the device, the detector (default
+// assets/detector.pth) with its input size, the associator (assets/associator.pth with
+// assets/associator.yaml when present), the class scale prior, and the back-end options, all
+// from the command line.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "host/associator/associator.h"
+#include "host/backend/fit_options.h"
+#include "host/backend/scale_prior.h"
+#include "host/detector/detector.h"
+#include "host/pipeline/run_sequence.h"
+#include "runtime/device.h"
+#include "tools/odam/cli.h"
+
+namespace odam::cli {
+
+// The options below, for parse() and --help.
+extern const std::vector<std::string> kModelFlags, kModelValued;
+extern const char* const kModelOptionsHelp;
+
+struct RunModels {
+  std::unique_ptr<rt::Device> device;
+  std::unique_ptr<detector::Detector> detector;  // null until load_detector()
+  pipeline::DetectorRun detector_run;            // the detector with its input size and yaw meaning
+  std::unique_ptr<associator::Associator> associator;  // null until load_associator()
+  backend::ScalePrior prior;
+  backend::FitOptions fit;
+  bool gnn = true, optimise = true;
+
+  // Device, prior and the fit options from the arguments; the networks load on demand.
+  explicit RunModels(const Args& a);
+  void load_detector(const Args& a);
+  void load_associator(const Args& a);
+  const backend::ScalePrior* prior_or_null() const;
+  // 0, or kExitFailure after printing the count when the validation layer reported anything.
+  int validation_status(const char* verb) const;
+};
+
+}  // namespace odam::cli
