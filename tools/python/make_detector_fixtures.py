@@ -6,7 +6,7 @@ For each configuration, OUT_DIR/<config>/ gets
   image.png     a synthetic RGB picture at exactly the network input size (the C++ side must not resample)
   raw.json      {"pred_logits": Q x (C+1), "pred_boxes": Q x 4, "pred_angle": Q x 30, "pred_offset": Q x 2,
                  "pred_size": Q x 3, "pred_depth": Q x 1, "height": H, "width": W,
-                 "config": {"backbone_depth", "enc_layers", "dec_layers", "d_model", "nheads", "ffn",
+                 "config": {"backbone_depth", "backbone_width", "enc_layers", "dec_layers", "d_model", "nheads", "ffn",
                             "num_queries", "num_classes" (without no-object)}}
                 the last decoder layer's outputs (boxes after the sigmoid, nothing else post-processed),
                 computed in float32 from the PNG's pixels; each float is the exact float32 value, printed in full
