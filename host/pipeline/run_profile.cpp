@@ -50,11 +50,11 @@ std::string RunProfile::table() const {
   char line[256];
   double total = 0;
   for (const auto& s : stage_order_) total += stages_.at(s).ms;
-  std::snprintf(line, sizeof line, "%-28s %8s %12s %10s %7s\n", "stage", "calls", "total ms", "mean ms", "share");
+  std::snprintf(line, sizeof line, "%-30s %8s %12s %10s %7s\n", "stage", "calls", "total ms", "mean ms", "share");
   out += line;
   for (const auto& s : stage_order_) {
     const Total& t = stages_.at(s);
-    std::snprintf(line, sizeof line, "%-28s %8zu %12.1f %10.2f %6.1f%%\n", s.c_str(), t.calls, t.ms,
+    std::snprintf(line, sizeof line, "%-30s %8zu %12.1f %10.2f %6.1f%%\n", s.c_str(), t.calls, t.ms,
                   t.ms / double(t.calls), total > 0 ? 100 * t.ms / total : 0.0);
     out += line;
   }

@@ -15,7 +15,7 @@ DetectionSource detector_source(const io::Sequence& sequence, const DetectorRun&
     io::FrameDetections out;
     out.frame = sequence.frames()[k].id;
     std::optional<RunProfile::Scope> scope;
-    if (profile) scope.emplace(*profile, "detector (decode, resize, run, post-process)");
+    if (profile) scope.emplace(*profile, "detector");
     const detector::RgbImage image = sequence.load_rgb(k);
     const detector::NetworkInput input = detector::preprocess(image, run.short_side, run.max_size);
     const detector::RawOutputs raw = detector.run(input.nhwc, input.height, input.width);

@@ -47,7 +47,7 @@ void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
   FrameAssignment a{frame, {}, {}};
   {
     std::optional<RunProfile::Scope> scope;
-    if (profile_) scope.emplace(*profile_, options_.gnn ? "association (GNN)" : "association (3D IoU)");
+    if (profile_) scope.emplace(*profile_, options_.gnn ? "association: GNN" : "association: 3D IoU");
     a.tracks = tracker_->step({frame, detections, t_wc, camera_});
   }
   a.instances.assign(instances.begin(), instances.end());
@@ -56,14 +56,14 @@ void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
   poses_.set(frame, t_wc);
   if (online_) {
     std::optional<RunProfile::Scope> scope;
-    if (profile_) scope.emplace(*profile_, "back-end (online refits)");
+    if (profile_) scope.emplace(*profile_, "back-end: online refits");
     online_->after_frame(frame, t_wc);
   }
 }
 
 MapResult SequenceMapper::finish() {
   std::optional<RunProfile::Scope> scope;
-  if (profile_) scope.emplace(*profile_, "back-end (final fit, merge, re-fit)");
+  if (profile_) scope.emplace(*profile_, "back-end: final, merge, refit");
   backend::SequenceOptions end;
   end.fit = options_.optimise ? options_.fit : without_optimisation(options_.fit);
   MapResult r;

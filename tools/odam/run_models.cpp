@@ -61,6 +61,7 @@ void RunModels::load_detector(const Args& a) {
   const io::Checkpoint ckpt = io::read_checkpoint(path);
   detector::DetectorOptions options;
   options.fp16_weights = a.has("fp16-weights");
+  options.profile = a.has("profile");
   detector = std::make_unique<detector::Detector>(*device, ckpt, options);
   const detector::CheckpointMeta meta = detector::read_meta(ckpt);
   detector_run.detector = detector.get();
