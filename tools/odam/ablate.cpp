@@ -108,6 +108,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       detected.height = sequence.height();
       detected.has_3d = true;
       pipeline::label_instances(detected, oracle);
+      std::filesystem::create_directories(out / sequence.name());
       io::write_detections(out / sequence.name() / "detections.json", detected, {{"source", "odam ablate"}});
     }
     const mapping::CameraModel camera{sequence.k(), sequence.width(), sequence.height()};
