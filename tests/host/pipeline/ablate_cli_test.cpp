@@ -1,0 +1,55 @@
+// odam ablate end to end on a small synthetic room, with the test suite's random detector and
+// associator (their maps mean nothing; the oracle rows' inputs are exact): every ablation row is
+// written, and the association accuracy of the oracle rows counts exactly the oracle detections.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli_test.h"
+
+namespace odam {
+namespace {
+
+class AblateCli : public test::CliTest {};
+
+TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
+  const char* det = std::getenv("ODAM_DETECTOR_FIXTURES");
+  const char* assoc = std::getenv("ODAM_ASSOCIATOR_FIXTURES");
+  ASSERT_TRUE(det && assoc) << "ODAM_DETECTOR_FIXTURES / ODAM_ASSOCIATOR_FIXTURES are not set (ctest sets them)";
+  ASSERT_EQ(odam("synth --out " + dir().string() + " --frames 12 --seed 8 --threads 1"), 0) << err;
+  const auto seq = dir() / "synth8_0000";
+  ASSERT_EQ(odam("oracle " + seq.string() + " --out " + (dir() / "oracle.json").string()), 0) << err;
+  const std::string a = std::string(assoc) + "/small";
+  ASSERT_EQ(odam("ablate " + seq.string() + " --out " + (dir() / "abl").string() + " --detector " + det +
+                 "/tiny/detector.pth --short-side 96 --max-size 128 --associator " + a + "/associator.pth --config " +
+                 a + "/config.yaml"),
+            0)
+      << err;
+  const auto j = nlohmann::json::parse(std::ifstream(dir() / "abl" / "ablation.json"));
+  ASSERT_EQ(j["variants"].size(), 8u);
+  const auto oracle = nlohmann::json::parse(std::ifstream(dir() / "oracle.json"));
+  int n = 0;
+  for (const auto& f : oracle["frames"]) n += int(f["detections"].size());
+  ASSERT_GT(n, 0);
+  for (const auto& v : j["variants"]) {
+    EXPECT_TRUE(v["scores"]["thresholds"].contains("0.5")) << v["name"];
+    if (std::string(v["name"]).rfind("oracle", 0) == 0) {
+      EXPECT_EQ(v["association_counted"], n) << v["name"];
+    }
+  }
+  std::ifstream md(dir() / "abl" / "ablation.md");
+  int rows = 0;
+  for (std::string line; std::getline(md, line);) rows += line.rfind("| ", 0) == 0;
+  EXPECT_EQ(rows, 2 + 8);  // the header, its rule and one row per variant
+  EXPECT_TRUE(std::filesystem::exists(dir() / "abl" / "synth8_0000" / "detections.json"));
+}
+
+TEST_F(AblateCli, RowSettingsAreNotOptions) {
+  EXPECT_EQ(odam("ablate x --out y --prior none"), 2);
+  EXPECT_NE(err.find("--prior is set by each ablation row"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace odam
