@@ -74,7 +74,7 @@ inline std::vector<Eigen::Vector3d> cylinder_points(const Eigen::Vector3d& cente
 
 // A dense sample of a super-quadric's surface from its implicit function alone: along each
 // direction d from the centre the surface is at t d with F(t d) = t^(2/e1) F(d) = 1.
-inline std::vector<Eigen::Vector3d> implicit_surface_points(const Eigen::Vector3d& center, double yaw,
+inline std::vector<Eigen::Vector3d> implicit_surface_points(const Eigen::Vector3d& center, const Eigen::Matrix3d& r_wo,
                                                             const Eigen::Vector3d& a, double e1, double e2) {
   std::vector<Eigen::Vector3d> p;
   constexpr int n = 40000;
@@ -84,9 +84,13 @@ inline std::vector<Eigen::Vector3d> implicit_surface_points(const Eigen::Vector3
     const Eigen::Vector3d d(r * std::cos(golden * i), r * std::sin(golden * i), z);
     const double f = std::pow(std::pow(std::abs(d.x() / a.x()), 2 / e2) + std::pow(std::abs(d.y() / a.y()), 2 / e2), e2 / e1) +
                      std::pow(std::abs(d.z() / a.z()), 2 / e1);
-    p.push_back(center + yaw_rotation(yaw) * (d * std::pow(f, -e1 / 2)));
+    p.push_back(center + r_wo * (d * std::pow(f, -e1 / 2)));
   }
   return p;
+}
+inline std::vector<Eigen::Vector3d> implicit_surface_points(const Eigen::Vector3d& center, double yaw,
+                                                            const Eigen::Vector3d& a, double e1, double e2) {
+  return implicit_surface_points(center, yaw_rotation(yaw), a, e1, e2);
 }
 
 // The detector-like box of world points: min/max of their pixels, clipped to the image; all
