@@ -1,9 +1,10 @@
 // odam bench fit: the full fit of one object (1000 surface points, 100 views) with Ceres, beside
-// a PyTorch Adam implementation of the released loss (tools/python/bench_fit_adam.py, 200
-// iterations, the released learning rates, CPU, 2 threads) on the same observations and the same
-// surface samples, in the same run. Both results are scored by their box's 3D IoU with the truth.
+// a PyTorch Adam implementation of the released loss (tools/python/bench_fit_adam.py: 200
+// iterations, the released learning rates, one CPU thread as the Ceres fit) on the same
+// observations and surface samples, in the same run. Both are scored by their box's 3D IoU.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -78,6 +79,39 @@ nlohmann::json run_adam(const std::string& command, std::string& report) {
   return nlohmann::json::parse(out.substr(at + 12));
 }
 
+// The measurement behind the default loss (docs/backend.md): mean IoU over the 8 classes and 3
+// scans each, for every loss and prior, with exact boxes, 10 px box noise and 30% occluded boxes.
+int loss_table() {
+  using namespace backend;
+  const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+  const char* conditions[] = {"exact boxes", "10 px noise", "30% occluded"};
+  std::printf("mean 3D IoU over 8 classes x 3 scans (30-58 views), start 20%% / 0.3 m / 30 degrees off\n");
+  std::printf("%-10s %-9s %12s %12s %12s %9s\n", "loss", "prior", conditions[0], conditions[1], conditions[2], "ms/fit");
+  for (const LossKind loss : {LossKind::Robust, LossKind::Gaussian, LossKind::L1})
+    for (const PriorKind p : {PriorKind::Paper, PriorKind::Released, PriorKind::None}) {
+      FitOptions o;
+      o.loss = loss;
+      o.prior = p;
+      double iou[3] = {0, 0, 0}, ms = 0;
+      int fits = 0;
+      for (int c = 0; c < 3; ++c)
+        for (int trial = 0; trial < 3; ++trial)
+          for (int cls = 0; cls < 8; ++cls) {
+            test::Simulated s = test::simulate_class(cls, 30 + 4 * cls, uint32_t(100 + cls + 17 * trial + 7 * c));
+            if (c == 1) test::add_box_noise(s.views, 10, test::camera(), uint32_t(200 + cls + 13 * trial));
+            if (c == 2) test::occlude(s.views, 0.3, uint32_t(300 + cls + 13 * trial));
+            const auto t0 = std::chrono::steady_clock::now();
+            const FitResult r = fit_object(uint32_t(cls), s.average, s.views, test::camera(), &prior, o);
+            ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            iou[c] += eval::iou(r.box, s.truth) / 24;
+            ++fits;
+          }
+      std::printf("%-10s %-9s %12.3f %12.3f %12.3f %9.1f\n", std::string(name(loss)).c_str(), std::string(name(p)).c_str(),
+                  iou[0], iou[1], iou[2], ms / fits);
+    }
+  return kExitOk;
+}
+
 void row(const char* what, double ms, double iou) {
   std::printf("%-46s %9.1f ms per fit | IoU %.3f\n", what, ms, iou);
 }
@@ -86,6 +120,7 @@ void row(const char* what, double ms, double iou) {
 
 int bench_fit(const Args& a, int repeats) {
   using namespace backend;
+  if (a.has("losses")) return loss_table();
   const mapping::CameraModel cam = test::camera();
   test::Simulated s = test::simulate_class(int(kChair), kViews, 7);
   test::add_box_noise(s.views, 5, cam, 8);

@@ -19,8 +19,12 @@ the number of timed repeats) and fits the object as the released code does:
 Prints its timing and, last, `adam_result {json}` with the fitted centre, yaw, semi-axes, exponents and
 the median milliseconds of one full fit.
 
-Usage: bench_fit_adam.py BENCH.json   (Debian's python3-torch)
+It runs on one CPU thread by default, as the Ceres fit does (--threads N for more; on a busy
+machine torch's extra threads mostly spin).
+
+Usage: bench_fit_adam.py BENCH.json [--threads N]   (Debian's python3-torch)
 """
+import argparse
 import json
 import statistics
 import sys
@@ -93,10 +97,12 @@ def fit(data):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__.split("\n\n")[-1].strip())
-    torch.set_num_threads(2)
-    with open(sys.argv[1]) as f:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("bench")
+    parser.add_argument("--threads", type=int, default=1)
+    args = parser.parse_args()
+    torch.set_num_threads(args.threads)
+    with open(args.bench) as f:
         data = json.load(f)
     times, result = [], None
     for _ in range(data["bench"]["repeat"] + 1):  # the first run warms up
@@ -105,7 +111,7 @@ def main():
             result = fit(data)
         times.append((time.perf_counter() - t0) * 1e3)
     result["ms"] = statistics.median(times[1:])
-    result["threads"] = f"(PyTorch {torch.__version__} CPU, {torch.get_num_threads()} threads; first run {times[0]:.0f} ms)"
+    result["threads"] = f"(PyTorch {torch.__version__} CPU, {torch.get_num_threads()} thread(s); first run {times[0]:.0f} ms)"
     print(f"PyTorch Adam: {result['ms']:.1f} ms per fit of {data['bench']['iterations']} iterations")
     print("adam_result " + json.dumps(result))
 
