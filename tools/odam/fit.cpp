@@ -36,7 +36,9 @@ int cmd_fit(const std::vector<std::string>& argv) {
   if (o.points < 4) throw std::invalid_argument("--points expects an integer >= 4");
 
   const backend::FitInput in = backend::read_fit_input(a.get("input"));
-  const backend::ScalePrior prior = backend::read_scale_prior(a.get("prior-file", backend::default_scale_prior_path().string()));
+  const backend::ScalePrior prior = o.prior == backend::PriorKind::None
+                                        ? backend::ScalePrior{}
+                                        : backend::read_scale_prior(a.get("prior-file", backend::default_scale_prior_path().string()));
   std::vector<backend::MappedObject> map;
   for (const backend::ObjectObservations& obj : in.objects) {
     backend::MappedObject m;

@@ -67,6 +67,8 @@ TEST_F(FitCli, BadInputIsExitCodeTwoWithOneLine) {
   EXPECT_NE(err.find("--representation expects superquadric|cuboid|ellipsoid, got 'sphere'"), std::string::npos) << err;
   EXPECT_EQ(odam("fit --input " + path.string() + " --prior-file " + path.string()), 2);
   EXPECT_NE(err.find("obs.json: missing \"format\""), std::string::npos) << err;  // not a scale prior
+  EXPECT_EQ(odam("fit --input " + path.string() + " --prior none --prior-file " + (dir() / "absent.json").string()), 0)
+      << err;  // without a prior the file is not needed
   EXPECT_EQ(odam("fit"), 2);
   EXPECT_EQ(odam("fit --help"), 0);
   EXPECT_NE(out.find("usage: odam fit --input OBS.json"), std::string::npos);
