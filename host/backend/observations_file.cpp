@@ -3,26 +3,28 @@
 #include <cmath>
 #include <string>
 
-#include "host/backend/json_fields.h"
+#include "host/backend/json_matrix.h"
 #include "host/eval/classes.h"
+#include "host/io/json_fields.h"
 
 namespace odam::backend {
 namespace {
 
-using namespace json_fields;
+using nlohmann::json;
+using io::JsonWhere;
 
 // "class" (an evaluation class name or "class_<id>") and/or "class_id", agreeing when both are given.
-uint32_t object_class(const json& o, const Where& w) {
-  const json* name = optional_member(o, "class", w);
-  const json* id = optional_member(o, "class_id", w);
+uint32_t object_class(const json& o, const JsonWhere& w) {
+  const json* name = io::json_optional(io::json_object(o, w), "class");
+  const json* id = io::json_optional(o, "class_id");
   if (!name && !id) w.fail("expected \"class\" or \"class_id\"");
   int64_t from_id = -1, from_name = -1;
   if (id) {
-    from_id = integer(*id, w / "class_id");
+    from_id = io::json_integer(*id, w / "class_id");
     if (from_id < 0) (w / "class_id").fail("expected a class id >= 0");
   }
   if (name) {
-    const std::string n = text(*name, w / "class");
+    const std::string n = io::json_text(*name, w / "class");
     from_name = eval::class_id_of(n);
     if (from_name < 0 && n.rfind("class_", 0) == 0 && n.size() > 6 && n.find_first_not_of("0123456789", 6) == std::string::npos)
       from_name = std::stoll(n.substr(6));
@@ -33,26 +35,26 @@ uint32_t object_class(const json& o, const Where& w) {
   return uint32_t(id ? from_id : from_name);
 }
 
-mapping::TrackEstimate average_of(const json& init, const Where& w) {
+mapping::TrackEstimate average_of(const json& init, const JsonWhere& w) {
   mapping::TrackEstimate e;
-  e.t_wo = numbers<3>(member(init, "center", w), w / "center");
-  e.dims = numbers<3>(member(init, "size", w), w / "size");
+  e.t_wo = io::json_numbers<3>(io::json_member(init, "center", w), w / "center");
+  e.dims = io::json_numbers<3>(io::json_member(init, "size", w), w / "size");
   for (const double s : e.dims)
     if (!(s > 0)) (w / "size").fail("expected sizes > 0");
-  e.yaw_wo = number(member(init, "yaw", w), w / "yaw");
+  e.yaw_wo = io::json_number(io::json_member(init, "yaw", w), w / "yaw");
   return e;
 }
 
-View view_of(const json& obs, size_t index, const Where& w) {
+View view_of(const json& obs, size_t index, const JsonWhere& w) {
   View v;
-  v.t_wc = matrix(member(obs, "T_wc", w), 4, 4, w / "T_wc");
+  v.t_wc = json_matrix(io::json_member(obs, "T_wc", w), 4, 4, w / "T_wc");
   if (!v.t_wc.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-9)) (w / "T_wc").fail("expected a last row of 0 0 0 1");
   if (!(v.t_wc.block<3, 3>(0, 0).transpose() * v.t_wc.block<3, 3>(0, 0)).isIdentity(1e-4))
     (w / "T_wc").fail("expected a rotation in the upper-left 3x3");
-  v.box = numbers<4>(member(obs, "box", w), w / "box");
+  v.box = io::json_numbers<4>(io::json_member(obs, "box", w), w / "box");
   if (v.box[2] < v.box[0] || v.box[3] < v.box[1]) (w / "box").fail("expected x1 <= x2 and y1 <= y2");
-  const json* frame = optional_member(obs, "frame", w);
-  const int64_t f = frame ? integer(*frame, w / "frame") : int64_t(index);
+  const json* frame = io::json_optional(obs, "frame");
+  const int64_t f = frame ? io::json_integer(*frame, w / "frame") : int64_t(index);
   if (f < 0 || f > int64_t(UINT32_MAX)) (w / "frame").fail("expected a frame id >= 0");
   v.frame = uint32_t(f);
   return v;
@@ -61,26 +63,26 @@ View view_of(const json& obs, size_t index, const Where& w) {
 }  // namespace
 
 FitInput read_fit_input(const std::filesystem::path& path) {
-  const json root = parse_file(path);
-  const Where top{path.string(), ""};
+  const json root = io::parse_json_file(path);
+  const JsonWhere top{path.string(), ""};
   FitInput in;
-  in.camera.k = matrix(member(root, "K", top), 3, 3, top / "K");
+  in.camera.k = json_matrix(io::json_member(root, "K", top), 3, 3, top / "K");
   if (in.camera.k(1, 0) != 0 || in.camera.k(2, 0) != 0 || in.camera.k(2, 1) != 0 || in.camera.k(2, 2) != 1 ||
       !(in.camera.k(0, 0) > 0) || !(in.camera.k(1, 1) > 0))
     (top / "K").fail("expected pinhole intrinsics [[fx, s, cx], [0, fy, cy], [0, 0, 1]] with fx, fy > 0");
   for (const char* key : {"width", "height"}) {
-    const int64_t v = integer(member(root, key, top), top / key);
+    const int64_t v = io::json_integer(io::json_member(root, key, top), top / key);
     if (v <= 0 || v > 1 << 20) (top / key).fail("expected a positive image size");
     (std::string(key) == "width" ? in.camera.width : in.camera.height) = uint32_t(v);
   }
-  const json& objects = array(member(root, "objects", top), top / "objects");
+  const json& objects = io::json_array(io::json_member(root, "objects", top), top / "objects");
   for (size_t i = 0; i < objects.size(); ++i) {
-    const Where w = (top / "objects")[i];
+    const JsonWhere w = (top / "objects")[i];
     const json& o = objects[i];
     ObjectObservations obj;
     obj.class_id = object_class(o, w);
-    obj.average = average_of(member(o, "init", w), w / "init");
-    const json& list = array(member(o, "observations", w), w / "observations");
+    obj.average = average_of(io::json_member(o, "init", w), w / "init");
+    const json& list = io::json_array(io::json_member(o, "observations", w), w / "observations");
     for (size_t k = 0; k < list.size(); ++k) obj.views.push_back(view_of(list[k], k, (w / "observations")[k]));
     in.objects.push_back(std::move(obj));
   }

@@ -16,7 +16,6 @@ namespace odam::backend {
 
 enum class PlyEncoding { Binary, Ascii };
 
-
 std::string ply_contents(std::span<const MappedObject> objects, PlyEncoding encoding);
 
 void write_ply(const std::filesystem::path& path, std::span<const MappedObject> objects, PlyEncoding encoding = PlyEncoding::Binary);

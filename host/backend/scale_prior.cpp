@@ -1,10 +1,10 @@
 #include "host/backend/scale_prior.h"
 
 #include <Eigen/Cholesky>
-#include <cstdlib>
 #include <stdexcept>
 
-#include "host/backend/json_fields.h"
+#include "host/backend/json_matrix.h"
+#include "host/io/json_fields.h"
 
 namespace odam::backend {
 
@@ -25,19 +25,18 @@ const ClassPrior* ScalePrior::find(uint32_t class_id) const {
 }
 
 ScalePrior read_scale_prior(const std::filesystem::path& path) {
-  using namespace json_fields;
-  const json root = parse_file(path);
-  const Where top{path.string(), ""};
-  if (text(member(root, "format", top), top / "format") != "odam-scale-prior/1")
+  const nlohmann::json root = io::parse_json_file(path);
+  const io::JsonWhere top{path.string(), ""};
+  if (io::json_text(io::json_member(root, "format", top), top / "format") != "odam-scale-prior/1")
     (top / "format").fail("expected \"odam-scale-prior/1\"");
-  const json& classes = member(root, "classes", top);
+  const nlohmann::json& classes = io::json_member(root, "classes", top);
   if (!classes.is_object() || classes.empty()) (top / "classes").fail("expected an object with one entry per class");
   ScalePrior prior;
   for (const auto& [name, entry] : classes.items()) {
-    const Where w = top / "classes" / name;
-    const int64_t id = integer(member(entry, "class_id", w), w / "class_id");
+    const io::JsonWhere w = top / "classes" / name;
+    const int64_t id = io::json_integer(io::json_member(entry, "class_id", w), w / "class_id");
     if (id < 0) (w / "class_id").fail("expected a class id >= 0");
-    const Eigen::Matrix3d inv = matrix(member(entry, "inverse_covariance", w), 3, 3, w / "inverse_covariance");
+    const Eigen::Matrix3d inv = json_matrix(io::json_member(entry, "inverse_covariance", w), 3, 3, w / "inverse_covariance");
     try {
       prior.set(uint32_t(id), inv);
     } catch (const std::invalid_argument&) {
@@ -45,12 +44,6 @@ ScalePrior read_scale_prior(const std::filesystem::path& path) {
     }
   }
   return prior;
-}
-
-std::filesystem::path default_scale_prior_path() {
-  if (const char* env = std::getenv("ODAM_SCALE_PRIOR"); env && *env) return env;
-  // host/backend/scale_prior.cpp -> <source root>/assets/scale_prior.json
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "assets" / "scale_prior.json";
 }
 
 }  // namespace odam::backend

@@ -24,11 +24,8 @@ class ScalePrior {
   std::map<uint32_t, ClassPrior> classes_;
 };
 
-// Reads the file; rt::Error naming the file and the key on anything malformed.
+// Reads the file (the bundled one is io::asset_path("scale_prior.json")); rt::Error naming the
+// file and the key on anything malformed.
 ScalePrior read_scale_prior(const std::filesystem::path& path);
-
-// assets/scale_prior.json of the source tree odam was built from, read in place (as the CLI's
-// benchmarks find tools/python/), unless $ODAM_SCALE_PRIOR names another file.
-std::filesystem::path default_scale_prior_path();
 
 }  // namespace odam::backend

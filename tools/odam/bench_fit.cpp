@@ -16,6 +16,7 @@
 #include "host/backend/fit.h"
 #include "host/backend/sampling.h"
 #include "host/backend/scale_prior.h"
+#include "host/io/assets.h"
 #include "tests/host/backend/scene.h"
 #include "tools/odam/bench_timing.h"
 #include "tools/odam/cli.h"
@@ -83,7 +84,7 @@ nlohmann::json run_adam(const std::string& command, std::string& report) {
 // scans each, for every loss and prior, with exact boxes, 10 px box noise and 30% occluded boxes.
 int loss_table() {
   using namespace backend;
-  const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+  const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   const char* conditions[] = {"exact boxes", "10 px noise", "30% occluded"};
   std::printf("mean 3D IoU over 8 classes x 3 scans (30-58 views), start 20%% / 0.3 m / 30 degrees off\n");
   std::printf("%-10s %-9s %12s %12s %12s %9s\n", "loss", "prior", conditions[0], conditions[1], conditions[2], "ms/fit");
@@ -124,7 +125,7 @@ int bench_fit(const Args& a, int repeats) {
   const mapping::CameraModel cam = test::camera();
   test::Simulated s = test::simulate_class(int(kChair), kViews, 7);
   test::add_box_noise(s.views, 5, cam, 8);
-  const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+  const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
 
   std::printf("one chair (true size %.2f x %.2f x %.2f m), %d views of %ux%u px with 5 px box noise, %d surface points;\n"
               "start 20%% off in size, 0.3 m in position, 30 degrees in yaw (IoU %.3f)\n",

@@ -8,6 +8,7 @@
 #include "host/backend/observations_file.h"
 #include "host/backend/ply_file.h"
 #include "host/backend/scale_prior.h"
+#include "host/io/assets.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
@@ -38,7 +39,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
   const backend::FitInput in = backend::read_fit_input(a.get("input"));
   const backend::ScalePrior prior = o.prior == backend::PriorKind::None
                                         ? backend::ScalePrior{}
-                                        : backend::read_scale_prior(a.get("prior-file", backend::default_scale_prior_path().string()));
+                                        : backend::read_scale_prior(a.get("prior-file", io::asset_path("scale_prior.json").string()));
   std::vector<backend::MappedObject> map;
   for (const backend::ObjectObservations& obj : in.objects) {
     backend::MappedObject m;

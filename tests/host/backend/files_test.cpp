@@ -8,6 +8,7 @@
 #include "host/backend/map_file.h"
 #include "host/backend/observations_file.h"
 #include "host/backend/ply_file.h"
+#include "host/eval/class_colors.h"
 #include "host/eval/files.h"
 #include "runtime/error.h"
 #include "tests/support/scratch_dir.h"
@@ -80,7 +81,7 @@ TEST_F(BackendFiles, PlyHeaderCountsAndBothEncodingsAgree) {
   EXPECT_NEAR(x, 1, 1e-5);
   EXPECT_NEAR(y, 2, 1e-5);
   EXPECT_NEAR(z, 0.0, 1e-5);
-  EXPECT_EQ((std::array<uint8_t, 3>{uint8_t(r), uint8_t(g), uint8_t(b)}), class_color(5));
+  EXPECT_EQ((std::array<uint8_t, 3>{uint8_t(r), uint8_t(g), uint8_t(b)}), eval::class_color(5));
   EXPECT_EQ(id, 0u);
   float xyz[3];
   std::memcpy(xyz, binary.data() + body, sizeof xyz);

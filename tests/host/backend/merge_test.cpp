@@ -4,6 +4,7 @@
 
 #include "host/backend/merge.h"
 #include "host/backend/scale_prior.h"
+#include "host/io/assets.h"
 #include "host/backend/sequence_end.h"
 #include "tests/host/backend/scene.h"
 
@@ -85,7 +86,7 @@ Scene two_chairs() {
 
 TEST(Merge, SplitTracksMergeDistinctChairsDoNot) {
   const Scene s = two_chairs();
-  const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+  const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   std::vector<eval::Box3D> boxes;
   for (const mapping::MapTrack& t : s.tracks)
     boxes.push_back(fit_object(5, mapping::estimate(t), track_views(t, s.poses), camera(), &prior, {}).box);
@@ -102,7 +103,7 @@ TEST(Merge, SequenceEndFitsMergesAndRefits) {
     const size_t k = store.start(t.observations.front());
     for (size_t i = 1; i < t.observations.size(); ++i) store.attach(k, t.observations[i]);
   }
-  const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+  const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   const std::vector<MappedObject> map = finish_sequence(store, s.poses, camera(), &prior);
   ASSERT_EQ(map.size(), 2u);
   EXPECT_EQ(map[0].id, 0u);

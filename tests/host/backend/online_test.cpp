@@ -6,6 +6,7 @@
 
 #include "host/backend/online.h"
 #include "host/backend/scale_prior.h"
+#include "host/io/assets.h"
 #include "tests/host/backend/scene.h"
 
 namespace odam::backend {
@@ -16,7 +17,7 @@ using namespace test;
 TEST(OnlineFitter, RefitsEveryFiftyObservationsAndImprovesTheEstimate) {
   const Simulated chair = simulate_class(5, 120, 61);
   const mapping::MapTrack source = track_of(chair.views, chair.average, 5, 0, 62);
-  const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+  const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   mapping::TrackStore store;
   OnlineFitter online(store, camera(), &prior);
   std::vector<size_t> refit_frames;

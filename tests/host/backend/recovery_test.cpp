@@ -10,6 +10,7 @@
 
 #include "host/backend/fit.h"
 #include "host/backend/scale_prior.h"
+#include "host/io/assets.h"
 #include "host/eval/classes.h"
 #include "tests/host/backend/scene.h"
 
@@ -19,7 +20,7 @@ namespace {
 using namespace test;
 
 const ScalePrior& prior() {
-  static const ScalePrior p = read_scale_prior(default_scale_prior_path());
+  static const ScalePrior p = read_scale_prior(io::asset_path("scale_prior.json"));
   return p;
 }
 

@@ -6,6 +6,7 @@
 
 #include "host/backend/fit.h"
 #include "host/backend/scale_prior.h"
+#include "host/io/assets.h"
 #include "tests/host/backend/scene.h"
 
 namespace odam::backend {
@@ -15,7 +16,7 @@ using namespace test;
 
 double fit_iou(uint32_t class_id, const std::vector<View>& views, const mapping::TrackEstimate& average,
                Representation r, const eval::Box3D* truth, double cylinder_radius = 0, double cylinder_height = 0) {
-  static const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+  static const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   FitOptions o;
   o.representation = r;
   const FitResult fit = fit_object(class_id, average, views, camera(), &prior, o);

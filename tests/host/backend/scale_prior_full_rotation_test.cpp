@@ -6,6 +6,7 @@
 
 #include "host/backend/fit.h"
 #include "host/backend/scale_prior.h"
+#include "host/io/assets.h"
 #include "runtime/error.h"
 #include "tests/host/backend/scene.h"
 #include "tests/support/scratch_dir.h"
@@ -17,7 +18,7 @@ using namespace test;
 using ScalePriorFile = odam::test::ScratchDirTest;
 
 TEST_F(ScalePriorFile, TheAssetCoversTheEightClasses) {
-  const ScalePrior p = read_scale_prior(default_scale_prior_path());
+  const ScalePrior p = read_scale_prior(io::asset_path("scale_prior.json"));
   EXPECT_EQ(p.size(), 8u);
   const ClassPrior* chair = p.find(5);
   ASSERT_NE(chair, nullptr);
@@ -48,7 +49,7 @@ TEST(FullRotation, RecoversATilt) {
   const Eigen::Vector3d center(0.2, 0.1, 0.4), axes(0.3, 0.2, 0.25);
   const auto views = views_of(implicit_surface_points(center, r_wo, axes, 0.3, 0.3), scan(center, 50, 0, 2.6, 91), camera());
   const mapping::TrackEstimate average{{0.25, 0.05, 0.45}, {0.66, 0.36, 0.55}, 0.2};
-  const ScalePrior prior = read_scale_prior(default_scale_prior_path());
+  const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   FitOptions o;
   o.full_rotation = true;
   const FitResult r = fit_object(6, average, views, camera(), &prior, o);
