@@ -22,7 +22,8 @@ const char* const kModelOptionsHelp =
     "  --association gnn|iou the association GNN (default) or the 3D-IoU baseline\n"
     "  --representation R    superquadric (default), cuboid or ellipsoid\n"
     "  --prior P             paper (default), released or none\n"
-    "  --loss L              box-side loss: gaussian (default, the paper's), l1 (released) or robust (Cauchy)\n"
+    "  --loss L              box-side loss: robust (default, Cauchy; docs/backend.md), gaussian (the paper's)\n"
+    "                        or l1 (released)\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
     "  --short-side S, --max-size M   detector input size; default: the checkpoint's, else 800 / 1333\n"
     "  --fp16-weights        store the detector's gemm/conv weights as fp16\n"
@@ -46,7 +47,7 @@ RunModels::RunModels(const Args& a) {
   gnn = association == "gnn";
   fit.representation = backend::parse_representation(a.get("representation", "superquadric"));
   fit.prior = backend::parse_prior(a.get("prior", "paper"));
-  fit.loss = backend::parse_loss(a.get("loss", "gaussian"));
+  if (a.has("loss")) fit.loss = backend::parse_loss(a.get("loss"));
   optimise = !a.has("no-optimization");
   prior = backend::read_scale_prior(a.has("scale-prior") ? std::filesystem::path(a.get("scale-prior"))
                                                          : io::asset_path("scale_prior.json"));
