@@ -24,6 +24,12 @@ int Args::get_int(const std::string& k, int fallback) const {
   return n;
 }
 
+uint32_t Args::get_positive(const std::string& k, uint32_t fallback) const {
+  const int v = get_int(k, int(fallback));
+  if (v < 1) throw std::invalid_argument("--" + k + " expects a positive integer");
+  return uint32_t(v);
+}
+
 Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,
            const std::vector<std::string>& valued) {
   Args a;

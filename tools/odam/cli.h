@@ -1,6 +1,7 @@
 #pragma once
 // The odam command line: one function per verb, a shared option parser, and the exit codes of
 // DESIGN.md (0 success, 2 bad input or unavailable device, 1 an internal failure).
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -19,6 +20,8 @@ struct Args {
   bool has(const std::string& k) const { return options.count(k) != 0; }
   std::string get(const std::string& k, const std::string& fallback = "") const;
   int get_int(const std::string& k, int fallback) const;
+  // get_int, and std::invalid_argument unless the value is at least 1.
+  uint32_t get_positive(const std::string& k, uint32_t fallback) const;
 };
 // `flags` take no value; `valued` take one. Throws std::invalid_argument on anything else.
 Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,

@@ -14,16 +14,6 @@
 
 namespace odam::cli {
 
-namespace {
-
-uint32_t positive(const Args& a, const std::string& key, int fallback) {
-  const int v = a.get_int(key, fallback);
-  if (v < 1) throw std::invalid_argument("--" + key + " expects a positive integer");
-  return uint32_t(v);
-}
-
-}  // namespace
-
 int cmd_detect(const std::vector<std::string>& argv) {
   const Args a = parse(argv, {"help", "fp16-weights"},
                        {"weights", "image", "short-side", "max-size", "raw", "json", "device", "intrinsics"});
@@ -50,8 +40,8 @@ int cmd_detect(const std::vector<std::string>& argv) {
                                                 : detector::default_intrinsics(image.width, image.height);
   const io::Checkpoint ckpt = io::read_checkpoint(a.get("weights"));
   const detector::CheckpointMeta meta = detector::read_meta(ckpt);
-  const uint32_t short_side = positive(a, "short-side", int(meta.short_side));
-  const uint32_t max_size = positive(a, "max-size", int(meta.max_size));
+  const uint32_t short_side = a.get_positive("short-side", meta.short_side);
+  const uint32_t max_size = a.get_positive("max-size", meta.max_size);
   rt::DeviceOptions o;
   o.device = a.get("device");
   rt::Device dev(o);

@@ -30,16 +30,6 @@ const char* const kModelOptionsHelp =
     "  --scale-prior FILE    class scale prior; default assets/scale_prior.json\n"
     "  --device NAME|INDEX   Vulkan device (odam devices lists them)\n";
 
-namespace {
-
-uint32_t positive(const Args& a, const std::string& key, int fallback) {
-  const int v = a.get_int(key, fallback);
-  if (v < 1) throw std::invalid_argument("--" + key + " expects a positive integer");
-  return uint32_t(v);
-}
-
-}  // namespace
-
 RunModels::RunModels(const Args& a) {
   const std::string association = a.get("association", "gnn");
   if (association != "gnn" && association != "iou")
@@ -66,8 +56,8 @@ void RunModels::load_detector(const Args& a) {
   detector = std::make_unique<detector::Detector>(*device, ckpt, options);
   const detector::CheckpointMeta meta = detector::read_meta(ckpt);
   detector_run.detector = detector.get();
-  detector_run.short_side = positive(a, "short-side", int(meta.short_side));
-  detector_run.max_size = positive(a, "max-size", int(meta.max_size));
+  detector_run.short_side = a.get_positive("short-side", meta.short_side);
+  detector_run.max_size = a.get_positive("max-size", meta.max_size);
   detector_run.postprocess.yaw_frame = meta.yaw;
 }
 
