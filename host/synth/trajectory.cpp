@@ -85,6 +85,14 @@ std::vector<Knot> waypoints(const ScanArea& a, int count, Rng& rng) {
       p = q;
       found = true;
     }
+    // In a cluttered room the loop may have no free spot in that direction: walk anywhere free and
+    // reachable instead of standing still (a scan without baseline cannot be mapped).
+    for (int t = 0; t < 200 && !found && k > 0; ++t) {
+      const Eigen::Vector2f q(float(rng.uniform(a.lo.x(), a.hi.x())), float(rng.uniform(a.lo.y(), a.hi.y())));
+      if ((q - prev).norm() < 0.6f || !a.free(q, kWaypointMargin) || !segment_free(a, prev, q, kWaypointMargin)) continue;
+      p = q;
+      found = true;
+    }
     if (k == 0 && !found) p = random_free_point(a, rng, kWaypointMargin);
     prev = p;
     Knot knot;
