@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "host/eval/files.h"
+#include "host/eval/table.h"
 #include "host/io/atomic_file.h"
 #include "host/io/oracle.h"
 #include "host/pipeline/instance_labels.h"
@@ -145,6 +146,11 @@ int cmd_ablate(const std::vector<std::string>& argv) {
                              {"association_correct", pooled[v].correct},
                              {"association_counted", pooled[v].counted}});
   }
+  // The full system per class, as the paper's Table 1 gives it.
+  std::string per_class;
+  for (const auto& e : pipeline::score_boxes(pooled[0].pred, pooled[0].gt))
+    per_class += "\n" + eval::format_table(e, eval::Protocol::Released);
+  table += "\n" + std::string(kVariants[0].name) + ", per class:\n```" + per_class + "```\n";
   std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
   io::write_file_atomically(out / "ablation.md", table);
   io::write_file_atomically(out / "ablation.json", j.dump(1) + "\n");
