@@ -26,6 +26,13 @@ CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file)
     throw rt::Error(file + ": odam_meta is " + meta->describe() + ", expected a dict");
   m.short_side = positive(*meta, "short_side", m.short_side, file);
   m.max_size = positive(*meta, "max_size", m.max_size, file);
+  if (const io::pickle::Value* t = meta->find("score_threshold")) {
+    const auto* f = t->get_if<double>();
+    if (!f || !(*f >= 0 && *f < 1))
+      throw rt::Error(file + ": odam_meta.score_threshold is " + (f ? std::to_string(*f) : std::string(t->describe())) +
+                      ", expected a float in [0, 1)");
+    m.score_threshold = *f;
+  }
   if (const io::pickle::Value* yaw = meta->find("yaw")) {
     const auto* s = yaw->get_if<io::pickle::String>();
     if (s && s->text == "camera")
@@ -37,6 +44,13 @@ CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file)
                       ", expected 'camera' or 'allocentric'");
   }
   return m;
+}
+
+PostprocessOptions postprocess_options(const CheckpointMeta& meta) {
+  PostprocessOptions o;
+  o.yaw_frame = meta.yaw;
+  o.score_threshold = meta.score_threshold;
+  return o;
 }
 
 }  // namespace odam::detector

@@ -1,7 +1,8 @@
 #pragma once
 // odam's own entry in a detector checkpoint, `odam_meta` (a dict written by tools/python/train):
-// the input size the network was trained at and what its angle bins measure. Released
-// checkpoints have none and keep the released meaning: 800 / 1333 and camera-frame yaw.
+// the input size the network was trained at, what its angle bins measure and the score threshold
+// its scores were calibrated for. Released checkpoints have none and keep the released meaning:
+// 800 / 1333, camera-frame yaw and 0.6.
 #include <cstdint>
 #include <string>
 
@@ -14,11 +15,16 @@ struct CheckpointMeta {
   uint32_t short_side = 800;  // the default resize (preprocess), when the caller gives none
   uint32_t max_size = 1333;
   YawFrame yaw = YawFrame::Camera;
+  double score_threshold = 0.6;  // PostprocessOptions::score_threshold
 };
 
 // `root`: the checkpoint's whole pickled object; `file` names it in errors. Keys: short_side,
-// max_size (positive ints), yaw ("camera" | "allocentric"); each is optional, others are ignored.
+// max_size (positive ints), yaw ("camera" | "allocentric"), score_threshold (a float in [0, 1));
+// each is optional, others are ignored.
 CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file);
 inline CheckpointMeta read_meta(const io::Checkpoint& ckpt) { return read_meta(ckpt.root(), ckpt.path().string()); }
+
+// The post-processing the checkpoint asks for: its yaw frame and score threshold, the rest default.
+PostprocessOptions postprocess_options(const CheckpointMeta& meta);
 
 }  // namespace odam::detector

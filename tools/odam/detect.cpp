@@ -36,7 +36,8 @@ int cmd_detect(const std::vector<std::string>& argv) {
         "                            checkpoint's odam_meta, else 800 and 1333); an image of that size is not resampled\n"
         "  --raw R.json              the last decoder layer's per-query outputs before post-processing: pred_logits,\n"
         "                            pred_boxes (cxcywh normalised), pred_angle, pred_offset, pred_size, pred_depth\n"
-        "  --json D.json             the detections (score > 0.6, 3D and 2D NMS, at most 30; docs/detector.md)\n"
+        "  --json D.json             the detections (score > 0.6 or odam_meta's threshold, 3D and 2D NMS, at most 30;\n"
+        "                            docs/detector.md)\n"
         "  --fp16-weights            store gemm/conv weights as fp16: half the memory (parity: docs/detector.md)\n"
         "  --intrinsics K.txt        4x4 (ScanNet intrinsic_color.txt) or 3x3 K of the original image; default:\n"
         "                            ScanNet's colour camera scaled to the image size\n");
@@ -62,9 +63,7 @@ int cmd_detect(const std::vector<std::string>& argv) {
 
   const detector::NetworkInput input = detector::preprocess(image, short_side, max_size);
   const detector::RawOutputs raw = det.run(input.nhwc, input.height, input.width);
-  detector::PostprocessOptions post;
-  post.yaw_frame = meta.yaw;
-  const auto detections = detector::postprocess(raw, image.width, image.height, k, post);
+  const auto detections = detector::postprocess(raw, image.width, image.height, k, detector::postprocess_options(meta));
 
   if (a.has("raw")) detector::write_json_file(a.get("raw"), detector::raw_to_json(raw));
   if (a.has("json"))

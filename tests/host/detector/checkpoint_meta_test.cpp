@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,13 @@ namespace odam::test {
 namespace {
 
 using detector::YawFrame;
+
+// BINFLOAT: a big-endian double.
+void binfloat(PickleBuilder& p, double v) {
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  p.op('G');
+  for (int i = 7; i >= 0; --i) p.op(std::uint8_t(bits >> (8 * i)));
+}
 
 // {"epoch": 3, "odam_meta": {<entries>}} as torch.save pickles it; `entries` appends key, value pairs.
 template <class F>
@@ -29,12 +37,20 @@ io::pickle::ValuePtr with_meta(F entries) {
 TEST(CheckpointMeta, ReadsInputSizeAndYawFrame) {
   const auto root = with_meta([](PickleBuilder& p) {
     p.str("short_side").int1(120).op('s').str("max_size").int1(160).op('s').str("yaw").str("allocentric").op('s');
+    p.str("score_threshold");
+    binfloat(p, 0.35);
+    p.op('s');
     p.str("future_key").int1(1).op('s');  // unknown keys are ignored
   });
   const auto m = detector::read_meta(*root, "m.pth");
   EXPECT_EQ(m.short_side, 120u);
   EXPECT_EQ(m.max_size, 160u);
   EXPECT_EQ(m.yaw, YawFrame::Allocentric);
+  EXPECT_EQ(m.score_threshold, 0.35);
+  const auto o = detector::postprocess_options(m);
+  EXPECT_EQ(o.yaw_frame, YawFrame::Allocentric);
+  EXPECT_EQ(o.score_threshold, 0.35);
+  EXPECT_EQ(o.max_detections, 30u);  // the rest as released
 }
 
 TEST(CheckpointMeta, ReleasedCheckpointsWithoutItKeepTheReleasedBehaviour) {
@@ -45,6 +61,7 @@ TEST(CheckpointMeta, ReleasedCheckpointsWithoutItKeepTheReleasedBehaviour) {
   EXPECT_EQ(m.short_side, 800u);
   EXPECT_EQ(m.max_size, 1333u);
   EXPECT_EQ(m.yaw, YawFrame::Camera);
+  EXPECT_EQ(m.score_threshold, 0.6);
   // A missing key keeps its default too.
   const auto partial = detector::read_meta(*with_meta([](PickleBuilder& q) { q.str("yaw").str("camera").op('s'); }),
                                            "m.pth");
@@ -62,6 +79,13 @@ TEST(CheckpointMeta, BadValuesNameTheFileAndTheKey) {
   const auto text = with_meta([](PickleBuilder& p) { p.str("max_size").str("big").op('s'); });
   EXPECT_EQ(error_of([&] { detector::read_meta(*text, "m.pth"); }),
             "m.pth: odam_meta.max_size is a str, expected a positive int");
+  const auto high = with_meta([](PickleBuilder& p) {
+    p.str("score_threshold");
+    binfloat(p, 1.5);
+    p.op('s');
+  });
+  EXPECT_EQ(error_of([&] { detector::read_meta(*high, "m.pth"); }),
+            "m.pth: odam_meta.score_threshold is 1.500000, expected a float in [0, 1)");
 }
 
 // Expected values from tools/python/train/detector_eval.py camera_yaw (the inverse of labels.allocentric),

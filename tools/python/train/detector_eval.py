@@ -1,7 +1,7 @@
 """Held-out detector metrics, on the post-processing odam's C++ applies (host/detector/postprocess.cpp, mirrored
-here): 2D AP50 and P/R at IoU 0.5 and the default 0.6 score threshold, and on the detections matched to ground
-truth (class-agnostic, IoU >= 0.5): class accuracy, depth median relative error, size mean absolute error and
-yaw accuracy within 15 degrees (modulo pi, camera frame, symmetric classes left out).
+here): 2D AP50; P/R at IoU 0.5 at the score threshold (odam_meta's, else 0.6) and at a sweep of thresholds; and on
+the detections matched to ground truth (class-agnostic, IoU >= 0.5): class accuracy, depth median relative error,
+size mean absolute error and yaw accuracy within 15 degrees (modulo pi, camera frame, symmetric classes left out).
 
   python3 detector_eval.py CHECKPOINT.pth VAL_CACHE.pt
 """
@@ -15,7 +15,7 @@ import detector_losses
 import detector_train_model as M
 from labels import ANGLE_BINS
 
-SCORE_THRESHOLD = 0.6
+SCORE_THRESHOLD = 0.6  # the released one; a checkpoint's odam_meta may give another
 
 
 def iou_2d(a, b):
@@ -119,7 +119,8 @@ def gt_of(cache, i):
 
 
 @torch.no_grad()
-def evaluate(model, cache, frames=None, batch=8):
+def evaluate(model, cache, frames=None, batch=8, threshold=SCORE_THRESHOLD, sweep=()):
+    """Metrics at `threshold`, plus P/R/F1 at IoU 0.5 for each score threshold in `sweep` (keys P@t, R@t, F1@t)."""
     yaw_mode = cache["yaw"]
     idx = list(range(len(cache["meta"]))) if frames is None else frames
     was_training = model.training
@@ -128,6 +129,7 @@ def evaluate(model, cache, frames=None, batch=8):
     ap_hits = {c: [] for c in range(n_classes)}
     n_gt = {c: 0 for c in range(n_classes)}
     tp = fp = fn = 0
+    counts = {t: [0, 0, 0] for t in sweep}  # tp, fp, fn
     cls_ok, depth_rel, size_err, yaw_ok = [], [], [], []
     for s in range(0, len(idx), batch):
         chunk = idx[s:s + batch]
@@ -143,7 +145,12 @@ def evaluate(model, cache, frames=None, batch=8):
                 n_gt[c] += len(gc)
                 hit = {di for di, _ in greedy_match(dc, gc, True)}
                 ap_hits[c] += [(d["score"], int(k in hit)) for k, d in enumerate(dc)]
-            dets = [d for d in low if d["score"] > SCORE_THRESHOLD]
+            for t in sweep:
+                at_t = postprocess(out, k_norm, yaw_mode, threshold=t)
+                n_t = len(greedy_match(at_t, gts, True))
+                c = counts[t]
+                c[0], c[1], c[2] = c[0] + n_t, c[1] + len(at_t) - n_t, c[2] + len(gts) - n_t
+            dets = postprocess(out, k_norm, yaw_mode, threshold=threshold)
             n_tp = len(greedy_match(dets, gts, True))
             tp, fp, fn = tp + n_tp, fp + len(dets) - n_tp, fn + len(gts) - n_tp
             for di, gi in greedy_match(dets, gts, False):
@@ -157,9 +164,13 @@ def evaluate(model, cache, frames=None, batch=8):
     aps = [a for a in (average_precision(ap_hits[c], n_gt[c]) for c in range(n_classes)) if a is not None]
     model.train(was_training)
     mean = lambda v: float(np.mean(v)) if v else float("nan")  # noqa: E731
-    return {"AP50": mean(aps), "P": tp / max(tp + fp, 1), "R": tp / max(tp + fn, 1), "class_acc": mean(cls_ok),
-            "depth_rel_median": float(np.median(depth_rel)) if depth_rel else float("nan"),
-            "size_abs_mean": mean(size_err), "yaw_15deg": mean(yaw_ok), "matched": len(cls_ok)}
+    result = {"AP50": mean(aps), "P": tp / max(tp + fp, 1), "R": tp / max(tp + fn, 1), "class_acc": mean(cls_ok),
+              "depth_rel_median": float(np.median(depth_rel)) if depth_rel else float("nan"),
+              "size_abs_mean": mean(size_err), "yaw_15deg": mean(yaw_ok), "matched": len(cls_ok)}
+    for t, (t_tp, t_fp, t_fn) in counts.items():
+        p, r = t_tp / max(t_tp + t_fp, 1), t_tp / max(t_tp + t_fn, 1)
+        result.update({f"P@{t}": p, f"R@{t}": r, f"F1@{t}": 2 * p * r / max(p + r, 1e-9)})
+    return result
 
 
 def main():
@@ -172,7 +183,9 @@ def main():
     cache = torch.load(a.cache)
     if cache["yaw"] != ck["odam_meta"]["yaw"]:
         raise SystemExit(f"{a.cache}: yaw '{cache['yaw']}' but {a.checkpoint} predicts '{ck['odam_meta']['yaw']}'")
-    for k, v in evaluate(model, cache).items():
+    threshold = ck["odam_meta"].get("score_threshold", SCORE_THRESHOLD)
+    print(f"score threshold {threshold}")
+    for k, v in evaluate(model, cache, threshold=threshold, sweep=(0.2, 0.3, 0.4, 0.5, 0.6)).items():
         print(f"{k}: {v:.4f}" if isinstance(v, float) else f"{k}: {v}")
 
 

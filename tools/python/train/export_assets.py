@@ -1,9 +1,11 @@
 """Writes the bundled default models into assets/ from finished runs.
 
   python3 export_assets.py DETECTOR_RUN/detector.pth ASSOCIATOR_RUN/associator.pth ASSETS_DIR [--fp32]
+                           [--score-threshold T]
 
 - ASSETS_DIR/detector.pth: the detector with float16 storage (half the size; odam's checkpoint reader widens it
-  exactly; docs/training.md has its accuracy cost), keeping "args", "epoch" and "odam_meta".
+  exactly; docs/training.md has its accuracy cost), keeping "args", "epoch" and "odam_meta" (plus
+  odam_meta.score_threshold with --score-threshold, chosen on held-out data with detector_eval.py's sweep).
 - ASSETS_DIR/associator.pth: {"model": state_dict, "epoch": step}, and ASSETS_DIR/associator.yaml, the
   architecture odam reads with --config (it differs from the released defaults).
 """
@@ -36,9 +38,13 @@ def main():
     p.add_argument("associator")
     p.add_argument("assets")
     p.add_argument("--fp32", action="store_true", help="keep float32 storage for the detector")
+    p.add_argument("--score-threshold", type=float, help="the detector's score threshold (default: odam's 0.6)")
     a = p.parse_args()
     model, ck = M.load_exported(a.detector)
-    M.export(model, os.path.join(a.assets, "detector.pth"), ck["epoch"], ck["odam_meta"], fp16=not a.fp32)
+    meta = dict(ck["odam_meta"])
+    if a.score_threshold is not None:
+        meta["score_threshold"] = a.score_threshold
+    M.export(model, os.path.join(a.assets, "detector.pth"), ck["epoch"], meta, fp16=not a.fp32)
     assoc = torch.load(a.associator)
     out = os.path.join(a.assets, "associator.pth")
     torch.save({"model": assoc["model"], "epoch": assoc["epoch"]}, out + ".tmp")

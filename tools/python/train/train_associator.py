@@ -99,6 +99,8 @@ def main():
         torch.set_rng_state(s["torch_rng"])
         random.setstate(s["py_rng"])
         rng = s["np_rng"]
+        for g in opt.param_groups:  # --lr wins over the saved one, to continue at another rate
+            g["lr"] = a.lr
         print(f"resumed at step {step}, {elapsed / 60:.1f} min", flush=True)
     print(f"{len(train)} training sequences, {len(val_problems)} held-out problems, "
           f"{sum(p.numel() for p in model.parameters())} parameters", flush=True)

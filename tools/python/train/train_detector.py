@@ -84,6 +84,8 @@ def run(rank, a):
         torch.set_rng_state(s["torch_rng"])
         random.setstate(s["py_rng"])
         np.random.set_state(s["np_rng"])
+        if len(order) != n:  # continuing on another training set (fine-tuning): a fresh pass over it
+            order_pos, order = 0, torch.randperm(n).tolist()
         if lead:
             print(f"resumed at step {step}, {elapsed / 60:.1f} min", flush=True)
     ddp = torch.nn.parallel.DistributedDataParallel(M.AllLayers(model))
