@@ -312,7 +312,8 @@ def check_fixtures(names):
                   f"{name}: image.png is {width}x{height}")
             check(raw["config"] == {"backbone_depth": cfg.backbone_depth, "enc_layers": cfg.enc_layers,
                                     "dec_layers": cfg.dec_layers, "d_model": cfg.d_model, "nheads": cfg.nheads,
-                                    "ffn": cfg.ffn, "num_queries": cfg.num_queries, "num_classes": cfg.num_classes},
+                                    "ffn": cfg.ffn, "num_queries": cfg.num_queries, "num_classes": cfg.num_classes,
+                                    "backbone_width": cfg.backbone_width},
                   f"{name}: raw.json config")
             with torch.no_grad():
                 out = model(odam_detr.preprocess(rgb.permute(1, 2, 0)))

@@ -7,7 +7,7 @@ For each configuration, OUT_DIR/<config>/ gets
   raw.json      {"pred_logits": Q x (C+1), "pred_boxes": Q x 4, "pred_angle": Q x 30, "pred_offset": Q x 2,
                  "pred_size": Q x 3, "pred_depth": Q x 1, "height": H, "width": W,
                  "config": {"backbone_depth", "enc_layers", "dec_layers", "d_model", "nheads", "ffn",
-                            "num_queries", "num_classes" (without no-object)}}
+                            "num_queries", "num_classes" (without no-object), "backbone_width"}}
                 the last decoder layer's outputs (boxes after the sigmoid, nothing else post-processed),
                 computed in float32 from the PNG's pixels; each float is the exact float32 value, printed in full
   raw_fp16_weights.json  the same outputs with every conv and linear weight rounded to fp16
