@@ -100,7 +100,8 @@ def simulate_detections(objs, k, width, height, rng):
         yaw = o["yaw_co"] + rng.normal(0, math.radians(8)) if rng.random() < 0.7 else rng.uniform(0, math.pi)
         yaw = round((yaw % math.pi) / (math.pi / 30)) % 30 * (math.pi / 30)  # the detector's bins
         cls = o["class_id"] if rng.random() > 0.05 else int(rng.integers(8))
-        out.append({"instance": o["instance"], "class_id": cls, "box_px": [cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2],
+        out.append({"instance": o["instance"], "class_id": cls,
+                    "box_px": [cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2],
                     "t_co": t_co, "dims": np.asarray(o["size"]) * np.exp(rng.normal(0, 0.1, 3)), "yaw": yaw,
                     "score": rng.uniform(0.6, 1.0)})
     for _ in range(rng.poisson(0.3)):

@@ -29,7 +29,8 @@ def build(seqs, width, height, yaw_mode):
             meta.append((os.path.basename(os.path.normpath(seq)), f))
     n, m = len(per_frame), max(1, max(len(o) for o in per_frame))
     t = {"cls": torch.full((n, m), -1, dtype=torch.int64), "box": torch.zeros(n, m, 4), "offset": torch.zeros(n, m, 2),
-         "depth": torch.zeros(n, m), "size": torch.zeros(n, m, 3), "yaw_bin": torch.zeros(n, m, dtype=torch.int64), "yaw_co": torch.zeros(n, m),
+         "depth": torch.zeros(n, m), "size": torch.zeros(n, m, 3), "yaw_bin": torch.zeros(n, m, dtype=torch.int64),
+         "yaw_co": torch.zeros(n, m),
          "instance": torch.zeros(n, m, dtype=torch.int64)}
     for i, objs in enumerate(per_frame):
         for j, o in enumerate(objs):

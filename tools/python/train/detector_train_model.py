@@ -71,7 +71,8 @@ class AllLayers(nn.Module):
 
 def frozen_state_dict(model):
     """The state dict with BatchNorm2d turned into FrozenBatchNorm2d's keys (no num_batches_tracked), float32."""
-    return {k: v.detach().float().clone() for k, v in model.state_dict().items() if not k.endswith("num_batches_tracked")}
+    return {k: v.detach().float().clone() for k, v in model.state_dict().items()
+            if not k.endswith("num_batches_tracked")}
 
 
 def export(model, path, epoch, meta, fp16=False):

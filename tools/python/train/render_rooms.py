@@ -133,7 +133,8 @@ def make_scene(rng):
             continue
         colour = np.clip(np.array(BASE_COLOURS[cls]) * rng.uniform(0.7, 1.3) + rng.normal(0, 0.05, 3), 0.03, 1)
         objects.append({"class": cls, "class_id": CLASSES.index(cls), "instance": len(objects) + 1,
-                        "center": [x, y, size[2] / 2], "size": size.tolist(), "yaw": float(math.remainder(yaw, 2 * math.pi)),
+                        "center": [x, y, size[2] / 2], "size": size.tolist(),
+                        "yaw": float(math.remainder(yaw, 2 * math.pi)),
                         "parts": parts(cls, size, rng), "colour": colour})
     walls = np.clip(rng.uniform(0.55, 0.95) * np.ones(3) + rng.normal(0, 0.06, 3), 0, 1)
     floor = np.clip(np.array([0.5, 0.42, 0.35]) * rng.uniform(0.6, 1.4) + rng.normal(0, 0.05, 3), 0, 1)
