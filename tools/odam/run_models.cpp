@@ -58,7 +58,7 @@ void RunModels::load_detector(const Args& a) {
   detector_run.detector = detector.get();
   detector_run.short_side = a.get_positive("short-side", meta.short_side);
   detector_run.max_size = a.get_positive("max-size", meta.max_size);
-  detector_run.postprocess.yaw_frame = meta.yaw;
+  detector_run.postprocess = detector::postprocess_options(meta);
 }
 
 void RunModels::load_associator(const Args& a) {
