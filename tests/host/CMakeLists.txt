@@ -17,7 +17,7 @@ if(host_tests)
   set_tests_properties(io.checkpoint_fixtures PROPERTIES FIXTURES_SETUP io_fixtures)
 
   # The CLI tests (tests/support/cli_test.h) run the odam executable built beside them.
-  target_compile_definitions(odam_host_tests PRIVATE "ODAM_CLI=\"$<TARGET_FILE:odam>\"")
+  target_compile_definitions(odam_host_tests PRIVATE "ODAM_CLI=\"$<TARGET_FILE:odam>\"" "ODAM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   add_dependencies(odam_host_tests odam)
 
   # Random ODAM detectors with PyTorch's outputs on an image (full and tiny), for the parity tests.

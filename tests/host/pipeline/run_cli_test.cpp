@@ -46,6 +46,21 @@ TEST_F(RunCli, ExactDetectionsWithoutOptimisationRecoverTheRoom) {
   EXPECT_DOUBLE_EQ(scores["precision"].get<double>(), 1.0);
 }
 
+TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
+  // The quick start's main job, shortened: the default detector and associator from assets/ on
+  // the sample's first frames, every output written, the scores printed from its ground truth.
+  const auto out_dir = dir() / "sample";
+  ASSERT_EQ(odam("run " + std::string(ODAM_SOURCE_DIR) + "/assets/sample/synth1000_0000 --max-frames 12 --overlays 6 --out " +
+                 out_dir.string()),
+            0)
+      << err;
+  for (const char* f : {"map.json", "objects.ply", "topdown.png", "eval.json", "overlays/0.jpg"})
+    EXPECT_TRUE(std::filesystem::exists(out_dir / f)) << f;
+  EXPECT_NE(err.find("detector: ResNet-18"), std::string::npos) << err;
+  EXPECT_NE(out.find("IoU > 0.25"), std::string::npos) << out;
+  EXPECT_EQ(json(out_dir / "map.json")["meta"]["association"], "gnn");
+}
+
 TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
   const std::string dets = " --detections " + (dir() / "dets.json").string();
   EXPECT_EQ(odam("run " + (dir() / "missing").string() + " --out " + (dir() / "o").string() + dets), 2);
