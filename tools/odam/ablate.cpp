@@ -22,8 +22,8 @@ namespace {
 
 struct Variant {
   const char* name;
-  bool oracle = false;  // ground-truth detections instead of the detector's
-  bool gnn = true;
+  bool oracle = false;     // ground-truth detections instead of the detector's
+  bool swap_association = false;  // the other association than the run's (GNN <-> 3D IoU)
   backend::Representation representation = backend::Representation::SuperQuadric;
   backend::PriorKind prior = backend::PriorKind::Paper;
   bool optimise = true;
@@ -32,15 +32,25 @@ struct Variant {
 using R = backend::Representation;
 using P = backend::PriorKind;
 const Variant kVariants[] = {
-    {"full: GNN, super-quadric, prior"},
-    {"ellipsoid", false, true, R::Ellipsoid},
-    {"cuboid", false, true, R::Cuboid},
-    {"no optimisation", false, true, R::SuperQuadric, P::Paper, false},
-    {"no prior", false, true, R::SuperQuadric, P::None},
-    {"3D-IoU association (no GNN)", false, false},
+    {"full: super-quadric, prior"},
+    {"ellipsoid", false, false, R::Ellipsoid},
+    {"cuboid", false, false, R::Cuboid},
+    {"no optimisation", false, false, R::SuperQuadric, P::Paper, false},
+    {"no prior", false, false, R::SuperQuadric, P::None},
+    {"other association", false, true},
     {"oracle detections", true},
-    {"oracle detections, 3D-IoU association", true, false},
+    {"oracle detections, other association", true, true},
 };
+
+// "other association" rows say which one they use.
+std::string variant_name(const Variant& v, bool gnn) {
+  const std::string assoc = gnn ? "GNN" : "3D IoU";
+  const std::string other = gnn ? "3D IoU" : "GNN";
+  std::string name = v.name;
+  if (const auto at = name.find("other association"); at != std::string::npos)
+    return name.replace(at, std::string("other association").size(), other + " association");
+  return name + " (" + assoc + ")";
+}
 
 struct Pooled {
   std::vector<eval::Prediction> pred;
@@ -53,7 +63,7 @@ std::string row(const std::string& name, const Pooled& p) {
   char line[256];
   const auto& a = e[0].average;
   const auto& b = e[1].average;
-  std::snprintf(line, sizeof line, "| %-40s | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %s |\n", name.c_str(),
+  std::snprintf(line, sizeof line, "| %-44s | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %s |\n", name.c_str(),
                 100 * a.precision(), 100 * a.recall(), 100 * a.f1(), 100 * b.precision(), 100 * b.recall(),
                 100 * b.f1(), p.counted ? (std::to_string(double(p.correct) / p.counted).substr(0, 5)).c_str() : "-");
   return line;
@@ -71,7 +81,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "usage: odam ablate SEQ... --out DIR [options]\n"
         "Runs the ablations of the paper's Tables 2 and 3 on sequences that have ground truth (gt/objects.json\n"
         "and gt/instances/): the full system, ellipsoid and cuboid instead of super-quadrics, no optimisation,\n"
-        "no prior, 3D-IoU association instead of the GNN, and exact oracle detections instead of the detector.\n"
+        "no prior, the other association (rows use --association, default gnn; \"other\" rows swap GNN and\n"
+        "3D IoU), and exact oracle detections instead of the detector.\n"
         "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"
         "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
         "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json and\n"
@@ -81,12 +92,13 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   }
   if (a.positional.empty()) throw std::invalid_argument("expected one or more sequence folders");
   if (!a.has("out")) throw std::invalid_argument("--out DIR is required");
-  for (const char* k : {"association", "representation", "prior", "no-optimization"})
+  for (const char* k : {"representation", "prior", "no-optimization"})
     if (a.has(k)) throw std::invalid_argument(std::string("--") + k + " is set by each ablation row, not on the command line");
   const std::filesystem::path out = a.get("out");
 
   RunModels models(a);
   models.load_detector(a);
+  const bool gnn = models.gnn;  // --association: the rows' association, "other" rows swap it
   models.gnn = true;
   models.load_associator(a);
   std::vector<Pooled> pooled(std::size(kVariants));
@@ -116,7 +128,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
     for (size_t v = 0; v < std::size(kVariants); ++v) {
       const Variant& var = kVariants[v];
       pipeline::MapperOptions mo;
-      mo.gnn = var.gnn ? models.associator.get() : nullptr;
+      mo.gnn = (gnn != var.swap_association) ? models.associator.get() : nullptr;
       mo.fit = models.fit;
       mo.fit.representation = var.representation;
       mo.fit.prior = var.prior;
@@ -130,7 +142,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         pooled[v].correct += s->correct;
         pooled[v].counted += s->counted;
       }
-      std::fprintf(stderr, "  %-40s %zu objects\n", var.name, run.map.objects.size());
+      std::fprintf(stderr, "  %-44s %zu objects\n", variant_name(var, gnn).c_str(), run.map.objects.size());
     }
   }
 
@@ -139,9 +151,9 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   nlohmann::ordered_json j = {{"sequences", a.positional}, {"variants", nlohmann::ordered_json::array()}};
   for (size_t v = 0; v < std::size(kVariants); ++v) {
-    table += row(kVariants[v].name, pooled[v]);
+    table += row(variant_name(kVariants[v], gnn), pooled[v]);
     const auto e = pipeline::score_boxes(pooled[v].pred, pooled[v].gt);
-    j["variants"].push_back({{"name", kVariants[v].name},
+    j["variants"].push_back({{"name", variant_name(kVariants[v], gnn)},
                              {"scores", eval::results_json(e)},
                              {"association_correct", pooled[v].correct},
                              {"association_counted", pooled[v].counted}});
@@ -150,7 +162,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   std::string per_class;
   for (const auto& e : pipeline::score_boxes(pooled[0].pred, pooled[0].gt))
     per_class += "\n" + eval::format_table(e, eval::Protocol::Released);
-  table += "\n" + std::string(kVariants[0].name) + ", per class:\n```" + per_class + "```\n";
+  table += "\n" + variant_name(kVariants[0], gnn) + ", per class:\n```" + per_class + "```\n";
   std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
   io::write_file_atomically(out / "ablation.md", table);
   io::write_file_atomically(out / "ablation.json", j.dump(1) + "\n");

@@ -47,7 +47,7 @@ TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
 }
 
 TEST_F(AblateCli, RowSettingsAreNotOptions) {
-  EXPECT_EQ(odam("ablate x --out y --prior none"), 2);
+  EXPECT_EQ(odam("ablate x --out y --prior none"), 2);  // --association is allowed: it picks the rows' association
   EXPECT_NE(err.find("--prior is set by each ablation row"), std::string::npos) << err;
 }
 
