@@ -21,4 +21,14 @@ Eigen::MatrixXd json_matrix(const nlohmann::json& v, int rows, int cols, const i
   return m;
 }
 
+nlohmann::json matrix_to_json(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 }  // namespace odam::backend

@@ -14,6 +14,7 @@
 
 #include "host/backend/enclosing_box.h"
 #include "host/backend/fit.h"
+#include "host/backend/json_matrix.h"
 #include "host/backend/sampling.h"
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
@@ -31,26 +32,16 @@ std::string adam_script() {
   return (std::filesystem::path(__FILE__).parent_path().parent_path() / "python" / "bench_fit_adam.py").string();
 }
 
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 // OBS.json of the object (../shared/DESIGN.md), plus what the Adam baseline needs beyond it:
 // the surface angles, the border and depth cut, and the class's inverse covariance.
 nlohmann::json bench_input(const backend::test::Simulated& s, const mapping::CameraModel& cam,
                            const std::vector<backend::SurfaceAngle>& angles, const backend::ClassPrior& prior,
                            const backend::FitOptions& o, int repeats) {
   nlohmann::json obs = nlohmann::json::array();
-  for (const backend::View& v : s.views) obs.push_back({{"T_wc", matrix_json(v.t_wc)}, {"box", v.box}, {"frame", v.frame}});
+  for (const backend::View& v : s.views) obs.push_back({{"T_wc", backend::matrix_to_json(v.t_wc)}, {"box", v.box}, {"frame", v.frame}});
   nlohmann::json eta = nlohmann::json::array(), omega = nlohmann::json::array();
   for (const backend::SurfaceAngle& a : angles) eta.push_back(a.eta), omega.push_back(a.omega);
-  return {{"K", matrix_json(cam.k)},
+  return {{"K", backend::matrix_to_json(cam.k)},
           {"width", cam.width},
           {"height", cam.height},
           {"objects",
@@ -58,7 +49,7 @@ nlohmann::json bench_input(const backend::test::Simulated& s, const mapping::Cam
              {"init", {{"center", s.average.t_wo}, {"yaw", s.average.yaw_wo}, {"size", s.average.dims}}},
              {"observations", obs}}}},
           {"bench", {{"eta", eta}, {"omega", omega}, {"border", o.border}, {"min_depth", o.min_depth},
-                     {"inverse_covariance", matrix_json(prior.inverse_covariance)}, {"iterations", 200}, {"repeat", repeats}}}};
+                     {"inverse_covariance", backend::matrix_to_json(prior.inverse_covariance)}, {"iterations", 200}, {"repeat", repeats}}}};
 }
 
 // Runs the Adam baseline; its last line is `adam_result {json}`. Empty (with the reason) when unavailable.

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "host/backend/json_matrix.h"
 #include "tests/host/backend/scene.h"
 #include "tests/support/cli_test.h"
 
@@ -13,19 +14,9 @@ namespace {
 using FitCli = odam::test::CliTest;
 using namespace test;
 
-nlohmann::json matrix(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 nlohmann::json obs_json(const Simulated& s, const std::string& cls) {
   nlohmann::json views = nlohmann::json::array();
-  for (const View& v : s.views) views.push_back({{"T_wc", matrix(v.t_wc)}, {"box", v.box}});
+  for (const View& v : s.views) views.push_back({{"T_wc", matrix_to_json(v.t_wc)}, {"box", v.box}});
   return {{"class", cls},
           {"init", {{"center", s.average.t_wo}, {"yaw", s.average.yaw_wo}, {"size", s.average.dims}}},
           {"observations", views}};
@@ -33,7 +24,7 @@ nlohmann::json obs_json(const Simulated& s, const std::string& cls) {
 
 TEST_F(FitCli, RecoversTheObjectsAndWritesThePly) {
   const Simulated table = simulate_class(1, 30, 81), chair = simulate_class(5, 8, 82);  // 8 views: too few
-  const nlohmann::json in = {{"K", matrix(camera().k)},
+  const nlohmann::json in = {{"K", matrix_to_json(camera().k)},
                              {"width", camera().width},
                              {"height", camera().height},
                              {"objects", {obs_json(table, "table"), obs_json(chair, "chair")}}};
