@@ -4,7 +4,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "host/synth/palette.h"
+
 namespace odam::synth {
+
+Surface wood_or_paint(Mesh& m, Rng& rng, double wood_chance) {
+  return rng.chance(wood_chance) ? make_surface(m, wood_colour(rng), Pattern::Wood, float(rng.uniform(0.2, 0.5)))
+                                 : make_surface(m, paint_colour(rng));
+}
 
 // display, table, bathtub, trashbin, sofa, chair, cabinet, bookshelf.
 const std::array<Eigen::Vector3f, 8> kClassMeanSize = {

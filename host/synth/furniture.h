@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "host/synth/mesh.h"
+#include "host/synth/primitives.h"
 #include "host/synth/random.h"
 
 namespace odam::synth {
@@ -24,6 +25,9 @@ Eigen::Vector3f sample_size(int class_id, Rng& rng);
 // The object's mesh; the same (class, size, style_seed) gives the same mesh, which is how the
 // members of a repetitive set are made identical.
 Mesh build_furniture(int class_id, const Eigen::Vector3f& size, uint64_t style_seed);
+
+// A board material for the builders: grained wood with probability `wood_chance`, else paint.
+Surface wood_or_paint(Mesh& m, Rng& rng, double wood_chance);
 
 // The builders, one per class (furniture_*.cpp).
 Mesh build_display(const Eigen::Vector3f& size, Rng& rng);

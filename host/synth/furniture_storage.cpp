@@ -11,11 +11,6 @@ namespace {
 
 using V = Eigen::Vector3f;
 
-Surface board_surface(Mesh& m, Rng& rng) {
-  return rng.chance(0.6) ? make_surface(m, wood_colour(rng), Pattern::Wood, float(rng.uniform(0.2, 0.5)))
-                         : make_surface(m, paint_colour(rng));
-}
-
 // A front panel (door or drawer) in [y0, y1] x [z0, z1] with a handle, its face at x = hx.
 void front_panel(Mesh& m, float hx, float y0, float y1, float z0, float z1, bool drawer, float handle_side,
                  const Surface& panel, const Surface& handle) {
@@ -32,8 +27,8 @@ void front_panel(Mesh& m, float hx, float y0, float y1, float z0, float z1, bool
 Mesh build_cabinet(const Eigen::Vector3f& size, Rng& rng) {
   Mesh m;
   const float hx = size.x() / 2, hy = size.y() / 2, top = size.z();
-  const Surface body = board_surface(m, rng);
-  const Surface fronts = rng.chance(0.6) ? body : board_surface(m, rng);
+  const Surface body = wood_or_paint(m, rng, 0.6);
+  const Surface fronts = rng.chance(0.6) ? body : wood_or_paint(m, rng, 0.6);
   const Surface handle = make_surface(m, metal_colour(rng));
   const float plinth = rng.chance(0.6) ? float(rng.uniform(0.04, 0.1)) : 0.f;
   add_box(m, V(-hx, -hy, plinth), V(hx - 0.022f, hy, top), body);
@@ -61,7 +56,7 @@ Mesh build_cabinet(const Eigen::Vector3f& size, Rng& rng) {
 Mesh build_bookshelf(const Eigen::Vector3f& size, Rng& rng) {
   Mesh m;
   const float hx = size.x() / 2, hy = size.y() / 2, top = size.z();
-  const Surface board = board_surface(m, rng);
+  const Surface board = wood_or_paint(m, rng, 0.6);
   const Surface books = make_surface(m, V(1, 1, 1));  // each book has its own vertex colour
   const float t = float(rng.uniform(0.018, 0.03)), plinth = float(rng.uniform(0.03, 0.09));
   add_box(m, V(-hx, -hy, 0), V(hx, -hy + t, top), board);

@@ -11,17 +11,12 @@ namespace {
 
 using V = Eigen::Vector3f;
 
-Surface table_surface(Mesh& m, Rng& rng) {
-  return rng.chance(0.65) ? make_surface(m, wood_colour(rng), Pattern::Wood, float(rng.uniform(0.2, 0.5)))
-                          : make_surface(m, paint_colour(rng));
-}
-
 }  // namespace
 
 Mesh build_table(const Eigen::Vector3f& size, Rng& rng) {
   Mesh m;
   const float hx = size.x() / 2, hy = size.y() / 2, top = size.z();
-  const Surface wood = table_surface(m, rng);
+  const Surface wood = wood_or_paint(m, rng, 0.65);
   const Surface frame = rng.chance(0.5) ? wood : make_surface(m, metal_colour(rng));
   const float t = float(rng.uniform(0.025, 0.05));
   const int variant = rng.integer(0, 3);
