@@ -58,14 +58,16 @@ struct Pooled {
   int correct = 0, counted = 0;
 };
 
-std::string row(const std::string& name, const Pooled& p) {
-  const auto e = pipeline::score_boxes(p.pred, p.gt);
-  char line[256];
+// One table row from the variant's scores at kThresholds.
+std::string row(const std::string& name, std::span<const eval::Evaluation> e, const Pooled& p) {
+  char accuracy[16] = "-";
+  if (p.counted) std::snprintf(accuracy, sizeof accuracy, "%.3f", double(p.correct) / p.counted);
   const auto& a = e[0].average;
   const auto& b = e[1].average;
+  char line[256];
   std::snprintf(line, sizeof line, "| %-44s | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %s |\n", name.c_str(),
                 100 * a.precision(), 100 * a.recall(), 100 * a.f1(), 100 * b.precision(), 100 * b.recall(),
-                100 * b.f1(), p.counted ? (std::to_string(double(p.correct) / p.counted).substr(0, 5)).c_str() : "-");
+                100 * b.f1(), accuracy);
   return line;
 }
 
@@ -150,9 +152,10 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       "| variant | P@0.25 | R@0.25 | F1@0.25 | P@0.5 | R@0.5 | F1@0.5 | association accuracy |\n"
       "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   nlohmann::ordered_json j = {{"sequences", a.positional}, {"variants", nlohmann::ordered_json::array()}};
+  std::vector<std::vector<eval::Evaluation>> scores;
   for (size_t v = 0; v < std::size(kVariants); ++v) {
-    table += row(variant_name(kVariants[v], gnn), pooled[v]);
-    const auto e = pipeline::score_boxes(pooled[v].pred, pooled[v].gt);
+    const auto& e = scores.emplace_back(pipeline::score_boxes(pooled[v].pred, pooled[v].gt));
+    table += row(variant_name(kVariants[v], gnn), e, pooled[v]);
     j["variants"].push_back({{"name", variant_name(kVariants[v], gnn)},
                              {"scores", eval::results_json(e)},
                              {"association_correct", pooled[v].correct},
@@ -160,7 +163,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   }
   // The full system per class, as the paper's Table 1 gives it.
   std::string per_class;
-  for (const auto& e : pipeline::score_boxes(pooled[0].pred, pooled[0].gt))
+  for (const auto& e : scores[0])
     per_class += "\n" + eval::format_table(e, eval::Protocol::Released);
   table += "\n" + variant_name(kVariants[0], gnn) + ", per class:\n```" + per_class + "```\n";
   std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
