@@ -3,14 +3,22 @@
 // top-down plot of the map (with the ground truth and the camera path when given). Images are
 // encoded by file extension (.jpg, .png) and written atomically.
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <vector>
 
 #include "host/detector/preprocess.h"
-#include "host/pipeline/map_object_view.h"
+#include "host/eval/box3d.h"
 
 namespace odam::pipeline {
+
+// What the drawings need of a map object: its box, class and id.
+struct ObjectView {
+  eval::Box3D box;
+  int class_id = -1;
+  uint32_t id = 0;
+};
 
 // Each object's 12 box edges (clipped at 0.05 m in front of the camera) in its class colour,
 // labelled "id class" at the top of the box. K: 3x3 of this image; T_wc camera-to-world.

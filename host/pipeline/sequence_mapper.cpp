@@ -53,12 +53,13 @@ void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
   a.instances.assign(instances.begin(), instances.end());
   a.instances.resize(a.tracks.size(), eval::kNoInstance);
   assignments_.push_back(std::move(a));
-  poses_.set(frame, t_wc);
-  if (online_) {
-    std::optional<RunProfile::Scope> scope;
-    if (profile_) scope.emplace(*profile_, "back-end: online refits");
-    online_->after_frame(frame, t_wc);
+  if (!online_) {
+    poses_.set(frame, t_wc);  // the online fitter records the poses itself
+    return;
   }
+  std::optional<RunProfile::Scope> scope;
+  if (profile_) scope.emplace(*profile_, "back-end: online refits");
+  online_->after_frame(frame, t_wc);
 }
 
 MapResult SequenceMapper::finish() {
