@@ -169,7 +169,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
   io::write_file_atomically(out / "ablation.md", table);
   io::write_file_atomically(out / "ablation.json", j.dump(1) + "\n");
-  return models.validation_status("ablate");
+  return validation_status(*models.device, "ablate");
 }
 
 }  // namespace odam::cli

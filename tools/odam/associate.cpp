@@ -44,12 +44,7 @@ int cmd_associate(const std::vector<std::string>& argv) {
   size_t matched = 0;
   for (int t : matches) matched += t >= 0;
   std::printf("%u tracks, %u detections: %zu matched\n", z.m, z.n, matched);
-  if (dev.validation_messages() > 0) {
-    std::fprintf(stderr, "odam associate: the Vulkan validation layer reported %llu problems\n",
-                 static_cast<unsigned long long>(dev.validation_messages()));
-    return kExitFailure;
-  }
-  return kExitOk;
+  return validation_status(dev, "associate");
 }
 
 }  // namespace odam::cli

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+namespace odam::rt {
+class Device;
+}
+
 namespace odam::cli {
 
 constexpr int kExitOk = 0;
@@ -26,6 +30,10 @@ struct Args {
 // `flags` take no value; `valued` take one. Throws std::invalid_argument on anything else.
 Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,
            const std::vector<std::string>& valued);
+
+// kExitOk, or kExitFailure after one line on stderr when the Vulkan validation layer reported
+// anything on `device` (every verb that runs on the device ends with it).
+int validation_status(const rt::Device& device, const char* verb);
 
 int cmd_devices(const std::vector<std::string>& argv);
 int cmd_demo(const std::vector<std::string>& argv);

@@ -208,11 +208,7 @@ int cmd_demo(const std::vector<std::string>& argv) {
   if (!s.timings().empty()) std::printf(", GPU %.3f ms", s.gpu_ms());
   std::printf("\ndemo: max error against the CPU reference %.2e (relative to the largest output; limit %.0e): %s\n",
               err, kTolerance, err <= kTolerance ? "OK" : "MISMATCH");
-  if (dev.validation_messages() > 0) {
-    std::fprintf(stderr, "odam demo: the Vulkan validation layer reported %llu problems\n",
-                 static_cast<unsigned long long>(dev.validation_messages()));
-    return kExitFailure;
-  }
+  if (const int rc = validation_status(dev, "demo")) return rc;
   return err <= kTolerance ? kExitOk : kExitFailure;
 }
 

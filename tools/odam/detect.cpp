@@ -64,12 +64,7 @@ int cmd_detect(const std::vector<std::string>& argv) {
     std::printf("  %-10s %.3f  box [%.1f %.1f %.1f %.1f]  center [%.2f %.2f %.2f] m  yaw %.0f deg\n",
                 detector::class_name(d.class_id).c_str(), d.score, d.box[0], d.box[1], d.box[2], d.box[3],
                 d.center[0], d.center[1], d.center[2], d.yaw * 180.0 / 3.141592653589793);
-  if (dev.validation_messages() > 0) {
-    std::fprintf(stderr, "odam detect: the Vulkan validation layer reported %llu problems\n",
-                 static_cast<unsigned long long>(dev.validation_messages()));
-    return kExitFailure;
-  }
-  return kExitOk;
+  return validation_status(dev, "detect");
 }
 
 }  // namespace odam::cli

@@ -127,12 +127,7 @@ int cmd_profile(const std::vector<std::string>& argv) {
     for (size_t j = 0; j < mean.size(); ++j) mean[j].gpu_ms = gpu[j];
     detector::write_json_file(a.get("trace"), chrome_trace(mean));
   }
-  if (dev.validation_messages() > 0) {
-    std::fprintf(stderr, "odam profile: the Vulkan validation layer reported %llu problems\n",
-                 static_cast<unsigned long long>(dev.validation_messages()));
-    return kExitFailure;
-  }
-  return kExitOk;
+  return validation_status(dev, "profile");
 }
 
 }  // namespace odam::cli

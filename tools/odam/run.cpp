@@ -114,7 +114,7 @@ int cmd_run(const std::vector<std::string>& argv) {
     std::printf("\n%s", profile.table().c_str());
     io::write_file_atomically(out / "profile.json", profile.to_json().dump(1) + "\n");
   }
-  return models.validation_status("run");
+  return validation_status(*models.device, "run");
 }
 
 }  // namespace odam::cli

@@ -77,11 +77,4 @@ const backend::ScalePrior* RunModels::prior_or_null() const {
   return fit.prior == backend::PriorKind::None ? nullptr : &prior;
 }
 
-int RunModels::validation_status(const char* verb) const {
-  if (device->validation_messages() == 0) return kExitOk;
-  std::fprintf(stderr, "odam %s: the Vulkan validation layer reported %llu problems\n", verb,
-               static_cast<unsigned long long>(device->validation_messages()));
-  return kExitFailure;
-}
-
 }  // namespace odam::cli

@@ -36,8 +36,6 @@ struct RunModels {
   void load_detector(const Args& a);
   void load_associator(const Args& a);
   const backend::ScalePrior* prior_or_null() const;
-  // 0, or kExitFailure after printing the count when the validation layer reported anything.
-  int validation_status(const char* verb) const;
 };
 
 }  // namespace odam::cli
