@@ -58,22 +58,19 @@ int cmd_profile(const std::vector<std::string>& argv) {
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
   if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
   if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
-  const int repeat = a.get_int("repeat", 3);
-  if (repeat < 1) throw std::invalid_argument("--repeat expects a positive integer");
+  const int repeat = int(a.get_positive("repeat", 3));
 
   const detector::RgbImage image = detector::load_rgb(a.get("image"));
   const io::Checkpoint ckpt = io::read_checkpoint(a.get("weights"));
   const detector::CheckpointMeta meta = detector::read_meta(ckpt);  // the default input size
-  const int short_side = a.get_int("short-side", int(meta.short_side));
-  const int max_size = a.get_int("max-size", int(meta.max_size));
-  if (short_side < 1 || max_size < 1)
-    throw std::invalid_argument("--short-side and --max-size expect positive integers");
+  const uint32_t short_side = a.get_positive("short-side", meta.short_side);
+  const uint32_t max_size = a.get_positive("max-size", meta.max_size);
   rt::DeviceOptions o;
   o.device = a.get("device");
   rt::Device dev(o);
   for (const auto& n : dev.notes()) std::fprintf(stderr, "odam profile: note: %s\n", n.c_str());
   detector::Detector det(dev, ckpt, {true, rt::ShapeMode::Specialize, a.has("fp16-weights")});
-  const detector::NetworkInput input = detector::preprocess(image, uint32_t(short_side), uint32_t(max_size));
+  const detector::NetworkInput input = detector::preprocess(image, short_side, max_size);
 
   const auto t0 = std::chrono::steady_clock::now();
   det.run(input.nhwc, input.height, input.width);  // records the stream and compiles its pipelines
