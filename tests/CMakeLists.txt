@@ -44,4 +44,8 @@ find_program(ODAM_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(ODAM_SYSTEM_PYTHON)
   add_test(NAME python.odam_detr_reference COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_odam_detr.py)
   set_tests_properties(python.odam_detr_reference PROPERTIES TIMEOUT 300)
+  # The training labels' modal and amodal 2D boxes against odam oracle on a rendered scene.
+  add_test(NAME python.training_labels_match_odam
+           COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_labels.py $<TARGET_FILE:odam>
+                   ${CMAKE_CURRENT_BINARY_DIR}/training_labels_scratch)
 endif()

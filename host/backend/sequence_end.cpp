@@ -30,15 +30,17 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
 
   std::vector<MappedObject> map;
   for (const std::vector<size_t>& group : merge_groups(tracks, boxes, options.merge)) {
+    const mapping::MapTrack merged = group.size() == 1 ? tracks[group[0]] : merge_tracks(tracks, group);
+    std::vector<uint32_t> frames = mapping::frame_ids(merged);
+    if (frames.size() < options.min_frames) continue;
     MappedObject o;
     o.id = uint32_t(map.size());
     o.class_id = majority_class(tracks, group);
-    const mapping::MapTrack merged = group.size() == 1 ? tracks[group[0]] : merge_tracks(tracks, group);
     // A merged track starts again from its own detector mean, as released.
     o.fit = group.size() == 1 ? fits[group[0]]
                               : fit_object(o.class_id, mapping::estimate(merged), track_views(merged, poses), camera, prior,
                                            options.fit);
-    o.frames = mapping::frame_ids(merged);
+    o.frames = std::move(frames);
     std::sort(o.frames.begin(), o.frames.end());
     for (size_t t : group) o.tracks.push_back(tracks[t].id);
     o.score = mean_score(merged);

@@ -15,9 +15,13 @@ namespace odam::backend {
 struct SequenceOptions {
   FitOptions fit;  // the full solve
   MergeOptions merge;
+  // Merged objects seen in fewer frames are left out of the map. 1 keeps every object, as the
+  // released code does; a weaker detector's one-off false positives make short tracks (docs/pipeline.md).
+  size_t min_frames = 1;
 };
 
-// The map, one object per merged group, in the order of the groups' first tracks; ids 0, 1, ...
+// The map, one object per merged group seen in at least min_frames frames, in the order of the
+// groups' first tracks; ids 0, 1, ...
 // `online` (optional) supplies warm starts; `poses` the pose of every frame the tracks saw.
 std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, const FramePoses& poses,
                                           const mapping::CameraModel& camera, const ScalePrior* prior,

@@ -43,6 +43,13 @@ CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file)
       throw rt::Error(file + ": odam_meta.yaw is " + (s ? "'" + s->text + "'" : std::string(yaw->describe())) +
                       ", expected 'camera' or 'allocentric'");
   }
+  if (const io::pickle::Value* boxes = meta->find("boxes")) {
+    const auto* s = boxes->get_if<io::pickle::String>();
+    if (!s || (s->text != "modal" && s->text != "amodal"))
+      throw rt::Error(file + ": odam_meta.boxes is " + (s ? "'" + s->text + "'" : std::string(boxes->describe())) +
+                      ", expected 'modal' or 'amodal'");
+    m.amodal_boxes = s->text == "amodal";
+  }
   return m;
 }
 

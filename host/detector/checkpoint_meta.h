@@ -1,8 +1,8 @@
 #pragma once
 // odam's own entry in a detector checkpoint, `odam_meta` (a dict written by tools/python/train):
 // the input size the network was trained at, what its angle bins measure and the score threshold
-// its scores were calibrated for. Released checkpoints have none and keep the released meaning:
-// 800 / 1333, camera-frame yaw and 0.6.
+// its scores were calibrated for, and which 2D boxes it learned. Released checkpoints have none
+// and keep the released meaning: 800 / 1333, camera-frame yaw, 0.6, and modal boxes.
 #include <cstdint>
 #include <string>
 
@@ -16,11 +16,14 @@ struct CheckpointMeta {
   uint32_t max_size = 1333;
   YawFrame yaw = YawFrame::Camera;
   double score_threshold = 0.6;  // PostprocessOptions::score_threshold
+  // The 2D boxes it was trained on: the projected 3D box (true) or the visible extent (false);
+  // `odam ablate` builds its oracle detections the same way (io::OracleOptions::amodal).
+  bool amodal_boxes = false;
 };
 
 // `root`: the checkpoint's whole pickled object; `file` names it in errors. Keys: short_side,
-// max_size (positive ints), yaw ("camera" | "allocentric"), score_threshold (a float in [0, 1));
-// each is optional, others are ignored.
+// max_size (positive ints), yaw ("camera" | "allocentric"), score_threshold (a float in [0, 1)),
+// boxes ("modal" | "amodal"); each is optional, others are ignored.
 CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file);
 inline CheckpointMeta read_meta(const io::Checkpoint& ckpt) { return read_meta(ckpt.root(), ckpt.path().string()); }
 

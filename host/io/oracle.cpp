@@ -9,6 +9,7 @@
 #include "host/eval/association.h"
 #include "host/eval/classes.h"
 #include "host/eval/files.h"
+#include "host/io/amodal_box.h"
 #include "host/io/box_yaw.h"
 #include "host/io/instance_boxes.h"
 #include "host/io/json_fields.h"
@@ -125,6 +126,14 @@ FrameDetections Oracle::frame(uint32_t frame_id, const InstanceImage& instances,
     d.class_id = uint32_t(object->second.class_id);
     d.score = 1;
     d.box = ib.box;
+    if (options_.amodal) {
+      const auto amodal = amodal_box(object->second.box, t_wc, camera_);
+      if (!amodal) {
+        ++stats_.small;  // visible pixels, but the box's projection is off the image: not detected
+        continue;
+      }
+      d.box = *amodal;
+    }
     d.center = mapping::world_to_camera(t_wc, object->second.box.center);
     d.size = object->second.box.size;
     d.yaw = box_yaw(object->second.box.yaw - azimuth);

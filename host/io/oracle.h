@@ -1,6 +1,6 @@
 #pragma once
 // Oracle detections (docs/data.md, "Oracle detections"): per frame, one detection per
-// ground-truth instance visible in gt/instances/<i>.png, with its modal 2D box, its class, score
+// ground-truth instance visible in gt/instances/<i>.png, with its modal (or amodal) 2D box, its class, score
 // 1, its instance id and the ground-truth box in the camera frame (centre, size, yaw_co, the
 // convention of host/mapping/tracks.h, so mapping::to_world gives the world box back, its yaw
 // modulo pi). Optional seeded noise on each part. The noise of a detection depends only on the
@@ -32,6 +32,9 @@ struct OracleNoise {
 
 struct OracleOptions {
   uint32_t min_pixels = 50;  // instances covering fewer pixels of a frame are not detected
+  // The box of each detection: false, the modal box of the instance's pixels; true, the amodal
+  // box of its ground-truth 3D box's projection (host/io/amodal_box.h), clipped to the image.
+  bool amodal = false;
   OracleNoise noise;
 };
 

@@ -67,6 +67,7 @@ MapResult SequenceMapper::finish() {
   if (profile_) scope.emplace(*profile_, "back-end: final, merge, refit");
   backend::SequenceOptions end;
   end.fit = options_.optimise ? options_.fit : without_optimisation(options_.fit);
+  end.min_frames = options_.min_frames;
   MapResult r;
   r.tracks = tracker_->store().size();
   r.objects = backend::finish_sequence(tracker_->store(), online_ ? online_->poses() : poses_, camera_, prior_, end,

@@ -27,6 +27,8 @@ struct MapperOptions {
   backend::FitOptions fit;
   // False: no optimisation at all; every object keeps its detector average (the ablation).
   bool optimise = true;
+  // Objects seen in fewer frames are left out of the map (backend::SequenceOptions::min_frames).
+  size_t min_frames = 1;
 };
 
 // For the association accuracy: the track each detection of a frame joined or started (-1:

@@ -84,7 +84,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "Runs the ablations of the paper's Tables 2 and 3 on sequences that have ground truth (gt/objects.json\n"
         "and gt/instances/): the full system, ellipsoid and cuboid instead of super-quadrics, no optimisation,\n"
         "no prior, the other association (rows use --association, default gnn; \"other\" rows swap GNN and\n"
-        "3D IoU), and exact oracle detections instead of the detector.\n"
+        "3D IoU), and exact oracle detections instead of the detector (amodal boxes when the detector's\n"
+        "odam_meta says it learned those).\n"
         "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"
         "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
         "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json and\n"
@@ -109,7 +110,10 @@ int cmd_ablate(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "%s\n", describe(sequence).c_str());
     std::vector<eval::GroundTruth> gt = eval::read_ground_truth(sequence.gt_objects_path());
     for (auto& g : gt) g.scene = sequence.name();
-    const io::DetectionsFile oracle = io::oracle_detections(sequence, {});
+    // The oracle draws the boxes the detector learned, so that it is the detector's upper bound.
+    io::OracleOptions oracle_options;
+    oracle_options.amodal = models.detector_meta.amodal_boxes;
+    const io::DetectionsFile oracle = io::oracle_detections(sequence, oracle_options);
     io::DetectionsFile detected;
     {
       pipeline::Progress progress("detector " + sequence.name(), sequence.size());
@@ -135,6 +139,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       mo.fit.representation = var.representation;
       mo.fit.prior = var.prior;
       mo.optimise = var.optimise;
+      mo.min_frames = models.min_frames;
       pipeline::SequenceMapper mapper(camera, var.prior == P::None ? nullptr : &models.prior, mo);
       const io::DetectionsFile& dets = var.oracle ? oracle : detected;
       const auto run = pipeline::run_sequence(sequence, pipeline::file_source(sequence, dets, sequence.name()), mapper, nullptr);

@@ -34,6 +34,7 @@ io::OracleOptions oracle_options(const Args& a) {
   if (min_pixels < 0) throw std::invalid_argument("--min-pixels expects an integer >= 0");
   if (seed < 0) throw std::invalid_argument("--seed expects an integer >= 0");
   o.min_pixels = uint32_t(min_pixels);
+  o.amodal = a.has("amodal");
   o.noise.seed = uint64_t(seed);
   o.noise.box_px = real_option(a, "box-px", 0, kAny, kSigma);
   o.noise.depth_rel = real_option(a, "depth-rel", 0, kAny, kSigma);
@@ -49,6 +50,7 @@ nlohmann::json meta_of(const io::Sequence& s, const io::OracleOptions& o) {
   const io::OracleNoise& n = o.noise;
   return {
       {"source", "odam oracle"},  {"sequence", s.name()},     {"min_pixels", o.min_pixels},      {"seed", n.seed},
+      {"amodal", o.amodal},
       {"box_px", n.box_px},       {"depth_rel", n.depth_rel}, {"size_rel", n.size_rel},          {"yaw_deg", n.yaw_deg},
       {"flip_prob", n.flip_prob}, {"drop_prob", n.drop_prob}, {"spurious_rate", n.spurious_rate}};
 }
@@ -56,7 +58,7 @@ nlohmann::json meta_of(const io::Sequence& s, const io::OracleOptions& o) {
 }  // namespace
 
 int cmd_oracle(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help"},
+  const Args a = parse(argv, {"help", "amodal"},
                        {"out", "min-pixels", "seed", "box-px", "depth-rel", "size-rel", "yaw-deg", "flip-prob",
                         "drop-prob", "spurious-rate", "stride", "max-frames"});
   if (a.has("help")) {
@@ -66,6 +68,8 @@ int cmd_oracle(const std::vector<std::string>& argv) {
         "per visible instance, with its modal 2D box (the extent of its pixels), its class, score 1, its instance\n"
         "id, and its ground-truth box in the camera frame. Written in the --detections format (docs/files.md).\n"
         "  --min-pixels N      skip instances covering fewer pixels of a frame (default 50)\n"
+        "  --amodal            the amodal box instead: the projection of the ground-truth 3D box, clipped\n"
+        "                      to the image (covers the occluded parts, as the back-end's box term assumes)\n"
         "  --seed S            seed of the noise (default 0); a seed gives the same file every time\n"
         "  --box-px S          Gaussian noise on each box side, sigma in pixels\n"
         "  --depth-rel S       relative depth noise (sigma); the centre moves along its ray\n"

@@ -88,6 +88,7 @@ int cmd_run(const std::vector<std::string>& argv) {
   mo.gnn = models.associator.get();
   mo.fit = models.fit;
   mo.optimise = models.optimise;
+  mo.min_frames = models.min_frames;
   pipeline::SequenceMapper mapper({sequence.k(), sequence.width(), sequence.height()}, models.prior_or_null(), mo, prof);
   pipeline::Progress progress("odam run", sequence.size());
   const pipeline::SequenceRun run = pipeline::run_sequence(sequence, source, mapper, &progress);
@@ -100,6 +101,7 @@ int cmd_run(const std::vector<std::string>& argv) {
                                  {"representation", backend::name(models.fit.representation)},
                                  {"prior", backend::name(models.fit.prior)},
                                  {"optimised", models.optimise},
+                                 {"min_frames", models.min_frames},
                                  {"tracks", run.map.tracks}};
   {
     pipeline::RunProfile::Scope s(profile, "outputs");

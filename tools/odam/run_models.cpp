@@ -13,7 +13,8 @@ namespace odam::cli {
 
 const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights"};
 const std::vector<std::string> kModelValued = {"detector",  "associator",     "config", "association", "representation",
-                                               "prior",     "loss",       "short-side",     "max-size", "device",    "scale-prior"};
+                                               "prior",     "loss",       "short-side",     "max-size", "device",    "scale-prior",
+                                               "min-frames"};
 const char* const kModelOptionsHelp =
     "  --detector W          detector checkpoint (.pth/.safetensors); default assets/detector.pth\n"
     "  --associator W        associator checkpoint; default assets/associator.pth\n"
@@ -25,6 +26,8 @@ const char* const kModelOptionsHelp =
     "  --loss L              box-side loss: robust (default, Cauchy; docs/backend.md), gaussian (the paper's)\n"
     "                        or l1 (released)\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
+    "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 1: keep all, as\n"
+    "                        released)\n"
     "  --short-side S, --max-size M   detector input size; default: the checkpoint's, else 800 / 1333\n"
     "  --fp16-weights        store the detector's gemm/conv weights as fp16\n"
     "  --scale-prior FILE    class scale prior; default assets/scale_prior.json\n"
@@ -39,6 +42,7 @@ RunModels::RunModels(const Args& a) {
   fit.prior = backend::parse_prior(a.get("prior", "paper"));
   if (a.has("loss")) fit.loss = backend::parse_loss(a.get("loss"));
   optimise = !a.has("no-optimization");
+  min_frames = a.get_positive("min-frames", uint32_t(min_frames));
   prior = backend::read_scale_prior(a.has("scale-prior") ? std::filesystem::path(a.get("scale-prior"))
                                                          : io::asset_path("scale_prior.json"));
   rt::DeviceOptions o;
@@ -54,11 +58,11 @@ void RunModels::load_detector(const Args& a) {
   options.fp16_weights = a.has("fp16-weights");
   options.profile = a.has("profile");
   detector = std::make_unique<detector::Detector>(*device, ckpt, options);
-  const detector::CheckpointMeta meta = detector::read_meta(ckpt);
+  detector_meta = detector::read_meta(ckpt);
   detector_run.detector = detector.get();
-  detector_run.short_side = a.get_positive("short-side", meta.short_side);
-  detector_run.max_size = a.get_positive("max-size", meta.max_size);
-  detector_run.postprocess = detector::postprocess_options(meta);
+  detector_run.short_side = a.get_positive("short-side", detector_meta.short_side);
+  detector_run.max_size = a.get_positive("max-size", detector_meta.max_size);
+  detector_run.postprocess = detector::postprocess_options(detector_meta);
 }
 
 void RunModels::load_associator(const Args& a) {

@@ -11,6 +11,7 @@
 #include "host/associator/associator.h"
 #include "host/backend/fit_options.h"
 #include "host/backend/scale_prior.h"
+#include "host/detector/checkpoint_meta.h"
 #include "host/detector/detector.h"
 #include "host/pipeline/run_sequence.h"
 #include "runtime/device.h"
@@ -26,10 +27,12 @@ struct RunModels {
   std::unique_ptr<rt::Device> device;
   std::unique_ptr<detector::Detector> detector;  // null until load_detector()
   pipeline::DetectorRun detector_run;            // the detector with its input size and yaw meaning
+  detector::CheckpointMeta detector_meta;        // its odam_meta (or the released defaults)
   std::unique_ptr<associator::Associator> associator;  // null until load_associator()
   backend::ScalePrior prior;
   backend::FitOptions fit;
   bool gnn = true, optimise = true;
+  size_t min_frames = 1;  // --min-frames
 
   // Device, prior and the fit options from the arguments; the networks load on demand.
   explicit RunModels(const Args& a);

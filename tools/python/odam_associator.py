@@ -183,15 +183,19 @@ class Associator(nn.Module):
         d = self.config["descriptor_dim"]
         return self.encoder(obs[..., 1:].transpose(1, 2)) + frame_encoding(obs[..., 0], d)
 
-    def forward(self, tracks, detections):
-        """tracks [m, WINDOW, 79] (window_tracks), detections [n, 79] -> log assignment [(m+1), (n+1)]."""
+    def scores(self, tracks, detections):
+        """tracks [m, WINDOW, 79] (window_tracks), detections [n, 79] -> the [1, m, n] scores before Sinkhorn."""
         d = self.config["descriptor_dim"]
         desc0 = self.fuser.self_only(self.embed(tracks)).mean(dim=2)  # [m, d]
         desc0 = desc0.t()[None]                                         # [1, d, m]
         desc1 = self.embed(detections[None])                            # [1, d, n]
         desc0, desc1 = self.gnn(desc0, desc1)
         mdesc0, mdesc1 = self.final_proj(desc0), self.final_proj(desc1)
-        scores = torch.einsum("bdn,bdm->bnm", mdesc0, mdesc1) / d ** .5
+        return torch.einsum("bdn,bdm->bnm", mdesc0, mdesc1) / d ** .5
+
+    def forward(self, tracks, detections):
+        """tracks [m, WINDOW, 79] (window_tracks), detections [n, 79] -> log assignment [(m+1), (n+1)]."""
+        scores = self.scores(tracks, detections)
         return log_optimal_transport(scores, self.bin_score, self.config["sinkhorn_iterations"])[0]
 
 
@@ -244,3 +248,16 @@ def decide(log_assignment, match_threshold=0.1):
         if p[t][det] > match_threshold:
             matches[det] = t
     return matches
+
+
+def decide_released(log_assignment, match=0.1, attach=0.8, new_track=0.8):
+    """The released per-detection decision (host/mapping/decide.h): the matched track when its p >= attach, -1 (a
+    new track) when unmatched and the dustbin p >= new_track, else None (dropped)."""
+    p = log_assignment.exp()
+    out = []
+    for det, t in enumerate(decide(log_assignment, match)):
+        if t >= 0:
+            out.append(t if p[t, det] >= attach else None)
+        else:
+            out.append(-1 if p[-1, det] >= new_track else None)
+    return out

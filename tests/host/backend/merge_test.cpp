@@ -96,13 +96,18 @@ TEST(Merge, SplitTracksMergeDistinctChairsDoNot) {
   EXPECT_EQ(merge_groups(s.tracks, boxes), (std::vector<std::vector<size_t>>{{0, 1}, {2}}));
 }
 
-TEST(Merge, SequenceEndFitsMergesAndRefits) {
-  const Scene s = two_chairs();
+mapping::TrackStore store_of(const std::vector<mapping::MapTrack>& tracks) {
   mapping::TrackStore store;
-  for (const mapping::MapTrack& t : s.tracks) {
+  for (const mapping::MapTrack& t : tracks) {
     const size_t k = store.start(t.observations.front());
     for (size_t i = 1; i < t.observations.size(); ++i) store.attach(k, t.observations[i]);
   }
+  return store;
+}
+
+TEST(Merge, SequenceEndFitsMergesAndRefits) {
+  const Scene s = two_chairs();
+  const mapping::TrackStore store = store_of(s.tracks);
   const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   const std::vector<MappedObject> map = finish_sequence(store, s.poses, camera(), &prior);
   ASSERT_EQ(map.size(), 2u);
@@ -115,6 +120,26 @@ TEST(Merge, SequenceEndFitsMergesAndRefits) {
   EXPECT_EQ(map[1].tracks, (std::vector<uint32_t>{2}));
   EXPECT_GT(eval::iou(map[1].fit.box, s.chair_b), 0.9);
   EXPECT_NEAR(map[1].score, 0.9, 1e-12);
+}
+
+TEST(Merge, SequenceEndLeavesOutObjectsSeenInFewFrames) {
+  // Chair A split into two 45-frame tracks, chair B seen in 30 frames only. The limit applies to
+  // the merged objects: A (90 frames) stays at a limit of 50 though each of its parts has 45.
+  Scene s = two_chairs();
+  s.tracks[2].observations.resize(30);
+  const mapping::TrackStore store = store_of(s.tracks);
+  const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
+  SequenceOptions o;
+  o.min_frames = 50;
+  const std::vector<MappedObject> kept = finish_sequence(store, s.poses, camera(), &prior, o);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].id, 0u);
+  EXPECT_EQ(kept[0].tracks, (std::vector<uint32_t>{0, 1}));
+  o.min_frames = 30;
+  const std::vector<MappedObject> both = finish_sequence(store, s.poses, camera(), &prior, o);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[1].id, 1u);
+  EXPECT_EQ(both[1].frames.size(), 30u);
 }
 
 }  // namespace

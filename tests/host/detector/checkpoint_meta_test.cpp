@@ -40,6 +40,7 @@ TEST(CheckpointMeta, ReadsInputSizeAndYawFrame) {
     p.str("score_threshold");
     binfloat(p, 0.35);
     p.op('s');
+    p.str("boxes").str("amodal").op('s');
     p.str("future_key").int1(1).op('s');  // unknown keys are ignored
   });
   const auto m = detector::read_meta(*root, "m.pth");
@@ -47,6 +48,7 @@ TEST(CheckpointMeta, ReadsInputSizeAndYawFrame) {
   EXPECT_EQ(m.max_size, 160u);
   EXPECT_EQ(m.yaw, YawFrame::Allocentric);
   EXPECT_EQ(m.score_threshold, 0.35);
+  EXPECT_TRUE(m.amodal_boxes);
   const auto o = detector::postprocess_options(m);
   EXPECT_EQ(o.yaw_frame, YawFrame::Allocentric);
   EXPECT_EQ(o.score_threshold, 0.35);
@@ -62,6 +64,7 @@ TEST(CheckpointMeta, ReleasedCheckpointsWithoutItKeepTheReleasedBehaviour) {
   EXPECT_EQ(m.max_size, 1333u);
   EXPECT_EQ(m.yaw, YawFrame::Camera);
   EXPECT_EQ(m.score_threshold, 0.6);
+  EXPECT_FALSE(m.amodal_boxes);
   // A missing key keeps its default too.
   const auto partial = detector::read_meta(*with_meta([](PickleBuilder& q) { q.str("yaw").str("camera").op('s'); }),
                                            "m.pth");
@@ -73,6 +76,9 @@ TEST(CheckpointMeta, BadValuesNameTheFileAndTheKey) {
   const auto bad_yaw = with_meta([](PickleBuilder& p) { p.str("yaw").str("sideways").op('s'); });
   EXPECT_EQ(error_of([&] { detector::read_meta(*bad_yaw, "m.pth"); }),
             "m.pth: odam_meta.yaw is 'sideways', expected 'camera' or 'allocentric'");
+  const auto bad_boxes = with_meta([](PickleBuilder& p) { p.str("boxes").int1(1).op('s'); });
+  EXPECT_EQ(error_of([&] { detector::read_meta(*bad_boxes, "m.pth"); }),
+            "m.pth: odam_meta.boxes is an int, expected 'modal' or 'amodal'");
   const auto zero = with_meta([](PickleBuilder& p) { p.str("short_side").int1(0).op('s'); });
   EXPECT_EQ(error_of([&] { detector::read_meta(*zero, "m.pth"); }),
             "m.pth: odam_meta.short_side is 0, expected a positive int");

@@ -19,8 +19,9 @@ EPSILON, ETA_STEPS, OMEGA_STEPS, MIN_DEPTH = 0.9, 24, 48, 1e-3
 WINDOW, OBS_DIM, PAD = 100, 79, -1.0
 
 
-def scene_labels(seq):
-    """{"k": 3x3, "width", "height", "frames": [(frame id, T_wc, [objects])]} for one sequence."""
+def scene_labels(seq, box_mode="amodal"):
+    """{"k": 3x3, "width", "height", "frames": [(frame id, T_wc, [objects])]} for one sequence; box_mode as in
+    labels.frame_labels (the detector's: the bundled one learns amodal boxes)."""
     from PIL import Image
     objects = L.load_objects(seq)
     k = L.read_matrix(os.path.join(seq, "intrinsic", "intrinsic_color.txt"))
@@ -28,7 +29,7 @@ def scene_labels(seq):
     w, h = Image.open(os.path.join(seq, "color", f"{ids[0]}.jpg")).size
     frames = []
     for f in ids:
-        objs, t_wc = L.frame_labels(seq, f, objects, k, "camera")
+        objs, t_wc = L.frame_labels(seq, f, objects, k, "camera", box_mode)
         frames.append((f, t_wc, objs))
     return {"k": k[:3, :3], "width": w, "height": h, "frames": frames}
 

@@ -1,6 +1,6 @@
 """Pre-decodes sequences into one training cache, so that training is not bound by JPEG decoding or labelling.
 
-  python3 build_cache.py OUT.pt SEQ_DIR... [--width 256 --height 192] [--yaw camera|allocentric]
+  python3 build_cache.py OUT.pt SEQ_DIR... [--width 256 --height 192] [--yaw camera|allocentric] [--box modal|amodal]
 
 The cache holds the frames resized to WIDTH x HEIGHT (uint8 NHWC) and padded per-frame label tensors (see
 labels.frame_labels; a class of -1 marks padding). Normalised boxes and offsets do not change with the resize.
@@ -15,7 +15,7 @@ from PIL import Image
 import labels as L
 
 
-def build(seqs, width, height, yaw_mode):
+def build(seqs, width, height, yaw_mode, box_mode):
     images, per_frame, meta, k_norm = [], [], [], []
     for seq in seqs:
         objects = L.load_objects(seq)
@@ -24,7 +24,7 @@ def build(seqs, width, height, yaw_mode):
             rgb = Image.open(os.path.join(seq, "color", f"{f}.jpg")).convert("RGB")
             k_norm.append(k[:3, :3] / np.array([[rgb.width], [rgb.height], [1.0]]))  # K for normalised pixels
             images.append(np.asarray(rgb.resize((width, height), Image.BILINEAR)))
-            objs, _ = L.frame_labels(seq, f, objects, k, yaw_mode)
+            objs, _ = L.frame_labels(seq, f, objects, k, yaw_mode, box_mode)
             per_frame.append(objs)
             meta.append((os.path.basename(os.path.normpath(seq)), f))
     n, m = len(per_frame), max(1, max(len(o) for o in per_frame))
@@ -46,6 +46,7 @@ def build(seqs, width, height, yaw_mode):
     t["meta"] = meta
     t["k_norm"] = torch.tensor(np.stack(k_norm), dtype=torch.float64)
     t["yaw"] = yaw_mode
+    t["box_mode"] = box_mode
     return t
 
 
@@ -56,8 +57,10 @@ def main():
     p.add_argument("--width", type=int, default=256)
     p.add_argument("--height", type=int, default=192)
     p.add_argument("--yaw", choices=("camera", "allocentric"), default="allocentric")
+    p.add_argument("--box", choices=("modal", "amodal"), default="amodal",
+                   help="2D box labels: the instance mask's extent, or the projected 3D box (the back-end's assumption)")
     a = p.parse_args()
-    cache = build(a.seqs, a.width, a.height, a.yaw)
+    cache = build(a.seqs, a.width, a.height, a.yaw, a.box)
     torch.save(cache, a.out + ".tmp")
     os.replace(a.out + ".tmp", a.out)
     counts = (cache["cls"] >= 0).sum().item()

@@ -3,7 +3,9 @@ boxes), gt/instances/<i>.png (16-bit instance ids) and pose/<i>.txt (camera-to-w
 
 The conventions are host/mapping/tracks.h's: t_co = R_wc^T (t_wo - t_wc), depth = t_co.z, yaw_co = yaw_wo -
 camera_azimuth(T_wc), the 30 angle bins cover yaw modulo pi (bin k means k * 6 degrees). The 2D box is the modal
-box of the instance mask; the offset is the projected 3D centre minus the box centre, both normalised by W, H.
+box of the instance mask or, with box_mode "amodal", the projection of the ground-truth 3D box clipped to the image
+(a mirror of host/io/amodal_box.cpp); the offset is the projected 3D centre minus the box centre, both normalised by
+W, H.
 """
 import json
 import math
@@ -15,6 +17,7 @@ from PIL import Image
 ANGLE_BINS = 30
 MIN_PIXELS = 60     # smaller visible parts are not labelled (and not scored)
 MIN_DEPTH = 0.2
+NEAR_PLANE = 0.05   # host/io/amodal_box.h kAmodalNearPlane
 
 
 def camera_azimuth(t_wc):
@@ -43,6 +46,37 @@ def yaw_bin(yaw):
     return int(round((yaw % math.pi) / (math.pi / ANGLE_BINS))) % ANGLE_BINS
 
 
+def box_corners(o):
+    """The 8 world corners of an upright box (gt/objects.json centre, size, yaw), in host/io/amodal_box.cpp's order."""
+    c, s = math.cos(float(o["yaw"])), math.sin(float(o["yaw"]))
+    sx, sy, sz = (float(v) for v in o["size"])
+    out = []
+    for i in range(8):
+        x, y, z = (0.5 if i & 1 else -0.5) * sx, (0.5 if i & 2 else -0.5) * sy, (0.5 if i & 4 else -0.5) * sz
+        out.append(np.asarray(o["center"], dtype=np.float64) + [c * x - s * y, s * x + c * y, z])
+    return out
+
+
+def amodal_box(o, t_wc, k, w, h):
+    """[x1, y1, x2, y2] pixels of the projected box, cut at the near plane and clipped to the image, or None."""
+    cam = [t_wc[:3, :3].T @ (p - t_wc[:3, 3]) for p in box_corners(o)]
+    pts = [p for p in cam if p[2] >= NEAR_PLANE]
+    for i in range(8):
+        for axis in (1, 2, 4):
+            j = i | axis
+            if j == i:
+                continue
+            zi, zj = cam[i][2] - NEAR_PLANE, cam[j][2] - NEAR_PLANE
+            if (zi < 0) != (zj < 0):
+                pts.append(cam[i] + (cam[j] - cam[i]) * (zi / (zi - zj)))
+    if not pts:
+        return None
+    uv = np.array([(k[:3, :3] @ p)[:2] / (k[:3, :3] @ p)[2] for p in pts])
+    x1, y1 = np.clip(uv.min(axis=0), 0, [w, h])
+    x2, y2 = np.clip(uv.max(axis=0), 0, [w, h])
+    return (x1, x2, y1, y2) if x2 > x1 and y2 > y1 else None
+
+
 def read_matrix(path):
     m = np.loadtxt(path, dtype=np.float64)
     if m.shape != (4, 4) or not np.all(np.isfinite(m)):
@@ -60,7 +94,7 @@ def load_objects(seq):
     return {int(o["instance"]): o for o in objects if "instance" in o}
 
 
-def frame_labels(seq, frame, objects, k, yaw_mode):
+def frame_labels(seq, frame, objects, k, yaw_mode, box_mode="modal"):
     """The labelled objects visible in one frame: a list of dicts (instance, class_id, box_cxcywh, offset, depth,
     size, yaw_co, yaw_bin, t_co), plus the frame's T_wc."""
     t_wc = read_matrix(os.path.join(seq, "pose", f"{frame}.txt"))
@@ -79,6 +113,11 @@ def frame_labels(seq, frame, objects, k, yaw_mode):
         if t_co[2] < MIN_DEPTH:
             continue
         x1, x2, y1, y2 = xs.min(), xs.max() + 1.0, ys.min(), ys.max() + 1.0
+        if box_mode == "amodal":
+            amodal = amodal_box(o, t_wc, k, w, h)
+            if amodal is None:
+                continue
+            x1, x2, y1, y2 = amodal
         box = [(x1 + x2) / 2 / w, (y1 + y2) / 2 / h, (x2 - x1) / w, (y2 - y1) / h]
         uvw = k[:3, :3] @ t_co
         offset = [uvw[0] / uvw[2] / w - box[0], uvw[1] / uvw[2] / h - box[1]]

@@ -5,8 +5,10 @@ the ground-truth assignment, dustbin row and column included, on problems from a
 
 SEQ_LIST.txt: one sequence directory per line. The sequences' labels are cached in RUN_DIR/*_labels.pt. Seeded
 and resumable (RUN_DIR/last.pt, every --ckpt-every steps); the model is exported to RUN_DIR/associator.pth at every
-evaluation. The held-out metric is the matching accuracy: the share of detections whose decision (odam_associator.
-decide: Hungarian, p > 0.1) is the right track, or no track for a new object.
+evaluation. The held-out metrics are the matching accuracy, the share of detections whose decision (odam_associator.
+decide: Hungarian, p > 0.1) is the right track, or no track for a new object, and the same under the released rule
+that odam runs (decide_released: p >= 0.8 to attach or to start a track, else dropped); calibrate_associator.py
+tunes the model's confidence for the latter.
 """
 import argparse
 import os
@@ -52,13 +54,15 @@ def labels_cache(list_file, out):
 @torch.no_grad()
 def evaluate(model, problems):
     model.eval()
-    right = total = 0
+    right = released = total = 0
     for tracks, dets, target in problems:
-        decision = A.decide(model(tracks, dets), CONFIG["match_threshold"])
+        la = model(tracks, dets)
+        decision = A.decide(la, CONFIG["match_threshold"])
         right += sum(int(d == t) for d, t in zip(decision, target.tolist()))
+        released += sum(int(d == t) for d, t in zip(A.decide_released(la), target.tolist()))
         total += len(decision)
     model.train()
-    return right / max(total, 1), total
+    return right / max(total, 1), released / max(total, 1), total
 
 
 def export(model, path, step):
@@ -125,12 +129,14 @@ def main():
             torch.save(state, last + ".tmp")
             os.replace(last + ".tmp", last)
         if step % a.eval_every == 0:
-            acc, n = evaluate(model, val_problems)
-            print(f"eval step {step}: matching accuracy {acc:.4f} over {n} detections", flush=True)
+            acc, released, n = evaluate(model, val_problems)
+            print(f"eval step {step}: matching accuracy {acc:.4f}, released rule {released:.4f} over {n} detections",
+                  flush=True)
             export(model, os.path.join(a.out, "associator.pth"), step)
     export(model, os.path.join(a.out, "associator.pth"), step)
-    acc, n = evaluate(model, val_problems)
-    print(f"final step {step}: nll {avg:.4f} matching accuracy {acc:.4f} over {n} detections", flush=True)
+    acc, released, n = evaluate(model, val_problems)
+    print(f"final step {step}: nll {avg:.4f} matching accuracy {acc:.4f}, released rule {released:.4f} over {n} "
+          "detections", flush=True)
 
 
 if __name__ == "__main__":

@@ -70,12 +70,22 @@ def run(rank, a):
     np.random.seed(a.seed)
     train = torch.load(a.train)
     val = torch.load(a.val) if lead else None
-    meta = {"short_side": train["images"].shape[1], "max_size": train["images"].shape[2], "yaw": train["yaw"]}
+    meta = {"short_side": train["images"].shape[1], "max_size": train["images"].shape[2], "yaw": train["yaw"],
+            "boxes": train.get("box_mode", "modal")}
     model = M.build()
     opt = torch.optim.AdamW(model.parameters(), lr=a.lr, weight_decay=1e-4)
     n = len(train["meta"])
     step, elapsed, epoch, order_pos, order = 0, 0.0, 0, 0, torch.randperm(n).tolist()
     last = os.path.join(a.out, "last.pt")
+    if not os.path.exists(last) and a.init:
+        # Fine-tuning an exported checkpoint: its FrozenBatchNorm2d keys are BatchNorm2d's less num_batches_tracked.
+        init = torch.load(a.init, map_location="cpu")["model"]
+        missing, unexpected = model.load_state_dict({k: v.float() for k, v in init.items()}, strict=False)
+        if unexpected or any(not k.endswith("num_batches_tracked") for k in missing):
+            raise SystemExit(f"{a.init}: not a checkpoint of this architecture (missing {missing[:3]}, "
+                             f"unexpected {unexpected[:3]})")
+        if lead:
+            print(f"initialised from {a.init}", flush=True)
     if os.path.exists(last):
         s = torch.load(last)
         model.load_state_dict(s["model"])
@@ -151,6 +161,7 @@ def main():
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--port", type=int, default=29517)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--init", help="an exported detector.pth to start from (ignored when OUT/last.pt resumes a run)")
     p.add_argument("--eval-every", type=int, default=300)
     p.add_argument("--eval-frames", type=int, default=120)
     p.add_argument("--ckpt-every", type=int, default=50)

@@ -1,0 +1,90 @@
+"""Calibrates a trained associator for the released decision rule, without changing its architecture.
+
+  python3 calibrate_associator.py IN.pth SEQ_LIST.txt OUT.pth [--problems 400] [--seed 0]
+
+The released rule attaches a detection only when its assignment probability is at least 0.8, and starts a track only
+when its dustbin probability is (odam_associator.decide_released); anything else is dropped. An associator trained
+with the NLL for a short time ranks well but is not that confident, so most of its detections are dropped. Two
+numbers set the confidence: a temperature T on the scores before Sinkhorn (folded into final_proj, which both sides
+go through: scaling its weight and bias by sqrt(T) scales every score by T) and the dustbin score bin_score. This
+grid-searches both for the best released-rule accuracy on problems from SEQ_LIST (training sequences, never the
+evaluation scenes) and writes OUT.pth with the two folded in. The networks' outputs change only through them.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+import torch
+
+import associator_data as D
+import train_associator as T
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import odam_associator as A  # noqa: E402
+
+TEMPERATURES = (1.0, 2.0, 4.0, 6.0, 8.0, 12.0, 16.0)
+BIN_RATIOS = tuple(np.linspace(-0.5, 1.5, 9))  # the dustbin score in units of T: scores and dustbin scale together
+
+
+def released_accuracy(problems, temperature, bin_score, iters):
+    """Share of detections whose released decision is the right track, or a new track for a new object."""
+    right = total = 0
+    alpha = torch.tensor(float(bin_score))
+    for scores, target in problems:
+        la = A.log_optimal_transport(scores * temperature, alpha, iters)[0]
+        decision = A.decide_released(la)
+        right += sum(int(d == t) for d, t in zip(decision, target.tolist()))
+        total += len(decision)
+    return right / max(total, 1)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("checkpoint")
+    p.add_argument("seq_list")
+    p.add_argument("out")
+    p.add_argument("--problems", type=int, default=400)
+    p.add_argument("--seed", type=int, default=0)
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    ck = torch.load(a.checkpoint, map_location="cpu")
+    model = A.Associator(ck.get("config", T.CONFIG))
+    model.load_state_dict(ck["model"])
+    model.eval()
+    with open(a.seq_list) as f:
+        seqs = [line.strip() for line in f if line.strip()]
+    rng = np.random.default_rng(a.seed)
+    problems = []
+    for i in rng.permutation(len(seqs)):
+        for tracks, dets, target in D.sequence_problems(D.scene_labels(seqs[i]), rng):
+            with torch.no_grad():
+                problems.append((model.scores(tracks, dets), target))
+        if len(problems) >= a.problems:
+            break
+    problems = problems[:a.problems]
+    iters = model.config["sinkhorn_iterations"]
+    base = released_accuracy(problems, 1.0, float(model.bin_score), iters)
+    print(f"{len(problems)} problems; as trained (T 1, bin {float(model.bin_score):.3f}): released-rule accuracy "
+          f"{base:.4f}", flush=True)
+    best = (base, 1.0, float(model.bin_score))
+    for t in TEMPERATURES:
+        for b in (t * r for r in BIN_RATIOS):
+            acc = released_accuracy(problems, t, b, iters)
+            if acc > best[0]:
+                best = (acc, t, float(b))
+        print(f"T {t}: best so far {best[0]:.4f} at T {best[1]}, bin {best[2]:.2f}", flush=True)
+    acc, t, b = best
+    sd = dict(ck["model"])
+    sd["final_proj.weight"] = sd["final_proj.weight"] * t ** 0.5
+    sd["final_proj.bias"] = sd["final_proj.bias"] * t ** 0.5
+    sd["bin_score"] = torch.tensor(b, dtype=sd["bin_score"].dtype)
+    out = dict(ck, model=sd, calibration={"temperature": t, "bin_score": b, "released_accuracy": acc,
+                                          "problems": len(problems)})
+    torch.save(out, a.out + ".tmp")
+    os.replace(a.out + ".tmp", a.out)
+    print(f"wrote {a.out}: T {t}, bin_score {b:.3f}, released-rule accuracy {base:.4f} -> {acc:.4f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
