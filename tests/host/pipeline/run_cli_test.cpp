@@ -46,6 +46,21 @@ TEST_F(RunCli, ExactDetectionsWithoutOptimisationRecoverTheRoom) {
   EXPECT_DOUBLE_EQ(scores["precision"].get<double>(), 1.0);
 }
 
+TEST_F(RunCli, MinFramesKeepsExactlyTheObjectsSeenOftenEnough) {
+  const std::string common = "run " + seq.string() + " --detections " + (dir() / "dets.json").string() +
+                             " --association iou --no-optimization --overlays 0 --min-frames ";
+  ASSERT_EQ(odam(common + "1 --out " + (dir() / "all").string()), 0) << err;
+  ASSERT_EQ(odam(common + "20 --out " + (dir() / "some").string()), 0) << err;
+  const auto all = json(dir() / "all" / "map.json"), some = json(dir() / "some" / "map.json");
+  EXPECT_EQ(some["meta"]["min_frames"], 20);
+  size_t often = 0;
+  for (const auto& o : all["objects"]) often += o["observations"].size() >= 20;
+  ASSERT_GT(often, 0u);
+  ASSERT_LT(often, all["objects"].size());  // the limit leaves something out on this room
+  EXPECT_EQ(some["objects"].size(), often);
+  for (const auto& o : some["objects"]) EXPECT_GE(o["observations"].size(), 20u);
+}
+
 TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
   // The quick start's main job, shortened: the default detector and associator from assets/ on
   // the sample's first frames, every output written, the scores printed from its ground truth.
