@@ -83,7 +83,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "usage: odam ablate SEQ... --out DIR [options]\n"
         "Runs the ablations of the paper's Tables 2 and 3 on sequences that have ground truth (gt/objects.json\n"
         "and gt/instances/): the full system, ellipsoid and cuboid instead of super-quadrics, no optimisation,\n"
-        "no prior, the other association (rows use --association, default gnn; \"other\" rows swap GNN and\n"
+        "no prior, the other association (rows use --association, default iou; \"other\" rows swap GNN and\n"
         "3D IoU), and exact oracle detections instead of the detector (amodal boxes when the detector's\n"
         "odam_meta says it learned those).\n"
         "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"

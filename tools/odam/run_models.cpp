@@ -20,21 +20,22 @@ const char* const kModelOptionsHelp =
     "  --associator W        associator checkpoint; default assets/associator.pth\n"
     "  --config YAML         associator config (layer lists, widths); default assets/associator.yaml when the\n"
     "                        associator is the bundled one, else the released defaults\n"
-    "  --association gnn|iou the association GNN (default) or the 3D-IoU baseline\n"
+    "  --association gnn|iou the association GNN or the 3D-IoU rule (default: with the bundled models it maps\n"
+    "                        better, docs/pipeline.md; the paper's pipeline and released checkpoints use gnn)\n"
     "  --representation R    superquadric (default), cuboid or ellipsoid\n"
     "  --prior P             paper (default), released or none\n"
     "  --loss L              box-side loss: robust (default, Cauchy; docs/backend.md), gaussian (the paper's)\n"
     "                        or l1 (released)\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
-    "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 1: keep all, as\n"
-    "                        released)\n"
+    "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 30; 1 keeps all,\n"
+    "                        as released)\n"
     "  --short-side S, --max-size M   detector input size; default: the checkpoint's, else 800 / 1333\n"
     "  --fp16-weights        store the detector's gemm/conv weights as fp16\n"
     "  --scale-prior FILE    class scale prior; default assets/scale_prior.json\n"
     "  --device NAME|INDEX   Vulkan device (odam devices lists them)\n";
 
 RunModels::RunModels(const Args& a) {
-  const std::string association = a.get("association", "gnn");
+  const std::string association = a.get("association", "iou");
   if (association != "gnn" && association != "iou")
     throw std::invalid_argument("--association expects gnn or iou, got '" + association + "'");
   gnn = association == "gnn";

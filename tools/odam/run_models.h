@@ -31,8 +31,8 @@ struct RunModels {
   std::unique_ptr<associator::Associator> associator;  // null until load_associator()
   backend::ScalePrior prior;
   backend::FitOptions fit;
-  bool gnn = true, optimise = true;
-  size_t min_frames = 1;  // --min-frames
+  bool gnn = false, optimise = true;  // --association (default iou, docs/pipeline.md), --no-optimization
+  size_t min_frames = 30;             // --min-frames (docs/pipeline.md)
 
   // Device, prior and the fit options from the arguments; the networks load on demand.
   explicit RunModels(const Args& a);

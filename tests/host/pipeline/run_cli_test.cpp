@@ -26,10 +26,11 @@ class RunCli : public test::CliTest {
 TEST_F(RunCli, ExactDetectionsWithoutOptimisationRecoverTheRoom) {
   // The average of exact camera-frame boxes taken back to the world is the ground-truth box, so
   // every object seen well enough to be kept scores at IoU 0.5; objects the oracle never sees
-  // (too small, out of view) are the only misses.
+  // (too small, out of view) are the only misses. Every object is kept (--min-frames 1) on this
+  // 30-frame room.
   const auto out_dir = dir() / "out";
   ASSERT_EQ(odam("run " + seq.string() + " --detections " + (dir() / "dets.json").string() +
-                 " --association iou --no-optimization --out " + out_dir.string()),
+                 " --association iou --no-optimization --min-frames 1 --out " + out_dir.string()),
             0)
       << err;
   for (const char* f : {"map.json", "objects.ply", "topdown.png", "detections.json", "overlays/0.jpg", "overlays/29.jpg"})
@@ -73,7 +74,7 @@ TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
     EXPECT_TRUE(std::filesystem::exists(out_dir / f)) << f;
   EXPECT_NE(err.find("detector: ResNet-18"), std::string::npos) << err;
   EXPECT_NE(out.find("IoU > 0.25"), std::string::npos) << out;
-  EXPECT_EQ(json(out_dir / "map.json")["meta"]["association"], "gnn");
+  EXPECT_EQ(json(out_dir / "map.json")["meta"]["association"], "iou");
 }
 
 TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
