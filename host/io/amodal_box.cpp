@@ -1,33 +1,18 @@
 #include "host/io/amodal_box.h"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
+#include "host/eval/box_corners.h"
+
 namespace odam::io {
-
-namespace {
-
-// The 8 corners of an upright box turned by yaw, in the world frame.
-std::array<Eigen::Vector3d, 8> corners(const eval::Box3D& b) {
-  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
-  std::array<Eigen::Vector3d, 8> out;
-  for (int i = 0; i < 8; ++i) {
-    const double x = ((i & 1) ? 0.5 : -0.5) * b.size[0], y = ((i & 2) ? 0.5 : -0.5) * b.size[1],
-                 z = ((i & 4) ? 0.5 : -0.5) * b.size[2];
-    out[i] = {b.center[0] + c * x - s * y, b.center[1] + s * x + c * y, b.center[2] + z};
-  }
-  return out;
-}
-
-}  // namespace
 
 std::optional<std::array<double, 4>> amodal_box(const eval::Box3D& box, const Eigen::Matrix4d& t_wc,
                                                 const mapping::CameraModel& camera) {
   const Eigen::Matrix3d r_cw = t_wc.topLeftCorner<3, 3>().transpose();
   const Eigen::Vector3d t = t_wc.topRightCorner<3, 1>();
   std::array<Eigen::Vector3d, 8> cam;
-  const std::array<Eigen::Vector3d, 8> world = corners(box);
+  const std::array<Eigen::Vector3d, 8> world = eval::box_corners(box);
   for (int i = 0; i < 8; ++i) cam[i] = r_cw * (world[i] - t);
 
   double x1 = std::numeric_limits<double>::infinity(), y1 = x1, x2 = -x1, y2 = -x1;
@@ -40,14 +25,12 @@ std::optional<std::array<double, 4>> amodal_box(const eval::Box3D& box, const Ei
   };
   // The projection of the clipped solid is the hull of its clipped edges' end points: corners in
   // front of the near plane, and the points where the 12 edges cross it.
-  for (int i = 0; i < 8; ++i) {
-    if (cam[i].z() >= kAmodalNearPlane) add(cam[i]);
-    for (int axis = 1; axis < 8; axis <<= 1) {
-      const int j = i | axis;
-      if (j == i) continue;
-      const double zi = cam[i].z() - kAmodalNearPlane, zj = cam[j].z() - kAmodalNearPlane;
-      if ((zi < 0) != (zj < 0)) add(cam[i] + (cam[j] - cam[i]) * (zi / (zi - zj)));
-    }
+  for (const Eigen::Vector3d& c : cam)
+    if (c.z() >= kAmodalNearPlane) add(c);
+  for (const auto& e : eval::kBoxEdges) {
+    const Eigen::Vector3d &a = cam[size_t(e[0])], &b = cam[size_t(e[1])];
+    const double za = a.z() - kAmodalNearPlane, zb = b.z() - kAmodalNearPlane;
+    if ((za < 0) != (zb < 0)) add(a + (b - a) * (za / (za - zb)));
   }
   if (!(x1 <= x2)) return std::nullopt;
   const double w = camera.width, h = camera.height;

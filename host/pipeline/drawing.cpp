@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "host/eval/box_corners.h"
 #include "host/eval/classes.h"
 #include "host/io/atomic_file.h"
 #include "host/eval/class_colors.h"
@@ -18,22 +19,6 @@ namespace odam::pipeline {
 namespace {
 
 constexpr double kNearPlane = 0.05;
-
-// The 8 corners of an upright box turned by yaw: bit 0 picks +x/-x, bit 1 +y/-y, bit 2 +z/-z.
-std::array<Eigen::Vector3d, 8> corners(const eval::Box3D& b) {
-  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
-  std::array<Eigen::Vector3d, 8> out;
-  for (int i = 0; i < 8; ++i) {
-    const double x = (i & 1 ? 0.5 : -0.5) * b.size[0], y = (i & 2 ? 0.5 : -0.5) * b.size[1],
-                 z = (i & 4 ? 0.5 : -0.5) * b.size[2];
-    out[size_t(i)] = {b.center[0] + c * x - s * y, b.center[1] + s * x + c * y, b.center[2] + z};
-  }
-  return out;
-}
-
-// Corner pairs that differ in exactly one bit.
-constexpr std::array<std::array<int, 2>, 12> kEdges = {
-    {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
 
 cv::Scalar scalar(const eval::Rgb& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
 
@@ -61,12 +46,12 @@ void draw_boxes(detector::RgbImage& frame, std::span<const ObjectView> objects, 
   const int thickness = std::max(1, int(frame.width) / 320);
   for (const ObjectView& o : objects) {
     std::array<Eigen::Vector3d, 8> cam;
-    const auto world = corners(o.box);
+    const auto world = eval::box_corners(o.box);
     for (size_t i = 0; i < 8; ++i) cam[i] = (t_cw * world[i].homogeneous()).head<3>();
     const cv::Scalar color = scalar(eval::class_color(o.class_id));
     bool any = false;
     cv::Point top(int(frame.width), int(frame.height));
-    for (const auto& e : kEdges) {
+    for (const auto& e : eval::kBoxEdges) {
       Eigen::Vector3d a = cam[size_t(e[0])], b = cam[size_t(e[1])];
       if (a.z() < kNearPlane && b.z() < kNearPlane) continue;
       // Clip the edge at the near plane so a box around the camera never draws wild lines.
@@ -97,7 +82,7 @@ detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
   };
   for (auto set : {in.objects, in.ground_truth})
     for (const auto& o : set)
-      for (const auto& c : corners(o.box)) grow(c.x(), c.y());
+      for (const auto& c : eval::box_corners(o.box)) grow(c.x(), c.y());
   for (const auto& p : in.camera_path) grow(p.x(), p.y());
   if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
   lo -= Eigen::Vector2d(0.5, 0.5);
@@ -116,7 +101,7 @@ detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
   for (double g = std::ceil(lo.x()); g <= hi.x(); g += 1) cv::line(m, px(g, lo.y()), px(g, hi.y()), {225, 225, 225});
   for (double g = std::ceil(lo.y()); g <= hi.y(); g += 1) cv::line(m, px(lo.x(), g), px(hi.x(), g), {225, 225, 225});
   const auto footprint = [&](const eval::Box3D& b) {
-    const auto c = corners(b);
+    const auto c = eval::box_corners(b);
     return std::vector<cv::Point>{px(c[0].x(), c[0].y()), px(c[1].x(), c[1].y()), px(c[3].x(), c[3].y()),
                                   px(c[2].x(), c[2].y())};
   };

@@ -47,7 +47,7 @@ def yaw_bin(yaw):
 
 
 def box_corners(o):
-    """The 8 world corners of an upright box (gt/objects.json centre, size, yaw), in host/io/amodal_box.cpp's order."""
+    """The 8 world corners of an upright box (gt/objects.json centre, size, yaw), in host/eval/box_corners.h's order."""
     c, s = math.cos(float(o["yaw"])), math.sin(float(o["yaw"]))
     sx, sy, sz = (float(v) for v in o["size"])
     out = []
