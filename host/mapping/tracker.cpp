@@ -1,5 +1,10 @@
 #include "host/mapping/tracker.h"
 
+#include <stdexcept>
+#include <string>
+
+#include "host/eval/association.h"
+
 namespace odam::mapping {
 namespace {
 constexpr int kDropped = -2;  // a match value: neither attached nor a new track
@@ -14,7 +19,9 @@ std::vector<int> Tracker::step(const FrameInput& in) {
 
   // Decided against the store as it was before this frame, then applied.
   std::vector<int> matches;
-  if (store_.size() == 0)
+  if (by_instance_)
+    matches = associate_by_instance(in, kept);
+  else if (store_.size() == 0)
     matches.assign(kept.size(), -1);  // the first frame with detections starts every track
   else if (gnn_)
     matches = associate_gnn(in, kept);
@@ -28,6 +35,7 @@ std::vector<int> Tracker::step(const FrameInput& in) {
       out[kept[k]] = track;
     } else if (track == -1) {
       out[kept[k]] = int(store_.start(world[k]));
+      if (by_instance_ && in.instances[kept[k]] != eval::kNoInstance) instance_track_[in.instances[kept[k]]] = size_t(out[kept[k]]);
     }
   }
   return out;
@@ -46,6 +54,24 @@ std::vector<int> Tracker::associate_gnn(const FrameInput& in, std::span<const si
   std::vector<int> matches(kept.size());
   for (size_t k = 0; k < kept.size(); ++k)
     matches[k] = decisions[k].fate == Fate::Attach ? decisions[k].track : decisions[k].fate == Fate::NewTrack ? -1 : kDropped;
+  return matches;
+}
+
+std::vector<int> Tracker::associate_by_instance(const FrameInput& in, std::span<const size_t> kept) {
+  if (in.instances.size() != in.detections.size())
+    throw std::invalid_argument("frame " + std::to_string(in.frame) + ": " + std::to_string(in.instances.size()) +
+                                " ground-truth instances for " + std::to_string(in.detections.size()) + " detections");
+  std::vector<int> matches(kept.size(), -1);
+  std::map<int, size_t> first_in_frame;  // instance -> its highest-scoring detection here
+  for (size_t k = 0; k < kept.size(); ++k) {
+    const int instance = in.instances[kept[k]];
+    if (instance == eval::kNoInstance) continue;
+    if (!first_in_frame.emplace(instance, k).second) {
+      matches[k] = kDropped;
+    } else if (const auto t = instance_track_.find(instance); t != instance_track_.end()) {
+      matches[k] = int(t->second);
+    }
+  }
   return matches;
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 // Frame-by-frame tracking: the current detections (at most kMaxDetections, highest scores) are
-// associated with the tracks, either by the IoU baseline or by a GNN callback returning the
-// log-assignment, and the store is updated: attached, new tracks, or dropped.
+// associated with the tracks, by the IoU baseline, by a GNN callback returning the
+// log-assignment, or (the ablation's bound on association) by ground-truth instance ids, and the
+// store is updated: attached, new tracks, or dropped.
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <span>
 #include <vector>
 
@@ -20,7 +22,13 @@ struct FrameInput {
   std::span<const detector::Detection> detections;  // camera frame
   Eigen::Matrix4d t_wc = Eigen::Matrix4d::Identity();  // camera-to-world
   CameraModel camera;
+  // One ground-truth instance per detection (eval::kNoInstance: none); read only by
+  // Tracker(ByInstance).
+  std::span<const int> instances;
 };
+
+// Tag for the tracker that associates by ground-truth instance.
+struct ByInstance {};
 
 // The tracks re-expressed in the current camera frame (store order) and the detections as
 // observations -> the (m + 1) x (n + 1) log-assignment, e.g. Associator::run.
@@ -31,6 +39,11 @@ class Tracker {
  public:
   explicit Tracker(IouOptions iou = {}) : iou_(iou) {}
   explicit Tracker(GnnAssociate gnn, DecideOptions decide = {}) : gnn_(std::move(gnn)), decide_(decide) {}
+  // Each detection joins the track of its instance, the first detection of an instance starts
+  // it, and a second one of the same instance in a frame is dropped; a detection of no instance
+  // starts a track of its own. Throws std::invalid_argument when a frame's instances do not
+  // match its detections.
+  explicit Tracker(ByInstance) : by_instance_(true) {}
 
   // For each detection of the frame (input order): the id of the track it joined or started,
   // or -1 when it was dropped (by the decision rule or the per-frame limit).
@@ -45,8 +58,11 @@ class Tracker {
 
  private:
   std::vector<int> associate_gnn(const FrameInput& in, std::span<const size_t> kept);
+  std::vector<int> associate_by_instance(const FrameInput& in, std::span<const size_t> kept);
 
-  GnnAssociate gnn_;  // empty: the IoU baseline
+  GnnAssociate gnn_;  // empty (and not by_instance_): the IoU baseline
+  bool by_instance_ = false;
+  std::map<int, size_t> instance_track_;  // by_instance_: the track of each instance seen
   EstimateOf estimates_;
   IouOptions iou_;
   DecideOptions decide_;

@@ -20,7 +20,9 @@ backend::FitOptions without_optimisation(backend::FitOptions o) {
 SequenceMapper::SequenceMapper(const mapping::CameraModel& camera, const backend::ScalePrior* prior,
                                MapperOptions options, RunProfile* profile)
     : camera_(camera), prior_(prior), options_(options), profile_(profile) {
-  if (options_.gnn) {
+  if (options_.by_instance) {
+    tracker_ = std::make_unique<mapping::Tracker>(mapping::ByInstance{});
+  } else if (options_.gnn) {
     associator::Associator* gnn = options_.gnn;
     tracker_ = std::make_unique<mapping::Tracker>(
         [gnn](std::span<const associator::Track> t, std::span<const associator::Observation> d) { return gnn->run(t, d); });
@@ -47,8 +49,11 @@ void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
   FrameAssignment a{frame, {}, {}};
   {
     std::optional<RunProfile::Scope> scope;
-    if (profile_) scope.emplace(*profile_, options_.gnn ? "association: GNN" : "association: 3D IoU");
-    a.tracks = tracker_->step({frame, detections, t_wc, camera_});
+    if (profile_)
+      scope.emplace(*profile_, options_.by_instance ? "association: ground truth"
+                               : options_.gnn       ? "association: GNN"
+                                                    : "association: 3D IoU");
+    a.tracks = tracker_->step({frame, detections, t_wc, camera_, instances});
   }
   a.instances.assign(instances.begin(), instances.end());
   a.instances.resize(a.tracks.size(), eval::kNoInstance);

@@ -23,6 +23,9 @@ namespace odam::pipeline {
 struct MapperOptions {
   // Null: the 3D-IoU baseline association. Must outlive the mapper.
   associator::Associator* gnn = nullptr;
+  // Instead of either: detections join the track of their ground-truth instance (the ablation
+  // that separates association errors from detection errors; add_frame then needs instances).
+  bool by_instance = false;
   // Representation, prior and loss of every fit; `iterations` is the final solve's.
   backend::FitOptions fit;
   // False: no optimisation at all; every object keeps its detector average (the ablation).

@@ -1,6 +1,7 @@
 // odam ablate: the paper's ablations (Tables 2 and 3) on several sequences with ground truth:
 // representation, optimisation and prior, GNN against 3D-IoU association, and oracle detections
 // against the detector, pooled over the sequences.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -21,25 +22,28 @@ namespace odam::cli {
 namespace {
 
 struct Variant {
+  const char* key;  // for --rows
   const char* name;
   bool oracle = false;     // ground-truth detections instead of the detector's
   bool swap_association = false;  // the other association than the run's (GNN <-> 3D IoU)
   backend::Representation representation = backend::Representation::SuperQuadric;
   backend::PriorKind prior = backend::PriorKind::Paper;
   bool optimise = true;
+  bool by_instance = false;  // detections join their ground-truth instance's track
 };
 
 using R = backend::Representation;
 using P = backend::PriorKind;
 const Variant kVariants[] = {
-    {"full: super-quadric, prior"},
-    {"ellipsoid", false, false, R::Ellipsoid},
-    {"cuboid", false, false, R::Cuboid},
-    {"no optimisation", false, false, R::SuperQuadric, P::Paper, false},
-    {"no prior", false, false, R::SuperQuadric, P::None},
-    {"other association", false, true},
-    {"oracle detections", true},
-    {"oracle detections, other association", true, true},
+    {"full", "full: super-quadric, prior"},
+    {"ellipsoid", "ellipsoid", false, false, R::Ellipsoid},
+    {"cuboid", "cuboid", false, false, R::Cuboid},
+    {"no-opt", "no optimisation", false, false, R::SuperQuadric, P::Paper, false},
+    {"no-prior", "no prior", false, false, R::SuperQuadric, P::None},
+    {"other-assoc", "other association", false, true},
+    {"gt-assoc", "ground-truth association", false, false, R::SuperQuadric, P::Paper, true, true},
+    {"oracle", "oracle detections", true},
+    {"oracle-other", "oracle detections, other association", true, true},
 };
 
 // "other association" rows say which one they use.
@@ -47,9 +51,30 @@ std::string variant_name(const Variant& v, bool gnn) {
   const std::string assoc = gnn ? "GNN" : "3D IoU";
   const std::string other = gnn ? "3D IoU" : "GNN";
   std::string name = v.name;
+  if (v.by_instance) return name;
   if (const auto at = name.find("other association"); at != std::string::npos)
     return name.replace(at, std::string("other association").size(), other + " association");
   return name + " (" + assoc + ")";
+}
+
+// --rows KEY,KEY,... (default: all rows), in table order.
+std::vector<Variant> selected_rows(const Args& a) {
+  if (!a.has("rows")) return {std::begin(kVariants), std::end(kVariants)};
+  std::vector<std::string> keys;
+  std::string all;
+  for (const Variant& v : kVariants) all += std::string(all.empty() ? "" : ",") + v.key;
+  for (size_t at = 0; at <= a.get("rows").size();) {
+    const size_t comma = std::min(a.get("rows").find(',', at), a.get("rows").size());
+    keys.push_back(a.get("rows").substr(at, comma - at));
+    at = comma + 1;
+  }
+  for (const std::string& k : keys)
+    if (std::none_of(std::begin(kVariants), std::end(kVariants), [&](const Variant& v) { return k == v.key; }))
+      throw std::invalid_argument("--rows: unknown row '" + k + "', expected some of " + all);
+  std::vector<Variant> rows;
+  for (const Variant& v : kVariants)
+    if (std::find(keys.begin(), keys.end(), v.key) != keys.end()) rows.push_back(v);
+  return rows;
 }
 
 struct Pooled {
@@ -76,7 +101,7 @@ std::string row(const std::string& name, std::span<const eval::Evaluation> e, co
 int cmd_ablate(const std::vector<std::string>& argv) {
   std::vector<std::string> flags = kModelFlags, valued = kModelValued;
   flags.push_back("help");
-  valued.insert(valued.end(), {"out", "stride", "max-frames"});
+  valued.insert(valued.end(), {"out", "rows", "stride", "max-frames"});
   const Args a = parse(argv, flags, valued);
   if (a.has("help")) {
     std::printf(
@@ -84,12 +109,14 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "Runs the ablations of the paper's Tables 2 and 3 on sequences that have ground truth (gt/objects.json\n"
         "and gt/instances/): the full system, ellipsoid and cuboid instead of super-quadrics, no optimisation,\n"
         "no prior, the other association (rows use --association, default iou; \"other\" rows swap GNN and\n"
-        "3D IoU), and exact oracle detections instead of the detector (amodal boxes when the detector's\n"
-        "odam_meta says it learned those).\n"
+        "3D IoU), the detector's detections associated by their ground-truth instances, and exact oracle\n"
+        "detections instead of the detector (amodal boxes when the detector's odam_meta says it learned those).\n"
         "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"
         "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
         "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json and\n"
-        "DIR/<sequence>/detections.json.\n%s%s",
+        "DIR/<sequence>/detections.json.\n"
+        "  --rows KEY,...        only these rows: full, ellipsoid, cuboid, no-opt, no-prior, other-assoc, gt-assoc,\n"
+        "                        oracle, oracle-other (default: all)\n%s%s",
         kSequenceOptionsHelp, kModelOptionsHelp);
     return kExitOk;
   }
@@ -104,7 +131,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   const bool gnn = models.gnn;  // --association: the rows' association, "other" rows swap it
   models.gnn = true;
   models.load_associator(a);
-  std::vector<Pooled> pooled(std::size(kVariants));
+  const std::vector<Variant> rows = selected_rows(a);
+  std::vector<Pooled> pooled(rows.size());
   for (const std::string& dir : a.positional) {
     const io::Sequence sequence(dir, sequence_options(a));
     std::fprintf(stderr, "%s\n", describe(sequence).c_str());
@@ -131,10 +159,11 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       io::write_detections(out / sequence.name() / "detections.json", detected, {{"source", "odam ablate"}});
     }
     const mapping::CameraModel camera{sequence.k(), sequence.width(), sequence.height()};
-    for (size_t v = 0; v < std::size(kVariants); ++v) {
-      const Variant& var = kVariants[v];
+    for (size_t v = 0; v < rows.size(); ++v) {
+      const Variant& var = rows[v];
       pipeline::MapperOptions mo;
       mo.gnn = (gnn != var.swap_association) ? models.associator.get() : nullptr;
+      mo.by_instance = var.by_instance;
       mo.fit = models.fit;
       mo.fit.representation = var.representation;
       mo.fit.prior = var.prior;
@@ -158,19 +187,19 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   nlohmann::ordered_json j = {{"sequences", a.positional}, {"variants", nlohmann::ordered_json::array()}};
   std::vector<std::vector<eval::Evaluation>> scores;
-  for (size_t v = 0; v < std::size(kVariants); ++v) {
+  for (size_t v = 0; v < rows.size(); ++v) {
     const auto& e = scores.emplace_back(pipeline::score_boxes(pooled[v].pred, pooled[v].gt));
-    table += row(variant_name(kVariants[v], gnn), e, pooled[v]);
-    j["variants"].push_back({{"name", variant_name(kVariants[v], gnn)},
+    table += row(variant_name(rows[v], gnn), e, pooled[v]);
+    j["variants"].push_back({{"name", variant_name(rows[v], gnn)},
                              {"scores", eval::results_json(e)},
                              {"association_correct", pooled[v].correct},
                              {"association_counted", pooled[v].counted}});
   }
-  // The full system per class, as the paper's Table 1 gives it.
+  // The first row (the full system unless --rows leaves it out) per class, as the paper's Table 1.
   std::string per_class;
   for (const auto& e : scores[0])
     per_class += "\n" + eval::format_table(e, eval::Protocol::Released);
-  table += "\n" + variant_name(kVariants[0], gnn) + ", per class:\n```" + per_class + "```\n";
+  table += "\n" + variant_name(rows[0], gnn) + ", per class:\n```" + per_class + "```\n";
   std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
   io::write_file_atomically(out / "ablation.md", table);
   io::write_file_atomically(out / "ablation.json", j.dump(1) + "\n");

@@ -1,5 +1,5 @@
-// The tracker on a simulated sequence (IoU baseline, compared with the ground-truth identities)
-// and through the GNN callback.
+// The tracker on a simulated sequence (IoU baseline, compared with the ground-truth identities),
+// through the GNN callback, and by ground-truth instance.
 #include "host/mapping/tracker.h"
 
 #include <gtest/gtest.h>
@@ -11,7 +11,9 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <stdexcept>
 
+#include "host/eval/association.h"
 #include "tests/host/mapping/scene.h"
 
 namespace odam::mapping {
@@ -175,6 +177,36 @@ TEST(MappingSim, GnnCallbackDrivesTheDecisions) {
   // No detections: nothing happens.
   EXPECT_TRUE(tracker.step({2, {}, t_wc, cam}).empty());
   EXPECT_EQ(calls, 1u);
+}
+
+TEST(MappingSim, ByInstanceFollowsTheGivenInstancesWhereverTheBoxesAre) {
+  Tracker tracker{ByInstance{}};
+  const CameraModel cam = camera();
+  const Eigen::Matrix4d t_wc = look_at({0, -3, 1}, {0, 0, 1});
+  // Scores descending, so the kept order is the input order. Detections 0 and 1 are far apart,
+  // so no geometric rule would put them in one track: only the instances decide.
+  std::vector<detector::Detection> dets(4);
+  for (size_t k = 0; k < dets.size(); ++k) {
+    dets[k].score = 0.9 - 0.1 * double(k);
+    dets[k].center = {1.5 * double(k), 0, 3};
+    dets[k].size = {0.3, 0.3, 0.3};
+  }
+  const int none = eval::kNoInstance;
+  // Frame 0: instances 7 and 4 start tracks 0 and 1; the detection of nothing starts track 2.
+  const std::vector<int> first{7, 4, none};
+  EXPECT_EQ(tracker.step({0, std::span(dets).first(3), t_wc, cam, first}), (std::vector<int>{0, 1, 2}));
+  // Frame 1: swapped positions still follow the instances; the second detection of instance 4
+  // in the frame is dropped; a new instance starts track 3.
+  const std::vector<int> second{4, 7, 4, 9};
+  EXPECT_EQ(tracker.step({1, dets, t_wc, cam, second}), (std::vector<int>{1, 0, -1, 3}));
+  ASSERT_EQ(tracker.store().size(), 4u);
+  EXPECT_EQ(frame_ids(tracker.store().tracks()[0]), (std::vector<uint32_t>{0, 1}));
+  EXPECT_EQ(frame_ids(tracker.store().tracks()[2]), (std::vector<uint32_t>{0}));
+  // A detection of nothing never joins an earlier track.
+  const std::vector<int> third{none};
+  EXPECT_EQ(tracker.step({2, std::span(dets).first(1), t_wc, cam, third}), (std::vector<int>{4}));
+  // Instances that do not match the detections are an error, not a guess.
+  EXPECT_THROW(tracker.step({3, dets, t_wc, cam, third}), std::invalid_argument);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
             0)
       << err;
   const auto j = nlohmann::json::parse(std::ifstream(dir() / "abl" / "ablation.json"));
-  ASSERT_EQ(j["variants"].size(), 8u);
+  ASSERT_EQ(j["variants"].size(), 9u);
   const auto oracle = nlohmann::json::parse(std::ifstream(dir() / "oracle.json"));
   int n = 0;
   for (const auto& f : oracle["frames"]) n += int(f["detections"].size());
@@ -42,8 +42,23 @@ TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
   std::ifstream md(dir() / "abl" / "ablation.md");
   int rows = 0;
   for (std::string line; std::getline(md, line);) rows += line.rfind("| ", 0) == 0;
-  EXPECT_EQ(rows, 2 + 8);  // the header, its rule and one row per variant
+  EXPECT_EQ(rows, 2 + 9);  // the header, its rule and one row per variant
   EXPECT_TRUE(std::filesystem::exists(dir() / "abl" / "synth8_0000" / "detections.json"));
+}
+
+TEST_F(AblateCli, RowsPicksRowsInTableOrder) {
+  const char* det = std::getenv("ODAM_DETECTOR_FIXTURES");
+  ASSERT_TRUE(det) << "ODAM_DETECTOR_FIXTURES is not set (ctest sets them)";
+  ASSERT_EQ(odam("synth --out " + dir().string() + " --frames 6 --seed 8 --threads 1"), 0) << err;
+  const std::string common = "ablate " + (dir() / "synth8_0000").string() + " --detector " + det +
+                             "/tiny/detector.pth --short-side 96 --max-size 128 --out " + (dir() / "abl").string();
+  ASSERT_EQ(odam(common + " --rows oracle,gt-assoc"), 0) << err;
+  const auto j = nlohmann::json::parse(std::ifstream(dir() / "abl" / "ablation.json"));
+  ASSERT_EQ(j["variants"].size(), 2u);
+  EXPECT_EQ(j["variants"][0]["name"], "ground-truth association");
+  EXPECT_EQ(j["variants"][1]["name"], "oracle detections (3D IoU)");
+  EXPECT_EQ(odam(common + " --rows full,bogus"), 2);
+  EXPECT_NE(err.find("--rows: unknown row 'bogus'"), std::string::npos) << err;
 }
 
 TEST_F(AblateCli, RowSettingsAreNotOptions) {
