@@ -57,20 +57,20 @@ std::string variant_name(const Variant& v, bool gnn) {
   return name + " (" + assoc + ")";
 }
 
+// The --rows keys, comma-separated, in table order.
+std::string row_keys() {
+  std::string all;
+  for (const Variant& v : kVariants) all += std::string(all.empty() ? "" : ", ") + v.key;
+  return all;
+}
+
 // --rows KEY,KEY,... (default: all rows), in table order.
 std::vector<Variant> selected_rows(const Args& a) {
   if (!a.has("rows")) return {std::begin(kVariants), std::end(kVariants)};
-  std::vector<std::string> keys;
-  std::string all;
-  for (const Variant& v : kVariants) all += std::string(all.empty() ? "" : ",") + v.key;
-  for (size_t at = 0; at <= a.get("rows").size();) {
-    const size_t comma = std::min(a.get("rows").find(',', at), a.get("rows").size());
-    keys.push_back(a.get("rows").substr(at, comma - at));
-    at = comma + 1;
-  }
+  const std::vector<std::string> keys = comma_list(a.get("rows"));
   for (const std::string& k : keys)
     if (std::none_of(std::begin(kVariants), std::end(kVariants), [&](const Variant& v) { return k == v.key; }))
-      throw std::invalid_argument("--rows: unknown row '" + k + "', expected some of " + all);
+      throw std::invalid_argument("--rows: unknown row '" + k + "', expected some of " + row_keys());
   std::vector<Variant> rows;
   for (const Variant& v : kVariants)
     if (std::find(keys.begin(), keys.end(), v.key) != keys.end()) rows.push_back(v);
@@ -115,9 +115,9 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
         "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json and\n"
         "DIR/<sequence>/detections.json.\n"
-        "  --rows KEY,...        only these rows: full, ellipsoid, cuboid, no-opt, no-prior, other-assoc, gt-assoc,\n"
-        "                        oracle, oracle-other (default: all)\n%s%s",
-        kSequenceOptionsHelp, kModelOptionsHelp);
+        "  --rows KEY,...        only these rows (default: all), of\n"
+        "                        %s\n%s%s",
+        row_keys().c_str(), kSequenceOptionsHelp, kModelOptionsHelp);
     return kExitOk;
   }
   if (a.positional.empty()) throw std::invalid_argument("expected one or more sequence folders");
@@ -125,13 +125,13 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   for (const char* k : {"representation", "prior", "no-optimization"})
     if (a.has(k)) throw std::invalid_argument(std::string("--") + k + " is set by each ablation row, not on the command line");
   const std::filesystem::path out = a.get("out");
+  const std::vector<Variant> rows = selected_rows(a);  // refused before any model loads
 
   RunModels models(a);
   models.load_detector(a);
   const bool gnn = models.gnn;  // --association: the rows' association, "other" rows swap it
   models.gnn = true;
   models.load_associator(a);
-  const std::vector<Variant> rows = selected_rows(a);
   std::vector<Pooled> pooled(rows.size());
   for (const std::string& dir : a.positional) {
     const io::Sequence sequence(dir, sequence_options(a));

@@ -30,6 +30,16 @@ uint32_t Args::get_positive(const std::string& k, uint32_t fallback) const {
   return uint32_t(v);
 }
 
+std::vector<std::string> comma_list(const std::string& value) {
+  std::vector<std::string> items;
+  for (size_t start = 0;;) {
+    const size_t comma = value.find(',', start);
+    items.push_back(value.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return items;
+    start = comma + 1;
+  }
+}
+
 Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,
            const std::vector<std::string>& valued) {
   Args a;

@@ -27,6 +27,10 @@ struct Args {
   // get_int, and std::invalid_argument unless the value is at least 1.
   uint32_t get_positive(const std::string& k, uint32_t fallback) const;
 };
+// "a,b,,c" -> {"a", "b", "", "c"}: the items of a comma-separated option value, empty ones kept
+// so that callers can refuse them.
+std::vector<std::string> comma_list(const std::string& value);
+
 // `flags` take no value; `valued` take one. Throws std::invalid_argument on anything else.
 Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,
            const std::vector<std::string>& valued);

@@ -17,10 +17,7 @@ namespace {
 std::vector<double> parse_thresholds(const std::string& list) {
   std::vector<double> out;
   std::set<std::string> seen;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = list.find(',', start);
-    const std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+  for (const std::string& item : comma_list(list)) {
     char* end = nullptr;
     const double t = std::strtod(item.c_str(), &end);
     if (item.empty() || *end != '\0' || !(t > 0 && t < 1))
@@ -28,9 +25,8 @@ std::vector<double> parse_thresholds(const std::string& list) {
     if (!seen.insert(eval::threshold_name(t)).second)
       throw std::invalid_argument("--iou lists " + eval::threshold_name(t) + " twice");
     out.push_back(t);
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
   }
+  return out;
 }
 
 eval::Protocol parse_protocol(const std::string& name) {

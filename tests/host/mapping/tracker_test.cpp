@@ -66,6 +66,18 @@ std::optional<detector::Detection> observe(const GtObject& g, const Eigen::Matri
   return d;
 }
 
+// n detections of one class in a row along x, `spacing` apart at depth 3, scores descending from
+// 0.9 (so the tracker keeps them in input order).
+std::vector<detector::Detection> detections_in_a_row(size_t n, double spacing) {
+  std::vector<detector::Detection> dets(n);
+  for (size_t k = 0; k < n; ++k) {
+    dets[k].score = 0.9 - 0.1 * double(k);
+    dets[k].center = {spacing * double(k), 0, 3};
+    dets[k].size = {0.3, 0.3, 0.3};
+  }
+  return dets;
+}
+
 TEST(MappingSim, IouTrackerFollowsTheGroundTruthIdentities) {
   // 5 objects of 3 classes (0 chair, 1 table, 2 sofa) in a 6 x 5 m room.
   const std::vector<GtObject> objects{{0, {1.0, 1.0, 0.45}, {0.5, 0.5, 0.9}, 0.3},
@@ -159,12 +171,7 @@ TEST(MappingSim, GnnCallbackDrivesTheDecisions) {
   Tracker tracker(gnn);
   const CameraModel cam = camera();
   const Eigen::Matrix4d t_wc = look_at({0, -3, 1}, {0, 0, 1});
-  std::vector<detector::Detection> dets(4);
-  for (size_t k = 0; k < dets.size(); ++k) {
-    dets[k].score = 0.9 - 0.1 * double(k);
-    dets[k].center = {0.3 * double(k), 0, 3};
-    dets[k].size = {0.3, 0.3, 0.3};
-  }
+  const std::vector<detector::Detection> dets = detections_in_a_row(4, 0.3);
   // Frame 0: the first frame with detections starts a track each, no GNN call.
   EXPECT_EQ(tracker.step({0, std::span(dets).first(2), t_wc, cam}), (std::vector<int>{0, 1}));
   EXPECT_EQ(calls, 0u);
@@ -183,14 +190,8 @@ TEST(MappingSim, ByInstanceFollowsTheGivenInstancesWhereverTheBoxesAre) {
   Tracker tracker{ByInstance{}};
   const CameraModel cam = camera();
   const Eigen::Matrix4d t_wc = look_at({0, -3, 1}, {0, 0, 1});
-  // Scores descending, so the kept order is the input order. Detections 0 and 1 are far apart,
-  // so no geometric rule would put them in one track: only the instances decide.
-  std::vector<detector::Detection> dets(4);
-  for (size_t k = 0; k < dets.size(); ++k) {
-    dets[k].score = 0.9 - 0.1 * double(k);
-    dets[k].center = {1.5 * double(k), 0, 3};
-    dets[k].size = {0.3, 0.3, 0.3};
-  }
+  // 1.5 m apart, so no geometric rule would put two of them in one track: only the instances decide.
+  const std::vector<detector::Detection> dets = detections_in_a_row(4, 1.5);
   const int none = eval::kNoInstance;
   // Frame 0: instances 7 and 4 start tracks 0 and 1; the detection of nothing starts track 2.
   const std::vector<int> first{7, 4, none};
