@@ -95,7 +95,8 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
 
   // Parameter blocks, optimised in place.
   SuperQuadric& q = result.shape;
-  double yaw = q.yaw();
+  const bool hold_yaw = o.anchor == Anchor::Detections && !o.full_rotation;
+  double yaw = hold_yaw ? average.yaw_wo : q.yaw();
   double* rotation = o.full_rotation ? q.rotation.data() : &yaw;
   std::vector<SurfaceAngle> angles = sample_surface(q.axes, q.epsilon, o.points);
   ceres::Problem problem;
@@ -114,6 +115,12 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ReleasedPriorCost, 3, 3>(
                                  new ReleasedPriorCost{p->sqrt_information, s0}),
                              nullptr, q.axes.data());
+  }
+  if (o.anchor == Anchor::Detections) {
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SizeAnchorCost, 3, 3>(
+                                 new SizeAnchorCost{mean_dims.cwiseMax(2 * kMinAxis), o.anchor_size_rel}),
+                             nullptr, q.axes.data());
+    if (hold_yaw) problem.SetParameterBlockConstant(rotation);
   }
   for (int a = 0; a < 3; ++a) {
     problem.SetParameterLowerBound(q.axes.data(), a, kMinAxis);

@@ -24,10 +24,18 @@ enum class LossKind {
   Robust,    // Cauchy: (c^2 / 2) log(1 + (r / (c sigma))^2), quadratic like Gaussian for small r
 };
 
+// How far the fit may move from the detections' 3D average (docs/backend.md, "The anchor").
+enum class Anchor {
+  None,        // the paper's fit: the boxes and the scale prior alone decide
+  Detections,  // yaw held at the average's; log size ~ N(log average, anchor_size_rel^2) per axis
+};
+
 struct FitOptions {
   Representation representation = Representation::SuperQuadric;
   PriorKind prior = PriorKind::Paper;
   LossKind loss = LossKind::Robust;  // chosen by measurement (docs/backend.md)
+  Anchor anchor = Anchor::None;      // odam run/ablate default to Detections (docs/backend.md)
+  double anchor_size_rel = 0.05;     // the anchor's sigma on each log size
   int iterations = 50;         // Levenberg-Marquardt iterations at most
   int points = 1000;           // surface samples
   int min_views = 10;          // fewer usable views: keep the detector average, not optimised
@@ -42,8 +50,10 @@ struct FitOptions {
 std::string_view name(Representation r);
 std::string_view name(PriorKind p);
 std::string_view name(LossKind l);
+std::string_view name(Anchor a);
 Representation parse_representation(std::string_view s);
 PriorKind parse_prior(std::string_view s);
 LossKind parse_loss(std::string_view s);
+Anchor parse_anchor(std::string_view s);
 
 }  // namespace odam::backend

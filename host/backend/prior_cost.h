@@ -36,4 +36,17 @@ struct ReleasedPriorCost {
   }
 };
 
+// The detections anchor (FitOptions::anchor): each full dimension 2a log-normal around the
+// detector average mu0, with sigma `size_rel` (0.05: 5 %).
+struct SizeAnchorCost {
+  Eigen::Vector3d mean_dims;
+  double size_rel;
+  template <typename T>
+  bool operator()(const T* axes, T* residuals) const {
+    using std::log;
+    for (int i = 0; i < 3; ++i) residuals[i] = log(T(2.0) * axes[i] / mean_dims[i]) / size_rel;
+    return true;
+  }
+};
+
 }  // namespace odam::backend

@@ -30,16 +30,18 @@ struct Variant {
   backend::PriorKind prior = backend::PriorKind::Paper;
   bool optimise = true;
   bool by_instance = false;  // detections join their ground-truth instance's track
+  bool free_fit = false;     // --anchor none: the paper's fit, whatever the run's anchor
 };
 
 using R = backend::Representation;
 using P = backend::PriorKind;
 const Variant kVariants[] = {
-    {"full", "full: super-quadric, prior"},
+    {"full", "full: super-quadric, prior, anchor"},
     {"ellipsoid", "ellipsoid", false, false, R::Ellipsoid},
     {"cuboid", "cuboid", false, false, R::Cuboid},
     {"no-opt", "no optimisation", false, false, R::SuperQuadric, P::Paper, false},
     {"no-prior", "no prior", false, false, R::SuperQuadric, P::None},
+    {.key = "free-fit", .name = "no anchor (the paper's free fit)", .free_fit = true},
     {"other-assoc", "other association", false, true},
     {"gt-assoc", "ground-truth association", false, false, R::SuperQuadric, P::Paper, true, true},
     {"oracle", "oracle detections", true},
@@ -108,9 +110,10 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "usage: odam ablate SEQ... --out DIR [options]\n"
         "Runs the ablations of the paper's Tables 2 and 3 on sequences that have ground truth (gt/objects.json\n"
         "and gt/instances/): the full system, ellipsoid and cuboid instead of super-quadrics, no optimisation,\n"
-        "no prior, the other association (rows use --association, default iou; \"other\" rows swap GNN and\n"
-        "3D IoU), the detector's detections associated by their ground-truth instances, and exact oracle\n"
-        "detections instead of the detector (amodal boxes when the detector's odam_meta says it learned those).\n"
+        "no prior, no anchor (the paper's free fit), the other association (rows use --association, default\n"
+        "iou; \"other\" rows swap GNN and 3D IoU), the detector's detections associated by their ground-truth\n"
+        "instances, and exact oracle detections instead of the detector (amodal boxes when the detector's\n"
+        "odam_meta says it learned those).\n"
         "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"
         "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
         "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json and\n"
@@ -122,7 +125,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   }
   if (a.positional.empty()) throw std::invalid_argument("expected one or more sequence folders");
   if (!a.has("out")) throw std::invalid_argument("--out DIR is required");
-  for (const char* k : {"representation", "prior", "no-optimization"})
+  for (const char* k : {"representation", "prior", "no-optimization", "anchor"})
     if (a.has(k)) throw std::invalid_argument(std::string("--") + k + " is set by each ablation row, not on the command line");
   const std::filesystem::path out = a.get("out");
   const std::vector<Variant> rows = selected_rows(a);  // refused before any model loads
@@ -167,6 +170,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       mo.fit = models.fit;
       mo.fit.representation = var.representation;
       mo.fit.prior = var.prior;
+      if (var.free_fit) mo.fit.anchor = backend::Anchor::None;
       mo.optimise = var.optimise;
       mo.min_frames = models.min_frames;
       pipeline::SequenceMapper mapper(camera, var.prior == P::None ? nullptr : &models.prior, mo);

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "tools/odam/cli.h"
@@ -28,6 +29,16 @@ uint32_t Args::get_positive(const std::string& k, uint32_t fallback) const {
   const int v = get_int(k, int(fallback));
   if (v < 1) throw std::invalid_argument("--" + k + " expects a positive integer");
   return uint32_t(v);
+}
+
+double Args::get_real(const std::string& k, double fallback, double lo, double hi, const char* range) const {
+  if (!has(k)) return fallback;
+  const std::string& v = options.at(k);
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !(x >= lo && x <= hi))
+    throw std::invalid_argument("--" + k + " expects " + range + ", got '" + v + "'");
+  return x;
 }
 
 std::vector<std::string> comma_list(const std::string& value) {

@@ -26,6 +26,8 @@ struct Args {
   int get_int(const std::string& k, int fallback) const;
   // get_int, and std::invalid_argument unless the value is at least 1.
   uint32_t get_positive(const std::string& k, uint32_t fallback) const;
+  // A real number in [lo, hi], else std::invalid_argument "--k expects <range>, got '...'".
+  double get_real(const std::string& k, double fallback, double lo, double hi, const char* range) const;
 };
 // "a,b,,c" -> {"a", "b", "", "c"}: the items of a comma-separated option value, empty ones kept
 // so that callers can refuse them.

@@ -10,26 +10,26 @@
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
 #include "tools/odam/cli.h"
+#include "tools/odam/fit_args.h"
 
 namespace odam::cli {
 
 int cmd_fit(const std::vector<std::string>& argv) {
   const Args a = parse(argv, {"help", "full-rotation", "ascii-ply"},
-                       {"input", "representation", "prior", "loss", "iterations", "points", "prior-file", "ply"});
+                       {"input", "representation", "prior", "loss", "iterations", "points", "prior-file", "ply",
+                        "box-sigma", "anchor", "anchor-size-rel"});
   if (a.has("help") || !a.has("input") || !a.positional.empty()) {
     std::printf(
         "usage: odam fit --input OBS.json [--representation superquadric|cuboid|ellipsoid] [--prior paper|released|none]\n"
-        "                [--loss robust|gaussian|l1] [--iterations N] [--points N] [--full-rotation]\n"
-        "                [--prior-file scale_prior.json] [--ply objects.ply [--ascii-ply]]\n"
+        "                [--loss robust|gaussian|l1] [--box-sigma PX] [--anchor none|detections [--anchor-size-rel R]]\n"
+        "                [--iterations N] [--points N] [--full-rotation] [--prior-file scale_prior.json]\n"
+        "                [--ply objects.ply [--ascii-ply]]\n"
         "Fits one super-quadric per object of OBS.json ({\"K\", \"width\", \"height\", \"objects\": [{\"class\",\n"
         "\"init\": {\"center\", \"yaw\", \"size\"}, \"observations\": [{\"T_wc\", \"box\"}]}]}) to its boxes and prints\n"
         "map.json. Objects with fewer than 10 usable views keep their init. See docs/backend.md.\n");
     return a.has("help") ? kExitOk : kExitBadInput;
   }
-  backend::FitOptions o;
-  o.representation = backend::parse_representation(a.get("representation", "superquadric"));
-  o.prior = backend::parse_prior(a.get("prior", "paper"));
-  o.loss = backend::parse_loss(a.get("loss", std::string(backend::name(o.loss))));
+  backend::FitOptions o = fit_options(a);
   o.iterations = a.get_int("iterations", o.iterations);
   o.points = a.get_int("points", o.points);
   o.full_rotation = a.has("full-rotation");
@@ -52,7 +52,8 @@ int cmd_fit(const std::vector<std::string>& argv) {
   }
   const nlohmann::ordered_json meta = {{"representation", backend::name(o.representation)},
                                        {"prior", backend::name(o.prior)},
-                                       {"loss", backend::name(o.loss)}};
+                                       {"loss", backend::name(o.loss)},
+                                       {"anchor", backend::name(o.anchor)}};
   if (a.has("ply"))
     backend::write_ply(a.get("ply"), map, a.has("ascii-ply") ? backend::PlyEncoding::Ascii : backend::PlyEncoding::Binary);
   std::printf("%s\n", backend::map_json(map, meta).dump(2).c_str());

@@ -3,7 +3,6 @@
 #include "host/io/oracle.h"
 
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,17 +12,6 @@
 
 namespace odam::cli {
 namespace {
-
-// --key X with lo <= X <= hi (`range` says so in the message), or 0 when the option is absent.
-double real_option(const Args& a, const std::string& key, double lo, double hi, const char* range) {
-  if (!a.has(key)) return 0;
-  const std::string v = a.get(key);
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !(x >= lo && x <= hi))
-    throw std::invalid_argument("--" + key + " expects " + range + ", got '" + v + "'");
-  return x;
-}
 
 io::OracleOptions oracle_options(const Args& a) {
   constexpr double kAny = 1e12;
@@ -36,13 +24,13 @@ io::OracleOptions oracle_options(const Args& a) {
   o.min_pixels = uint32_t(min_pixels);
   o.amodal = a.has("amodal");
   o.noise.seed = uint64_t(seed);
-  o.noise.box_px = real_option(a, "box-px", 0, kAny, kSigma);
-  o.noise.depth_rel = real_option(a, "depth-rel", 0, kAny, kSigma);
-  o.noise.size_rel = real_option(a, "size-rel", 0, kAny, kSigma);
-  o.noise.yaw_deg = real_option(a, "yaw-deg", 0, kAny, kSigma);
-  o.noise.flip_prob = real_option(a, "flip-prob", 0, 1, kProbability);
-  o.noise.drop_prob = real_option(a, "drop-prob", 0, 1, kProbability);
-  o.noise.spurious_rate = real_option(a, "spurious-rate", 0, 30, "a mean count per frame in [0, 30]");
+  o.noise.box_px = a.get_real("box-px", 0, 0, kAny, kSigma);
+  o.noise.depth_rel = a.get_real("depth-rel", 0, 0, kAny, kSigma);
+  o.noise.size_rel = a.get_real("size-rel", 0, 0, kAny, kSigma);
+  o.noise.yaw_deg = a.get_real("yaw-deg", 0, 0, kAny, kSigma);
+  o.noise.flip_prob = a.get_real("flip-prob", 0, 0, 1, kProbability);
+  o.noise.drop_prob = a.get_real("drop-prob", 0, 0, 1, kProbability);
+  o.noise.spurious_rate = a.get_real("spurious-rate", 0, 0, 30, "a mean count per frame in [0, 30]");
   return o;
 }
 

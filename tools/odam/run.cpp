@@ -100,6 +100,8 @@ int cmd_run(const std::vector<std::string>& argv) {
                                  {"association", models.gnn ? "gnn" : "iou"},
                                  {"representation", backend::name(models.fit.representation)},
                                  {"prior", backend::name(models.fit.prior)},
+                                 {"loss", backend::name(models.fit.loss)},
+                                 {"anchor", backend::name(models.fit.anchor)},
                                  {"optimised", models.optimise},
                                  {"min_frames", models.min_frames},
                                  {"tracks", run.map.tracks}};

@@ -8,13 +8,14 @@
 #include "host/detector/checkpoint_meta.h"
 #include "host/io/assets.h"
 #include "host/io/checkpoint.h"
+#include "tools/odam/fit_args.h"
 
 namespace odam::cli {
 
 const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights"};
 const std::vector<std::string> kModelValued = {"detector",  "associator",     "config", "association", "representation",
                                                "prior",     "loss",       "short-side",     "max-size", "device",    "scale-prior",
-                                               "min-frames"};
+                                               "min-frames", "box-sigma", "anchor", "anchor-size-rel"};
 const char* const kModelOptionsHelp =
     "  --detector W          detector checkpoint (.pth/.safetensors); default assets/detector.pth\n"
     "  --associator W        associator checkpoint; default assets/associator.pth\n"
@@ -26,6 +27,11 @@ const char* const kModelOptionsHelp =
     "  --prior P             paper (default), released or none\n"
     "  --loss L              box-side loss: robust (default, Cauchy; docs/backend.md), gaussian (the paper's)\n"
     "                        or l1 (released)\n"
+    "  --box-sigma PX        the box sides' noise sigma in pixels, for the robust and gaussian losses (default\n"
+    "                        4.47: the paper's sigma^2 = 20 px^2)\n"
+    "  --anchor detections|none  detections (default): the fit holds the detections' average yaw and keeps\n"
+    "                        each size within --anchor-size-rel (default 0.05) of their average, so the boxes\n"
+    "                        mostly move the centre; none: the paper's free fit (docs/backend.md)\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
     "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 30; 1 keeps all,\n"
     "                        as released)\n"
@@ -39,9 +45,9 @@ RunModels::RunModels(const Args& a) {
   if (association != "gnn" && association != "iou")
     throw std::invalid_argument("--association expects gnn or iou, got '" + association + "'");
   gnn = association == "gnn";
-  fit.representation = backend::parse_representation(a.get("representation", "superquadric"));
-  fit.prior = backend::parse_prior(a.get("prior", "paper"));
-  if (a.has("loss")) fit.loss = backend::parse_loss(a.get("loss"));
+  backend::FitOptions defaults;
+  defaults.anchor = backend::Anchor::Detections;  // measured with the bundled detector (docs/backend.md)
+  fit = fit_options(a, defaults);
   optimise = !a.has("no-optimization");
   min_frames = a.get_positive("min-frames", uint32_t(min_frames));
   prior = backend::read_scale_prior(a.has("scale-prior") ? std::filesystem::path(a.get("scale-prior"))

@@ -46,6 +46,19 @@ TEST(PriorCost, HalfSquareIsTheQuadraticForm) {
   EXPECT_NEAR(0.5 * Eigen::Vector3d(f[0], f[1], f[2]).squaredNorm(), 20 * ds.dot(inv * ds), 1e-12);
 }
 
+TEST(PriorCost, SizeAnchorIsLogNormalAroundTheAverage) {
+  const double axes[3] = {0.3, 0.5, 0.2}, rel = 0.05;
+  const Eigen::Vector3d mean(0.5, 1.2, 0.3);
+  double f[3];
+  SizeAnchorCost{mean, rel}(axes, f);
+  double expected = 0;
+  for (int i = 0; i < 3; ++i) expected += 0.5 * std::pow(std::log(2 * axes[i] / mean[i]) / rel, 2);
+  EXPECT_NEAR(0.5 * Eigen::Vector3d(f[0], f[1], f[2]).squaredNorm(), expected, 1e-12);
+  const double at_mean[3] = {0.25, 0.6, 0.15};
+  SizeAnchorCost{mean, rel}(at_mean, f);
+  EXPECT_NEAR(Eigen::Vector3d(f[0], f[1], f[2]).norm(), 0, 1e-15);
+}
+
 // A camera at the origin looking along +z (the OpenCV frame is the world frame).
 ViewGeometry view_along_z(const std::array<double, 4>& box) {
   ViewGeometry v;

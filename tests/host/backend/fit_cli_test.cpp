@@ -46,6 +46,7 @@ TEST_F(FitCli, RecoversTheObjectsAndWritesThePly) {
   EXPECT_NEAR(c["center"][0].get<double>(), chair.average.t_wo[0], 1e-9);
   EXPECT_EQ(map["meta"]["prior"], "paper");
   EXPECT_EQ(map["meta"]["loss"], "robust");
+  EXPECT_EQ(map["meta"]["anchor"], "none");  // odam fit's default: the paper's free fit
   EXPECT_EQ(read("objects.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
 }
 
@@ -56,6 +57,12 @@ TEST_F(FitCli, BadInputIsExitCodeTwoWithOneLine) {
   const auto path = write("obs.json", R"({"K": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "width": 10, "height": 10, "objects": []})");
   EXPECT_EQ(odam("fit --input " + path.string() + " --representation sphere"), 2);
   EXPECT_NE(err.find("--representation expects superquadric|cuboid|ellipsoid, got 'sphere'"), std::string::npos) << err;
+  EXPECT_EQ(odam("fit --input " + path.string() + " --anchor average"), 2);
+  EXPECT_NE(err.find("--anchor expects none|detections, got 'average'"), std::string::npos) << err;
+  EXPECT_EQ(odam("fit --input " + path.string() + " --box-sigma 0"), 2);
+  EXPECT_NE(err.find("--box-sigma expects a sigma in [0.1, 1000] px, got '0'"), std::string::npos) << err;
+  EXPECT_EQ(odam("fit --input " + path.string() + " --anchor detections --anchor-size-rel 0.02 --box-sigma 8"), 0)
+      << err;
   EXPECT_EQ(odam("fit --input " + path.string() + " --prior-file " + path.string()), 2);
   EXPECT_NE(err.find("obs.json: missing \"format\""), std::string::npos) << err;  // not a scale prior
   EXPECT_EQ(odam("fit --input " + path.string() + " --prior none --prior-file " + (dir() / "absent.json").string()), 0)

@@ -28,7 +28,7 @@ TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
             0)
       << err;
   const auto j = nlohmann::json::parse(std::ifstream(dir() / "abl" / "ablation.json"));
-  ASSERT_EQ(j["variants"].size(), 9u);
+  ASSERT_EQ(j["variants"].size(), 10u);
   const auto oracle = nlohmann::json::parse(std::ifstream(dir() / "oracle.json"));
   int n = 0;
   for (const auto& f : oracle["frames"]) n += int(f["detections"].size());
@@ -42,7 +42,7 @@ TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
   std::ifstream md(dir() / "abl" / "ablation.md");
   int rows = 0;
   for (std::string line; std::getline(md, line);) rows += line.rfind("| ", 0) == 0;
-  EXPECT_EQ(rows, 2 + 9);  // the header, its rule and one row per variant
+  EXPECT_EQ(rows, 2 + 10);  // the header, its rule and one row per variant
   EXPECT_TRUE(std::filesystem::exists(dir() / "abl" / "synth8_0000" / "detections.json"));
 }
 
