@@ -31,9 +31,8 @@ SequenceMapper::SequenceMapper(const mapping::CameraModel& camera, const backend
   }
   if (options_.optimise) {
     backend::OnlineOptions online;
-    online.fit.representation = options_.fit.representation;
-    online.fit.prior = options_.fit.prior;
-    online.fit.loss = options_.fit.loss;
+    online.fit = options_.fit;  // the final fit's objective, with the online refits' few iterations
+    online.fit.iterations = backend::OnlineOptions::few_iterations().iterations;
     online_ = std::make_unique<backend::OnlineFitter>(tracker_->store(), camera_, prior_, online);
     const backend::OnlineFitter* fitter = online_.get();
     tracker_->set_estimates([fitter](size_t track) { return fitter->estimate(track); });
