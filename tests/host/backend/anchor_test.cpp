@@ -7,20 +7,13 @@
 #include <cstdio>
 
 #include "host/backend/fit.h"
-#include "host/backend/scale_prior.h"
 #include "host/eval/classes.h"
-#include "host/io/assets.h"
 #include "tests/host/backend/scene.h"
 
 namespace odam::backend {
 namespace {
 
 using namespace test;
-
-const ScalePrior& prior() {
-  static const ScalePrior p = read_scale_prior(io::asset_path("scale_prior.json"));
-  return p;
-}
 
 FitOptions anchored(double size_rel = 0.05) {
   FitOptions o;
@@ -34,7 +27,7 @@ TEST(Anchor, BoxesMoveTheCentreWhileTheYawStaysTheAverages) {
   for (int cls = 0; cls < 8; ++cls) {
     Simulated c = simulate_class(cls, 40, 61 + uint32_t(cls));
     c.average = perturbed(c.truth, 0, 0.3, 0);
-    const FitResult r = fit_object(uint32_t(cls), c.average, c.views, camera(), &prior(), anchored());
+    const FitResult r = fit_object(uint32_t(cls), c.average, c.views, camera(), &bundled_prior(), anchored());
     ASSERT_TRUE(r.optimised);
     const double miss = (r.shape.center - vec(c.truth.center)).norm();
     const double iou = eval::iou(r.box, c.truth);
@@ -53,7 +46,7 @@ TEST(Anchor, HoldsTheAverageYawNotTheStartYaw) {
   c.average = perturbed(c.truth, 0, 0.1, 0);
   SuperQuadric start = initial_shape(c.average, Representation::SuperQuadric);
   start.rotation = {0, 0, c.average.yaw_wo + kPi / 6};
-  const FitResult r = fit_object(5, c.average, c.views, camera(), &prior(), anchored(), &start);
+  const FitResult r = fit_object(5, c.average, c.views, camera(), &bundled_prior(), anchored(), &start);
   EXPECT_EQ(r.shape.yaw(), std::remainder(c.average.yaw_wo, 2 * kPi));
 }
 
@@ -65,7 +58,7 @@ TEST(Anchor, SizeSigmaSetsHowFarTheBoxesPullTheSize) {
   c.average = perturbed(c.truth, 0.2, 0, 0);
   double previous_error = 1e9;
   for (const double rel : {1e-3, 1e-2, 0.05}) {
-    const FitResult r = fit_object(5, c.average, c.views, camera(), &prior(), anchored(rel));
+    const FitResult r = fit_object(5, c.average, c.views, camera(), &bundled_prior(), anchored(rel));
     double error = 0;  // sum over the axes of |log(size / true size)|
     for (size_t a = 0; a < 3; ++a) {
       const double size = 2 * r.shape.axes[Eigen::Index(a)];

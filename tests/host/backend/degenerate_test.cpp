@@ -6,8 +6,6 @@
 #include <limits>
 
 #include "host/backend/fit.h"
-#include "host/backend/scale_prior.h"
-#include "host/io/assets.h"
 #include "tests/host/backend/scene.h"
 
 namespace odam::backend {
@@ -25,8 +23,7 @@ bool finite(const FitResult& r) {
 }
 
 FitResult fit(const std::vector<View>& views, FitOptions o = {}) {
-  static const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
-  return fit_object(5, mapping::estimate({0, {{5, 0.9, {}, {0.5, 0.5, 0.8}, {0.5, -0.1, 0.5}, 0.2, 0}}}), views, camera(), &prior, o);
+  return fit_object(5, mapping::estimate({0, {{5, 0.9, {}, {0.5, 0.5, 0.8}, {0.5, -0.1, 0.5}, 0.2, 0}}}), views, camera(), &bundled_prior(), o);
 }
 
 // The start a fit keeps when it cannot optimise: the detector average.

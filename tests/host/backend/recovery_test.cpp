@@ -9,8 +9,6 @@
 #include <string>
 
 #include "host/backend/fit.h"
-#include "host/backend/scale_prior.h"
-#include "host/io/assets.h"
 #include "host/eval/classes.h"
 #include "tests/host/backend/scene.h"
 
@@ -19,13 +17,8 @@ namespace {
 
 using namespace test;
 
-const ScalePrior& prior() {
-  static const ScalePrior p = read_scale_prior(io::asset_path("scale_prior.json"));
-  return p;
-}
-
 double fit_iou(int class_id, const Simulated& c, const FitOptions& o) {
-  const FitResult r = fit_object(uint32_t(class_id), c.average, c.views, camera(), &prior(), o);
+  const FitResult r = fit_object(uint32_t(class_id), c.average, c.views, camera(), &bundled_prior(), o);
   EXPECT_TRUE(r.optimised);
   return eval::iou(r.box, c.truth);
 }

@@ -5,8 +5,6 @@
 #include <cstdio>
 
 #include "host/backend/fit.h"
-#include "host/backend/scale_prior.h"
-#include "host/io/assets.h"
 #include "tests/host/backend/scene.h"
 
 namespace odam::backend {
@@ -16,10 +14,9 @@ using namespace test;
 
 double fit_iou(uint32_t class_id, const std::vector<View>& views, const mapping::TrackEstimate& average,
                Representation r, const eval::Box3D* truth, double cylinder_radius = 0, double cylinder_height = 0) {
-  static const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   FitOptions o;
   o.representation = r;
-  const FitResult fit = fit_object(class_id, average, views, camera(), &prior, o);
+  const FitResult fit = fit_object(class_id, average, views, camera(), &bundled_prior(), o);
   EXPECT_TRUE(fit.optimised);
   if (truth) return eval::iou(fit.box, *truth);
   // A cylinder has no yaw: its true box is the 2r x 2r x h box at whatever yaw the fit's box has.

@@ -12,13 +12,21 @@
 #include <vector>
 
 #include "host/backend/fit.h"
+#include "host/backend/scale_prior.h"
 #include "host/eval/box3d.h"
+#include "host/io/assets.h"
 #include "tests/host/mapping/scene.h"
 
 namespace odam::backend::test {
 
 using mapping::test::kPi;
 using mapping::test::look_at;
+
+// The bundled class scale prior (assets/scale_prior.json), read once for all the fits of a test run.
+inline const ScalePrior& bundled_prior() {
+  static const ScalePrior p = read_scale_prior(io::asset_path("scale_prior.json"));
+  return p;
+}
 
 // ScanNet's colour camera (1296 x 968), the images ODAM's detector sees.
 inline mapping::CameraModel camera() {
