@@ -29,20 +29,35 @@ def iou(a, b):
     return ix * iy / union if union > 0 else 0.0
 
 
+def matched_pairs(dets, truths):
+    """(i, j) pairs of a frame's detections and ground-truth boxes of the same class, greedily by 2D IoU >= 0.5."""
+    pairs = sorted(((iou(d["box"], e["box"]), i, j) for i, d in enumerate(dets) for j, e in enumerate(truths)
+                    if d["class_id"] == e["class_id"]), reverse=True)
+    used_d, used_g, out = set(), set(), []
+    for v, i, j in pairs:
+        if v < 0.5 or i in used_d or j in used_g:
+            continue
+        used_d.add(i)
+        used_g.add(j)
+        out.append((i, j))
+    return out
+
+
+def run_oracle(odam, seq, out_path):
+    """The amodal ground-truth boxes of SEQ as a detections file (odam oracle --amodal)."""
+    subprocess.run([odam, "oracle", seq, "--amodal", "--min-pixels", "60", "--out", out_path], check=True,
+                   capture_output=True)
+    with open(out_path) as f:
+        return json.load(f)
+
+
 def matches(det, gt):
     """(key, side errors with NaN where truncated, relative depth error, size error, yaw error in degrees)."""
     w, h = det["width"], det["height"]
     truth = {f["frame"]: f["detections"] for f in gt["frames"]}
     for f in det["frames"]:
         g = truth.get(f["frame"], [])
-        pairs = sorted(((iou(d["box"], e["box"]), i, j) for i, d in enumerate(f["detections"]) for j, e in enumerate(g)
-                        if d["class_id"] == e["class_id"]), reverse=True)
-        used_d, used_g = set(), set()
-        for v, i, j in pairs:
-            if v < 0.5 or i in used_d or j in used_g:
-                continue
-            used_d.add(i)
-            used_g.add(j)
+        for i, j in matched_pairs(f["detections"], g):
             d, e = f["detections"][i], g[j]
             kept = [min(d["box"][0], e["box"][0]) > BORDER, min(d["box"][1], e["box"][1]) > BORDER,
                     max(d["box"][2], e["box"][2]) < w - BORDER, max(d["box"][3], e["box"][3]) < h - BORDER]
@@ -74,13 +89,9 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(0, len(pairs), 2):
             seq, det_path = pairs[k], pairs[k + 1]
-            gt_path = os.path.join(tmp, f"{k}.json")
-            subprocess.run([odam, "oracle", seq, "--amodal", "--min-pixels", "60", "--out", gt_path], check=True,
-                           capture_output=True)
+            gt = run_oracle(odam, seq, os.path.join(tmp, f"{k}.json"))
             with open(det_path) as f:
                 det = json.load(f)
-            with open(gt_path) as f:
-                gt = json.load(f)
             rows += [((k,) + (r[0],), *r[1:]) for r in matches(det, gt)]
     print(f"{len(rows)} matched detections in {len({r[0] for r in rows})} objects")
     objects = {}
