@@ -48,4 +48,8 @@ if(ODAM_SYSTEM_PYTHON)
   add_test(NAME python.training_labels_match_odam
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_labels.py $<TARGET_FILE:odam>
                    ${CMAKE_CURRENT_BINARY_DIR}/training_labels_scratch)
+  # swap_detections.py changes exactly the asked part of exactly the matched detections.
+  add_test(NAME python.swap_detections_checks
+           COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_swap_detections.py $<TARGET_FILE:odam>
+                   ${CMAKE_CURRENT_BINARY_DIR}/swap_detections_scratch)
 endif()
