@@ -12,11 +12,12 @@ does. Objects matched in fewer than 5 frames are left out of the bias / scatter 
 import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
+
+from odam_cli import amodal_truth, by_frame
 
 BORDER = 20
 SIDES = ("left", "top", "right", "bottom")
@@ -43,18 +44,10 @@ def matched_pairs(dets, truths):
     return out
 
 
-def run_oracle(odam, seq, out_path):
-    """The amodal ground-truth boxes of SEQ as a detections file (odam oracle --amodal)."""
-    subprocess.run([odam, "oracle", seq, "--amodal", "--min-pixels", "60", "--out", out_path], check=True,
-                   capture_output=True)
-    with open(out_path) as f:
-        return json.load(f)
-
-
 def matches(det, gt):
     """(key, side errors with NaN where truncated, relative depth error, size error, yaw error in degrees)."""
     w, h = det["width"], det["height"]
-    truth = {f["frame"]: f["detections"] for f in gt["frames"]}
+    truth = by_frame(gt)
     for f in det["frames"]:
         g = truth.get(f["frame"], [])
         for i, j in matched_pairs(f["detections"], g):
@@ -89,7 +82,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(0, len(pairs), 2):
             seq, det_path = pairs[k], pairs[k + 1]
-            gt = run_oracle(odam, seq, os.path.join(tmp, f"{k}.json"))
+            gt = amodal_truth(odam, seq, os.path.join(tmp, f"{k}.json"))
             with open(det_path) as f:
                 det = json.load(f)
             rows += [((k,) + (r[0],), *r[1:]) for r in matches(det, gt)]

@@ -13,6 +13,7 @@ import subprocess
 import sys
 
 from box_error_stats import iou
+from odam_cli import amodal_truth, by_frame, oracle, synth_scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FIELDS = {"box": ("box",), "3d": ("center", "size", "yaw"), "depth": ("center",)}
@@ -60,18 +61,12 @@ def check_mode(mode, noisy, truth, out, failures):
 
 def main():
     odam, scratch = sys.argv[1], sys.argv[2]
-    os.makedirs(scratch, exist_ok=True)
-    subprocess.run([odam, "synth", "--out", scratch, "--scenes", "1", "--frames", "6", "--seed", "41",
-                    "--supersample", "1"], check=True, stdout=subprocess.DEVNULL)
-    seq = os.path.join(scratch, "synth41_0000")
-    noisy_path, truth_path = os.path.join(scratch, "noisy.json"), os.path.join(scratch, "truth.json")
-    subprocess.run([odam, "oracle", seq, "--amodal", "--min-pixels", "60", "--seed", "3", "--box-px", "4",
-                    "--depth-rel", "0.1", "--size-rel", "0.1", "--yaw-deg", "10", "--flip-prob", "0.2",
-                    "--spurious-rate", "2", "--out", noisy_path], check=True, stdout=subprocess.DEVNULL)
-    subprocess.run([odam, "oracle", seq, "--amodal", "--min-pixels", "60", "--out", truth_path], check=True,
-                   stdout=subprocess.DEVNULL)
-    noisy = load(noisy_path)
-    truth = {f["frame"]: f["detections"] for f in load(truth_path)["frames"]}
+    seq = synth_scene(odam, scratch)
+    noisy_path = os.path.join(scratch, "noisy.json")
+    noisy = oracle(odam, seq, noisy_path, "--amodal", "--min-pixels", "60", "--seed", "3", "--box-px", "4",
+                   "--depth-rel", "0.1", "--size-rel", "0.1", "--yaw-deg", "10", "--flip-prob", "0.2",
+                   "--spurious-rate", "2")
+    truth = by_frame(amodal_truth(odam, seq, os.path.join(scratch, "truth.json")))
     failures, unmatched = [], sum(expected_truth(d, truth.get(f["frame"], [])) is None
                                   for f in noisy["frames"] for d in f["detections"])
     for mode in FIELDS:

@@ -16,7 +16,8 @@ import json
 import os
 import tempfile
 
-from box_error_stats import matched_pairs, run_oracle
+from box_error_stats import matched_pairs
+from odam_cli import amodal_truth, by_frame
 
 
 def swap(det, truth, part):
@@ -48,8 +49,8 @@ def main():
     with open(a.detections) as f:
         det = json.load(f)
     with tempfile.TemporaryDirectory() as tmp:
-        gt = run_oracle(a.odam, a.seq, os.path.join(tmp, "oracle.json"))
-    n = swap(det, {f["frame"]: f["detections"] for f in gt["frames"]}, a.swap)
+        truth = by_frame(amodal_truth(a.odam, a.seq, os.path.join(tmp, "oracle.json")))
+    n = swap(det, truth, a.swap)
     det["meta"]["swapped"] = a.swap
     tmp_out = a.out + ".tmp"
     with open(tmp_out, "w") as f:

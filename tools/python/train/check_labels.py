@@ -4,33 +4,28 @@ both label. A ctest (python.training_labels_match_odam); exits non-zero on a mis
 
   python3 check_labels.py ODAM_BINARY SCRATCH_DIR
 """
-import json
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 import labels as L
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from odam_cli import oracle, synth_scene  # noqa: E402
+
 TOLERANCE_PX = 1e-6
 
 
 def oracle_boxes(odam, seq, out, amodal):
-    subprocess.run([odam, "oracle", seq, "--out", out] + (["--amodal"] if amodal else []), check=True,
-                   stdout=subprocess.DEVNULL)
-    with open(out) as f:
-        dets = json.load(f)
+    dets = oracle(odam, seq, out, *(["--amodal"] if amodal else []))
     boxes = {(fr["frame"], d["instance"]): d["box"] for fr in dets["frames"] for d in fr["detections"]}
     return boxes, dets["width"], dets["height"]
 
 
 def main():
     odam, scratch = sys.argv[1], sys.argv[2]
-    os.makedirs(scratch, exist_ok=True)
-    subprocess.run([odam, "synth", "--out", scratch, "--scenes", "1", "--frames", "6", "--seed", "41",
-                    "--supersample", "1"], check=True, stdout=subprocess.DEVNULL)
-    seq = os.path.join(scratch, "synth41_0000")
+    seq = synth_scene(odam, scratch)
     objects = L.load_objects(seq)
     k = L.read_matrix(os.path.join(seq, "intrinsic", "intrinsic_color.txt"))
     worst, compared = 0.0, 0
