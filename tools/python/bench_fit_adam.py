@@ -27,7 +27,6 @@ Usage: bench_fit_adam.py BENCH.json [--threads N]   (Debian's python3-torch)
 import argparse
 import json
 import statistics
-import sys
 import time
 
 import torch
