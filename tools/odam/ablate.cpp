@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "host/eval/files.h"
@@ -26,7 +27,7 @@ struct Variant {
   const char* name;
   bool oracle = false;     // ground-truth detections instead of the detector's
   bool swap_association = false;  // the other association than the run's (GNN <-> 3D IoU)
-  backend::Representation representation = backend::Representation::SuperQuadric;
+  std::optional<backend::Representation> representation;  // none: the run's (odam run's default: cuboid)
   backend::PriorKind prior = backend::PriorKind::Paper;
   bool optimise = true;
   bool by_instance = false;  // detections join their ground-truth instance's track
@@ -36,14 +37,14 @@ struct Variant {
 using R = backend::Representation;
 using P = backend::PriorKind;
 const Variant kVariants[] = {
-    {"full", "full: super-quadric, prior, anchor"},
+    {"full", "full: cuboid, prior, anchor"},
+    {"superquadric", "super-quadric (the paper's)", false, false, R::SuperQuadric},
     {"ellipsoid", "ellipsoid", false, false, R::Ellipsoid},
-    {"cuboid", "cuboid", false, false, R::Cuboid},
-    {"no-opt", "no optimisation", false, false, R::SuperQuadric, P::Paper, false},
-    {"no-prior", "no prior", false, false, R::SuperQuadric, P::None},
+    {.key = "no-opt", .name = "no optimisation", .optimise = false},
+    {.key = "no-prior", .name = "no prior", .prior = P::None},
     {.key = "free-fit", .name = "no anchor (the paper's free fit)", .free_fit = true},
     {"other-assoc", "other association", false, true},
-    {"gt-assoc", "ground-truth association", false, false, R::SuperQuadric, P::Paper, true, true},
+    {.key = "gt-assoc", .name = "ground-truth association", .by_instance = true},
     {"oracle", "oracle detections", true},
     {"oracle-other", "oracle detections, other association", true, true},
 };
@@ -109,11 +110,11 @@ int cmd_ablate(const std::vector<std::string>& argv) {
     std::printf(
         "usage: odam ablate SEQ... --out DIR [options]\n"
         "Runs the ablations of the paper's Tables 2 and 3 on sequences that have ground truth (gt/objects.json\n"
-        "and gt/instances/): the full system, ellipsoid and cuboid instead of super-quadrics, no optimisation,\n"
-        "no prior, no anchor (the paper's free fit), the other association (rows use --association, default\n"
-        "iou; \"other\" rows swap GNN and 3D IoU), the detector's detections associated by their ground-truth\n"
-        "instances, and exact oracle detections instead of the detector (amodal boxes when the detector's\n"
-        "odam_meta says it learned those).\n"
+        "and gt/instances/): the full system (odam run's defaults: cuboids), super-quadrics and ellipsoids instead,\n"
+        "no optimisation, no prior, no anchor (the paper's free fit), the other association (rows use\n"
+        "--association, default iou; \"other\" rows swap GNN and 3D IoU), the detector's detections associated\n"
+        "by their ground-truth instances, and exact oracle detections instead of the detector (amodal boxes\n"
+        "when the detector's odam_meta says it learned those).\n"
         "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"
         "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
         "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json and\n"
@@ -168,7 +169,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       mo.gnn = (gnn != var.swap_association) ? models.associator.get() : nullptr;
       mo.by_instance = var.by_instance;
       mo.fit = models.fit;
-      mo.fit.representation = var.representation;
+      mo.fit.representation = var.representation.value_or(models.fit.representation);
       mo.fit.prior = var.prior;
       if (var.free_fit) mo.fit.anchor = backend::Anchor::None;
       mo.optimise = var.optimise;

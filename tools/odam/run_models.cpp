@@ -23,7 +23,8 @@ const char* const kModelOptionsHelp =
     "                        associator is the bundled one, else the released defaults\n"
     "  --association gnn|iou the association GNN or the 3D-IoU rule (default: with the bundled models it maps\n"
     "                        better, docs/pipeline.md; the paper's pipeline and released checkpoints use gnn)\n"
-    "  --representation R    superquadric (default), cuboid or ellipsoid\n"
+    "  --representation R    cuboid (default: the detector's boxes are a cuboid's image bounds, docs/backend.md),\n"
+    "                        superquadric (the paper's) or ellipsoid\n"
     "  --prior P             paper (default), released or none\n"
     "  --loss L              box-side loss: robust (default, Cauchy; docs/backend.md), gaussian (the paper's)\n"
     "                        or l1 (released)\n"
@@ -33,7 +34,7 @@ const char* const kModelOptionsHelp =
     "                        each size within --anchor-size-rel (default 0.05) of their average, so the boxes\n"
     "                        mostly move the centre; none: the paper's free fit (docs/backend.md)\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
-    "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 30; 1 keeps all,\n"
+    "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 20; 1 keeps all,\n"
     "                        as released)\n"
     "  --short-side S, --max-size M   detector input size; default: the checkpoint's, else 800 / 1333\n"
     "  --fp16-weights        store the detector's gemm/conv weights as fp16\n"
@@ -46,7 +47,9 @@ RunModels::RunModels(const Args& a) {
     throw std::invalid_argument("--association expects gnn or iou, got '" + association + "'");
   gnn = association == "gnn";
   backend::FitOptions defaults;
-  defaults.anchor = backend::Anchor::Detections;  // measured with the bundled detector (docs/backend.md)
+  // Both measured with the bundled detector (docs/backend.md, "The anchor" and "Super-quadric or cuboid").
+  defaults.anchor = backend::Anchor::Detections;
+  defaults.representation = backend::Representation::Cuboid;
   fit = fit_options(a, defaults);
   optimise = !a.has("no-optimization");
   min_frames = a.get_positive("min-frames", uint32_t(min_frames));
