@@ -74,7 +74,11 @@ TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
     EXPECT_TRUE(std::filesystem::exists(out_dir / f)) << f;
   EXPECT_NE(err.find("detector: ResNet-18"), std::string::npos) << err;
   EXPECT_NE(out.find("IoU > 0.25"), std::string::npos) << out;
-  EXPECT_EQ(json(out_dir / "map.json")["meta"]["association"], "iou");
+  // odam run's defaults with the bundled models (docs/pipeline.md, docs/backend.md).
+  const auto meta = json(out_dir / "map.json")["meta"];
+  EXPECT_EQ(meta["association"], "iou");
+  EXPECT_EQ(meta["representation"], "cuboid");
+  EXPECT_EQ(meta["min_frames"], 20);
 }
 
 TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
