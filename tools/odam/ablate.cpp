@@ -38,8 +38,8 @@ using R = backend::Representation;
 using P = backend::PriorKind;
 const Variant kVariants[] = {
     {"full", "full: cuboid, prior, anchor"},
-    {"superquadric", "super-quadric (the paper's)", false, false, R::SuperQuadric},
-    {"ellipsoid", "ellipsoid", false, false, R::Ellipsoid},
+    {.key = "superquadric", .name = "super-quadric (the paper's)", .representation = R::SuperQuadric},
+    {.key = "ellipsoid", .name = "ellipsoid", .representation = R::Ellipsoid},
     {.key = "no-opt", .name = "no optimisation", .optimise = false},
     {.key = "no-prior", .name = "no prior", .prior = P::None},
     {.key = "free-fit", .name = "no anchor (the paper's free fit)", .free_fit = true},
