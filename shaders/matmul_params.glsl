@@ -27,6 +27,7 @@ layout(constant_id = 21) const uint SPEC_KW = 0;
 layout(constant_id = 22) const uint SPEC_STRIDE = 0;
 layout(constant_id = 23) const uint SPEC_PAD = 0;
 layout(constant_id = 24) const uint SPEC_BBS = 0;  // K x N B: elements between 4-column blocks
+layout(constant_id = 25) const uint SPEC_DIL = 0;  // conv: input pixels between adjacent taps
 
 const uint F_TRANS_A = 1u, F_TRANS_B = 2u, F_BIAS = 4u, F_RESIDUAL = 8u, F_RELU = 16u, F_VEC_A = 32u, F_VEC_B = 64u;
 const bool TRANS_A = (FLAGS & F_TRANS_A) != 0u;
@@ -40,7 +41,7 @@ const bool VEC_B = (FLAGS & F_VEC_B) != 0u;
 layout(push_constant) uniform Push {
   uint M, N, K, lda, ldb, ldc, sa, sb, sc;
   uint H, W, cin, oh, ow, kh, kw, stride, pad;
-  uint bbs;
+  uint bbs, dil;
 } pc;
 
 #define P_M SHAPE(SPEC_M, pc.M)
@@ -62,6 +63,7 @@ layout(push_constant) uniform Push {
 #define P_STRIDE SHAPE(SPEC_STRIDE, pc.stride)
 #define P_PAD SHAPE(SPEC_PAD, pc.pad)
 #define P_BBS SHAPE(SPEC_BBS, pc.bbs)
+#define P_DIL SHAPE(SPEC_DIL, pc.dil)
 
 // An output pixel of the convolution, decoded once per row.
 struct Pixel {
@@ -83,7 +85,7 @@ Pixel decode_pixel(uint m) {
 }
 // Element index into the NHWC input of tap (ky, kx), channel 0, or -1 in the padding.
 int conv_input_index(Pixel p, uint ky, uint kx) {
-  const int iy = p.y0 + int(ky), ix = p.x0 + int(kx);
+  const int iy = p.y0 + int(ky * P_DIL), ix = p.x0 + int(kx * P_DIL);
   if (!p.valid || iy < 0 || ix < 0 || iy >= int(P_H) || ix >= int(P_W)) return -1;
   return int(((p.n * P_H + uint(iy)) * P_W + uint(ix)) * P_CIN);
 }

@@ -121,14 +121,18 @@ void infer_heads(const io::Checkpoint& ck, Architecture& a) {
   }
 }
 
-// args.nheads of the pickled argparse.Namespace, if there is one.
-void read_heads(const io::Checkpoint& ck, Architecture& a) {
+// A field of the pickled argparse.Namespace `args`, or null when the checkpoint has none.
+const io::pickle::Value* find_arg(const io::Checkpoint& ck, const std::string& name) {
   const io::pickle::Value& root = ck.root();
   const io::pickle::Value* args = root.get_if<io::pickle::Dict>() ? root.find("args") : nullptr;
   const auto* object = args ? args->get_if<io::pickle::Object>() : nullptr;
   const io::pickle::Value* state = object ? object->state.get() : nullptr;
-  const io::pickle::Value* nheads = state && state->get_if<io::pickle::Dict>() ? state->find("nheads") : nullptr;
-  if (nheads) {
+  return state && state->get_if<io::pickle::Dict>() ? state->find(name) : nullptr;
+}
+
+// args.nheads and args.dilation, where the checkpoint has them.
+void read_args(const io::Checkpoint& ck, Architecture& a) {
+  if (const io::pickle::Value* nheads = find_arg(ck, "nheads")) {
     const int64_t h = nheads->as_int();
     if (h <= 0 || h > a.d_model)
       throw rt::Error(ck.path().string() + ": args.nheads is " + std::to_string(h) + ", expected 1.." +
@@ -138,9 +142,22 @@ void read_heads(const io::Checkpoint& ck, Architecture& a) {
   if (a.d_model % a.heads != 0 || a.head_dim() > 128)
     throw rt::Error(ck.path().string() + ": d_model " + std::to_string(a.d_model) + " with " + std::to_string(a.heads) +
                     " heads; expected heads dividing d_model into head sizes of at most 128");
+  if (const io::pickle::Value* dilation = find_arg(ck, "dilation")) {
+    if (!dilation->get_if<bool>())
+      throw rt::Error(ck.path().string() + ": args.dilation is " + dilation->describe() + ", expected a bool");
+    a.dilation = dilation->as_bool();
+  }
 }
 
 }  // namespace
+
+uint32_t Architecture::stride(uint32_t layer, uint32_t block) const {
+  return block > 0 || layer == 0 || (dilation && layer == 3) ? 1 : 2;
+}
+
+uint32_t Architecture::dilation_of(uint32_t layer, uint32_t block) const {
+  return dilation && layer == 3 && block > 0 ? 2 : 1;
+}
 
 uint32_t Architecture::in_channels(uint32_t layer, uint32_t block) const {
   if (block > 0) return widths[layer] * expansion();
@@ -157,8 +174,8 @@ uint32_t Architecture::resnet_depth() const {
 }
 
 std::string Architecture::summary() const {
-  return "ResNet-" + std::to_string(resnet_depth()) + ", " + std::to_string(encoder_layers) + "+" +
-         std::to_string(decoder_layers) + " layers, d " + std::to_string(d_model) + ", " + std::to_string(heads) +
+  return "ResNet-" + std::to_string(resnet_depth()) + (dilation ? "-DC5" : "") + ", " +
+         std::to_string(encoder_layers) + "+" + std::to_string(decoder_layers) + " layers, d " + std::to_string(d_model) + ", " + std::to_string(heads) +
          " heads, FFN " + std::to_string(ffn) + ", " + std::to_string(queries) + " queries, " +
          std::to_string(classes) + "+1 classes";
 }
@@ -170,7 +187,7 @@ Architecture infer_architecture(const io::Checkpoint& ck) {
   infer_backbone(ck, a);
   infer_transformer(ck, a);
   infer_heads(ck, a);
-  read_heads(ck, a);
+  read_args(ck, a);
   return a;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The detector's sizes, read from a checkpoint's tensor names and shapes (ODAM-REFERENCE.md,
 // "Checkpoints"): ResNet block type and counts, transformer depth and widths, queries, classes
-// and head widths. The number of attention heads is not in the tensors: it comes from the
-// pickled `args.nheads` when the checkpoint has one, and is 8 otherwise.
+// and head widths. Two settings are not in the tensors and come from the pickled `args` when the
+// checkpoint has them: `nheads` (else 8) and DETR's `dilation` (DC5; else false).
 #include <array>
 #include <cstdint>
 #include <string>
@@ -14,12 +14,13 @@ namespace odam::detector {
 enum class BlockKind { Basic, Bottleneck };
 
 struct Architecture {
-  // Backbone: torchvision ResNet up to layer4 (stride 32).
+  // Backbone: torchvision ResNet up to layer4 (stride 32, or 16 when dilated).
   BlockKind block = BlockKind::Bottleneck;
   std::array<uint32_t, 4> blocks{};  // residual blocks per layer
   std::array<uint32_t, 4> widths{};  // conv1 output channels of each layer's blocks
   uint32_t stem_channels = 64;
   uint32_t backbone_channels = 0;  // layer4 output channels
+  bool dilation = false;           // DC5: layer4 unstrided, its later blocks' 3x3 convs dilated 2
   // Transformer (post-norm DETR).
   uint32_t d_model = 0, heads = 8, ffn = 0;
   uint32_t encoder_layers = 0, decoder_layers = 0;
@@ -30,9 +31,12 @@ struct Architecture {
   uint32_t angle_bins = 0;  // yaw bins over [0, 180) degrees
 
   uint32_t expansion() const { return block == BlockKind::Bottleneck ? 4 : 1; }
-  // Layer `layer` (0..3) starts at stride 2 except the first; a block has a downsample branch
-  // when it changes the stride or the width.
-  uint32_t stride(uint32_t layer, uint32_t block) const { return layer > 0 && block == 0 ? 2 : 1; }
+  // Layer `layer` (0..3) starts at stride 2 except the first (and a dilated layer4); a block has a
+  // downsample branch when it changes the stride or the width.
+  uint32_t stride(uint32_t layer, uint32_t block) const;
+  // The dilation of a block's 3x3 convolutions, as tools/python/odam_detr.py's dilate_last_stage:
+  // 2 in a dilated layer4's blocks after the first (torchvision's DC5 for Bottleneck), else 1.
+  uint32_t dilation_of(uint32_t layer, uint32_t block) const;
   uint32_t in_channels(uint32_t layer, uint32_t block) const;
   bool downsamples(uint32_t layer, uint32_t block) const;
   // 18, 34, 50, 101, ... as torchvision names them: 2 + (convolutions per block) * blocks.

@@ -38,7 +38,7 @@ Norm WeightUploader::norm(const std::string& key) const {
 }
 
 Conv WeightUploader::conv(const std::string& conv, const std::string& bn, uint32_t stride, uint32_t pad,
-                          uint32_t pad_in) const {
+                          uint32_t pad_in, uint32_t dilation) const {
   const auto& w = ckpt_.tensor(conv + ".weight");
   const uint32_t out = uint32_t(w.shape()[0]), in = uint32_t(w.shape()[1]), k = uint32_t(w.shape()[2]);
   std::vector<float> gamma, beta, mean, var, bias;
@@ -53,7 +53,7 @@ Conv WeightUploader::conv(const std::string& conv, const std::string& bn, uint32
   const rt::ops::FoldedConv f =
       rt::ops::fold_batchnorm(w.as_float(), out, in, k, k, bn.empty() ? nullptr : &norm, bias, pad_in);
   Conv c;
-  c.in = f.in_channels, c.out = out, c.kernel = k, c.stride = stride, c.pad = pad;
+  c.in = f.in_channels, c.out = out, c.kernel = k, c.stride = stride, c.pad = pad, c.dilation = dilation;
   c.weight = matrix(f.weight, out, k * k * f.in_channels, conv + ".weight");
   c.bias = tensor(f.bias, {out}, conv + ".bias");
   return c;

@@ -32,7 +32,8 @@ class WeightUploader {
   Norm norm(const std::string& key) const;
   // `conv`.weight (OIHW, square kernel) with the FrozenBatchNorm `bn` folded in (eps 1e-5), or
   // with `conv`.bias when bn is empty; input channels zero-padded to a multiple of pad_in.
-  Conv conv(const std::string& conv, const std::string& bn, uint32_t stride, uint32_t pad, uint32_t pad_in = 1) const;
+  Conv conv(const std::string& conv, const std::string& bn, uint32_t stride, uint32_t pad, uint32_t pad_in = 1,
+            uint32_t dilation = 1) const;
 
  private:
   rt::Device& device_;

@@ -20,7 +20,7 @@ namespace odam::detector {
 // A convolution with its batch norm folded in: weight [out][kernel][kernel][in] (or packed).
 struct Conv {
   rt::Tensor weight, bias;
-  uint32_t in = 0, out = 0, kernel = 1, stride = 1, pad = 0;
+  uint32_t in = 0, out = 0, kernel = 1, stride = 1, pad = 0, dilation = 1;
 };
 
 // x W^T (+ bias): weight N x K as nn.Linear's (or packed); bias empty when the bias comes in

@@ -10,9 +10,9 @@ namespace odam::rt::ops {
 void conv2d(Stream& s, const Tensor& input, const Tensor& weight, Tensor& out, const Conv2dShape& c,
             const Epilogue& epi, const std::string& name, BLayout weight_layout) {
   if (c.batch == 0 || c.out_channels == 0) return;
-  if (c.in_channels == 0 || c.kernel_h == 0 || c.kernel_w == 0 || c.stride == 0)
-    throw Error(name + ": in_channels, kernel and stride must be at least 1");
-  if (c.height + 2 * c.pad < c.kernel_h || c.width + 2 * c.pad < c.kernel_w)
+  if (c.in_channels == 0 || c.kernel_h == 0 || c.kernel_w == 0 || c.stride == 0 || c.dilation == 0)
+    throw Error(name + ": in_channels, kernel, stride and dilation must be at least 1");
+  if (c.height + 2 * c.pad < c.span_h() || c.width + 2 * c.pad < c.span_w())
     throw Error(name + ": the kernel is larger than the padded input");
   const uint32_t oh = c.out_height(), ow = c.out_width();
   const uint32_t K = c.kernel_h * c.kernel_w * c.in_channels;
@@ -27,7 +27,8 @@ void conv2d(Stream& s, const Tensor& input, const Tensor& weight, Tensor& out, c
   call.conv = true;
   call.b_layout = weight_layout;
   call.p = {c.batch * oh * ow, c.out_channels, K, 0, packed ? 4 : K, c.out_channels, 0, 0, 0,
-            c.height, c.width, c.in_channels, oh, ow, c.kernel_h, c.kernel_w, c.stride, c.pad, packed ? 4 * K : 4};
+            c.height, c.width, c.in_channels, oh, ow, c.kernel_h, c.kernel_w, c.stride, c.pad,
+            packed ? 4 * K : 4, c.dilation};
   call.vec_a = c.in_channels % 4 == 0;
   call.vec_b = packed || K % 4 == 0;
   detail::dispatch_matmul(s, call, input, weight, out, epi, name);

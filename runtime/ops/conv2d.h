@@ -13,8 +13,11 @@ namespace odam::rt::ops {
 struct Conv2dShape {
   uint32_t batch = 1, height = 0, width = 0, in_channels = 0, out_channels = 0;
   uint32_t kernel_h = 1, kernel_w = 1, stride = 1, pad = 0;
-  uint32_t out_height() const { return (height + 2 * pad - kernel_h) / stride + 1; }
-  uint32_t out_width() const { return (width + 2 * pad - kernel_w) / stride + 1; }
+  uint32_t dilation = 1;  // input pixels between adjacent taps (DETR's DC5 backbone uses 2)
+  uint32_t span_h() const { return dilation * (kernel_h - 1) + 1; }
+  uint32_t span_w() const { return dilation * (kernel_w - 1) + 1; }
+  uint32_t out_height() const { return (height + 2 * pad - span_h()) / stride + 1; }
+  uint32_t out_width() const { return (width + 2 * pad - span_w()) / stride + 1; }
 };
 
 // input [batch, height, width, in_channels]; weight [out_channels, kernel_h, kernel_w, in_channels]

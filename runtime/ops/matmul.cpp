@@ -60,7 +60,7 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
   std::vector<uint32_t> constants = {sc(p.M),  sc(p.N),   sc(p.K),  sc(p.lda), sc(p.ldb),  sc(p.ldc),
                                      sc(p.sa), sc(p.sb),  sc(p.sc), flags,     spec_float(epi.alpha), tile,
                                      sc(p.H),  sc(p.W),   sc(p.cin), sc(p.oh), sc(p.ow),   sc(p.kh),
-                                     sc(p.kw), sc(p.stride), sc(p.pad), sc(p.bbs)};
+                                     sc(p.kw), sc(p.stride), sc(p.pad), sc(p.bbs), sc(p.dil)};
 
   const Tensor& bias = epi.bias ? *epi.bias : b;
   const Tensor& res = epi.residual ? *epi.residual : a;

@@ -37,7 +37,7 @@ namespace detail {
 struct MatmulPush {
   uint32_t M, N, K, lda, ldb, ldc, sa, sb, sc;
   uint32_t H, W, cin, oh, ow, kh, kw, stride, pad;
-  uint32_t bbs;
+  uint32_t bbs, dil;  // dil: conv only
 };
 
 struct MatmulCall {

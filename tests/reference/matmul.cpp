@@ -47,7 +47,8 @@ std::vector<double> conv2d_nhwc(const ConvProblem& p, const std::vector<float>& 
           double acc = bias.empty() ? 0.0 : bias[o];
           for (uint32_t ky = 0; ky < p.kh; ++ky)
             for (uint32_t kx = 0; kx < p.kw; ++kx) {
-              const int iy = int(y * p.stride + ky) - int(p.pad), ix = int(x * p.stride + kx) - int(p.pad);
+              const int iy = int(y * p.stride + ky * p.dilation) - int(p.pad);
+              const int ix = int(x * p.stride + kx * p.dilation) - int(p.pad);
               if (iy < 0 || ix < 0 || iy >= int(p.height) || ix >= int(p.width)) continue;
               for (uint32_t c = 0; c < p.cin; ++c)
                 acc += double(input[((size_t(n) * p.height + iy) * p.width + ix) * p.cin + c]) *
@@ -74,7 +75,8 @@ std::vector<double> conv2d_batchnorm_nchw(const ConvProblem& p, const std::vecto
           for (uint32_t c = 0; c < p.cin; ++c)
             for (uint32_t ky = 0; ky < p.kh; ++ky)
               for (uint32_t kx = 0; kx < p.kw; ++kx) {
-                const int iy = int(y * p.stride + ky) - int(p.pad), ix = int(x * p.stride + kx) - int(p.pad);
+                const int iy = int(y * p.stride + ky * p.dilation) - int(p.pad);
+              const int ix = int(x * p.stride + kx * p.dilation) - int(p.pad);
                 if (iy < 0 || ix < 0 || iy >= int(p.height) || ix >= int(p.width)) continue;
                 acc += double(input[((size_t(n) * p.cin + c) * p.height + iy) * p.width + ix]) *
                        oihw[((size_t(o) * p.cin + c) * p.kh + ky) * p.kw + kx];

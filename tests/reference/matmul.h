@@ -18,10 +18,11 @@ std::vector<double> gemm(const GemmProblem& p, const std::vector<float>& a, cons
                          const std::vector<float>& bias, const std::vector<float>& residual);
 
 struct ConvProblem {
-  uint32_t batch = 1, height = 0, width = 0, cin = 0, cout = 0, kh = 1, kw = 1, stride = 1, pad = 0;
+  uint32_t batch = 1, height = 0, width = 0, cin = 0, cout = 0, kh = 1, kw = 1, stride = 1, pad = 0, dilation = 1;
   bool relu = false;
-  uint32_t out_height() const { return (height + 2 * pad - kh) / stride + 1; }
-  uint32_t out_width() const { return (width + 2 * pad - kw) / stride + 1; }
+  // Tap (ky, kx) of output (y, x) reads input (y * stride + ky * dilation - pad, ...).
+  uint32_t out_height() const { return (height + 2 * pad - dilation * (kh - 1) - 1) / stride + 1; }
+  uint32_t out_width() const { return (width + 2 * pad - dilation * (kw - 1) - 1) / stride + 1; }
 };
 
 // NHWC input, [cout][kh][kw][cin] weight, NHWC output; direct summation over the window.

@@ -30,13 +30,14 @@ class Conv2dTest : public KernelTest {
     auto tb = tensor(bias ? bv : std::vector<float>{0}, {bias ? int64_t(p.cout) : 1}, "bias");
     auto tr = tensor(residual ? rv : std::vector<float>{0}, {residual ? n_out : 1}, "residual");
     auto out = zeros({p.batch, p.out_height(), p.out_width(), p.cout});
-    rt::ops::Conv2dShape c{p.batch, p.height, p.width, p.cin, p.cout, p.kh, p.kw, p.stride, p.pad};
+    rt::ops::Conv2dShape c{p.batch, p.height, p.width, p.cin, p.cout, p.kh, p.kw, p.stride, p.pad, p.dilation};
     rt::Stream s(device(), stream_options());
     rt::ops::conv2d(s, tx, tw, out, c, {bias ? &tb : nullptr, residual ? &tr : nullptr, p.relu}, "conv",
                     packed ? rt::ops::BLayout::Packed4 : rt::ops::BLayout::NK);
     s.run();
     expect_close(out.download(), ref::conv2d_nhwc(p, x, w, bv, rv), tol(),
                  "conv " + std::to_string(p.kh) + "x" + std::to_string(p.kw) + " s" + std::to_string(p.stride) +
+                     " d" + std::to_string(p.dilation) +
                      " cin " + std::to_string(p.cin) + " cout " + std::to_string(p.cout));
   }
 };
@@ -52,6 +53,21 @@ TEST_P(Conv2dTest, KernelsStridesAndPadding) {
     ref::ConvProblem p;
     p.height = c[0], p.width = c[1], p.cin = c[2], p.cout = c[3], p.kh = p.kw = c[4], p.stride = c[5], p.pad = c[6];
     check(p, false, false, seed += 4);
+  }
+}
+
+TEST_P(Conv2dTest, Dilation) {
+  // {h, w, cin, cout, k, stride, pad, dilation}: DC5's 3x3 d2 p2 (vec4 and scalar channels), a
+  // window wider than the padding on one side, a strided dilated tap, and a dilated 7x7 on RGB.
+  const uint32_t cases[][8] = {{9, 7, 8, 12, 3, 1, 2, 2}, {8, 11, 5, 6, 3, 1, 2, 2}, {10, 9, 4, 8, 3, 1, 1, 3},
+                               {13, 12, 8, 5, 3, 2, 2, 2}, {15, 14, 3, 4, 7, 1, 3, 2}};
+  uint32_t seed = 200;
+  for (const auto& c : cases) {
+    ref::ConvProblem p;
+    p.height = c[0], p.width = c[1], p.cin = c[2], p.cout = c[3], p.kh = p.kw = c[4], p.stride = c[5], p.pad = c[6];
+    p.dilation = c[7];
+    check(p, true, false, seed += 4);
+    check(p, false, false, seed += 4, true);
   }
 }
 

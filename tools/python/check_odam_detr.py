@@ -4,7 +4,8 @@
   - state-dict names and shapes of the full model (482 tensors) and the tiny one
   - the sine position encoding against a literal per-element loop, with and without padding
   - one encoder / decoder layer against torch.nn.TransformerEncoderLayer / DecoderLayer (norm_first=False)
-  - the backbone against torchvision's ResNet with ordinary BatchNorm2d in eval mode
+  - the backbone against torchvision's ResNet with ordinary BatchNorm2d in eval mode, and the dilated (DC5)
+    ResNet-50 against torchvision's
   - the whole forward against a functional re-implementation that reads only the state dict (explicit
     convolutions, batch norm, split in_proj attention with 1/sqrt(d_head), LayerNorm), in float32 and float64;
     the float64 gap is the float32 noise a port should expect
@@ -12,7 +13,7 @@
   - make_detector_fixtures.py: the checkpoint reloads strictly, raw.json is float32-exact and reproduced
     bit for bit from image.png
 
-Usage: check_odam_detr.py [--configs full,tiny]   exits 1 on the first failed check.
+Usage: check_odam_detr.py [--configs full,tiny,tiny_dc5]   exits 1 on the first failed check.
 """
 import argparse
 import json
@@ -133,8 +134,24 @@ def check_layers():
     check(diff < 1e-5, f"decoder layer == nn.TransformerDecoderLayer with pos = query_pos = 0 (max diff {diff:.1e})")
 
 
+def check_dilation():
+    """dilate_last_stage on a built ResNet-50 == torchvision's replace_stride_with_dilation=[False, False, True]."""
+    torch.manual_seed(5)
+    theirs = torchvision.models.resnet50(weights=None, replace_stride_with_dilation=[False, False, True]).eval()
+    ours = odam_detr.Backbone(50, norm_layer=torch.nn.BatchNorm2d, dilation=True).eval()
+    ours.body.load_state_dict({k: v for k, v in theirs.state_dict().items() if not k.startswith("fc.")})
+    img = torch.randn(1, 3, 64, 96)
+    trunk = torch.nn.Sequential(*list(theirs.children())[:-2])
+    with torch.no_grad():
+        got, want = ours(img), trunk(img)
+    check(got.shape == want.shape == (1, 2048, 4, 6) and max_diff(got, want) == 0,
+          "dilated ResNet-50 backbone == torchvision's DC5 (stride 16), exactly")
+
+
 def check_backbone(model, img):
     depth = model.cfg.backbone_depth
+    if model.cfg.dilation:  # torchvision cannot dilate BasicBlocks; check_dilation covers Bottleneck
+        return
     plain = getattr(torchvision.models, f"resnet{depth}")(weights=None).eval()
     sd = {k[len("backbone.0.body."):]: v for k, v in model.state_dict().items() if k.startswith("backbone.0.body.")}
     missing, unexpected = plain.load_state_dict(sd, strict=False)
@@ -158,9 +175,9 @@ def functional_forward(sd, cfg, img, mask):
         scale = sd[p + ".weight"] / torch.sqrt(sd[p + ".running_var"] + 1e-5)
         return (x - sd[p + ".running_mean"][:, None, None]) * scale[:, None, None] + sd[p + ".bias"][:, None, None]
 
-    def conv(x, p, stride=1):
+    def conv(x, p, stride=1, dilation=1):
         w = sd[p + ".weight"]
-        return F.conv2d(x, w, sd.get(p + ".bias"), stride, w.shape[-1] // 2)
+        return F.conv2d(x, w, sd.get(p + ".bias"), stride, dilation * (w.shape[-1] // 2), dilation)
 
     x = F.relu(bn(conv(img, body + "conv1", 2), body + "bn1"))
     x = F.max_pool2d(x, 3, 2, 1)
@@ -169,13 +186,16 @@ def functional_forward(sd, cfg, img, mask):
         while f"{body}layer{stage}.{n}.conv1.weight" in sd:
             p = f"{body}layer{stage}.{n}."
             stride = 2 if stage > 1 and n == 0 else 1  # torchvision puts the stride on conv2 of a bottleneck
+            dil = 1
+            if cfg.dilation and stage == 4:  # DC5: no stride; 3x3 taps 2 apart after the first block
+                stride, dil = 1, 1 if n == 0 else 2
             if p + "conv3.weight" in sd:
                 y = F.relu(bn(conv(x, p + "conv1"), p + "bn1"))
-                y = F.relu(bn(conv(y, p + "conv2", stride), p + "bn2"))
+                y = F.relu(bn(conv(y, p + "conv2", stride, dil), p + "bn2"))
                 y = bn(conv(y, p + "conv3"), p + "bn3")
             else:
-                y = F.relu(bn(conv(x, p + "conv1", stride), p + "bn1"))
-                y = bn(conv(y, p + "conv2"), p + "bn2")
+                y = F.relu(bn(conv(x, p + "conv1", stride, dil), p + "bn1"))
+                y = bn(conv(y, p + "conv2", 1, dil), p + "bn2")
             if p + "downsample.0.weight" in sd:
                 x = bn(conv(x, p + "downsample.0", stride), p + "downsample.1")
             x = F.relu(y + x)
@@ -313,7 +333,7 @@ def check_fixtures(names):
             check(raw["config"] == {"backbone_depth": cfg.backbone_depth, "enc_layers": cfg.enc_layers,
                                     "dec_layers": cfg.dec_layers, "d_model": cfg.d_model, "nheads": cfg.nheads,
                                     "ffn": cfg.ffn, "num_queries": cfg.num_queries, "num_classes": cfg.num_classes,
-                                    "backbone_width": cfg.backbone_width},
+                                    "backbone_width": cfg.backbone_width, "dilation": cfg.dilation},
                   f"{name}: raw.json config")
             with torch.no_grad():
                 out = model(odam_detr.preprocess(rgb.permute(1, 2, 0)))
@@ -330,12 +350,13 @@ def check_fixtures(names):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--configs", default="full,tiny")
+    parser.add_argument("--configs", default=",".join(odam_detr.CONFIGS))
     names = parser.parse_args().configs.split(",")
     torch.set_num_threads(2)
     check_state_dict()
     check_position()
     check_layers()
+    check_dilation()
     for name in names:
         check_forward(name)
     check_fixtures(names)

@@ -7,15 +7,16 @@ For each configuration, OUT_DIR/<config>/ gets
   raw.json      {"pred_logits": Q x (C+1), "pred_boxes": Q x 4, "pred_angle": Q x 30, "pred_offset": Q x 2,
                  "pred_size": Q x 3, "pred_depth": Q x 1, "height": H, "width": W,
                  "config": {"backbone_depth", "enc_layers", "dec_layers", "d_model", "nheads", "ffn",
-                            "num_queries", "num_classes" (without no-object), "backbone_width"}}
+                            "num_queries", "num_classes" (without no-object), "backbone_width", "dilation"}}
                 the last decoder layer's outputs (boxes after the sigmoid, nothing else post-processed),
                 computed in float32 from the PNG's pixels; each float is the exact float32 value, printed in full
   raw_fp16_weights.json  the same outputs with every conv and linear weight rounded to fp16
 
 Configurations: full (ResNet-50, 6+6 layers, d 256, 8 heads, FFN 2048, 100 queries, 18+1 classes, 256x341) and
-tiny (ResNet-18, 2+2 layers, d 64, 4 heads, FFN 128, 10 queries, 5+1 classes, 96x128). Seeded and deterministic.
+tiny (ResNet-18, 2+2 layers, d 64, 4 heads, FFN 128, 10 queries, 5+1 classes, 96x128), and tiny_dc5 (tiny with DETR's
+dilation: layer4 at stride 16). Seeded and deterministic.
 
-Usage: make_detector_fixtures.py OUT_DIR [--configs full,tiny]   (Debian's python3-torch)
+Usage: make_detector_fixtures.py OUT_DIR [--configs full,tiny,tiny_dc5]   (Debian's python3-torch)
 """
 import argparse
 import dataclasses
@@ -29,8 +30,8 @@ import torchvision
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import odam_detr  # noqa: E402
 
-IMAGE_SIZES = {"full": (256, 341), "tiny": (96, 128)}  # (height, width)
-SEEDS = {"full": 1, "tiny": 2}
+IMAGE_SIZES = {"full": (256, 341), "tiny": (96, 128), "tiny_dc5": (96, 128)}  # (height, width)
+SEEDS = {"full": 1, "tiny": 2, "tiny_dc5": 3}
 
 
 def synthetic_image(height, width, generator):
@@ -62,7 +63,7 @@ def training_args(cfg):
     """The argparse Namespace DETR's training script stores beside the weights (the C++ reader must skip it)."""
     return argparse.Namespace(
         lr=1e-4, lr_backbone=1e-5, batch_size=2, weight_decay=1e-4, epochs=300, lr_drop=200, clip_max_norm=0.1,
-        frozen_weights=None, backbone=f"resnet{cfg.backbone_depth}", dilation=False, position_embedding="sine",
+        frozen_weights=None, backbone=f"resnet{cfg.backbone_depth}", dilation=cfg.dilation, position_embedding="sine",
         enc_layers=cfg.enc_layers, dec_layers=cfg.dec_layers, dim_feedforward=cfg.ffn, hidden_dim=cfg.d_model,
         dropout=0.1, nheads=cfg.nheads, num_queries=cfg.num_queries, num_classes=cfg.num_classes, pre_norm=False,
         masks=False, aux_loss=True, set_cost_class=1, set_cost_bbox=5, set_cost_giou=2, eos_coef=0.1,
@@ -113,12 +114,14 @@ def write_config(out_dir, name):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("out_dir")
-    parser.add_argument("--configs", default="full,tiny", help="comma-separated subset of: full, tiny")
+    parser.add_argument("--configs", default=",".join(odam_detr.CONFIGS),
+                        help="comma-separated subset of: " + ", ".join(odam_detr.CONFIGS))
     args = parser.parse_args()
     names = args.configs.split(",")
     unknown = [n for n in names if n not in odam_detr.CONFIGS]
     if unknown:
-        parser.error(f"--configs: unknown configuration {unknown[0]!r} (expected full or tiny)")
+        expected = ", ".join(odam_detr.CONFIGS)
+        parser.error(f"--configs: unknown configuration {unknown[0]!r} (expected one of {expected})")
     torch.set_num_threads(2)
     for name in names:
         write_config(os.path.join(args.out_dir, name), name)

@@ -39,12 +39,14 @@ class Config:
     num_queries: int = 100
     num_classes: int = 18  # object classes; class_embed has one more row, for no-object
     backbone_width: int = 64  # stem channels; the four stages have 1, 2, 4, 8 times as many (64: torchvision's)
+    dilation: bool = False  # DETR's --dilation (DC5): layer4 at stride 16, see dilate_last_stage
 
 
 FULL = Config()
 TINY = Config(backbone_depth=18, enc_layers=2, dec_layers=2, d_model=64, nheads=4, ffn=128, num_queries=10,
               num_classes=5)
-CONFIGS = {"full": FULL, "tiny": TINY}
+TINY_DC5 = dataclasses.replace(TINY, dilation=True)
+CONFIGS = {"full": FULL, "tiny": TINY, "tiny_dc5": TINY_DC5}
 
 
 def preprocess(rgb):
@@ -78,12 +80,28 @@ def narrow_resnet(depth, width, norm_layer):
     return net, inplanes
 
 
+def dilate_last_stage(layer4):
+    """DETR's DC5 on a built layer4: its stride-2 convolutions get stride 1, and every 3x3 convolution of the
+    blocks after the first gets dilation 2 (padding 2), so the output is at stride 16 with the receptive field kept.
+
+    This is torchvision's replace_stride_with_dilation=[False, False, True] for Bottleneck blocks (whose first block
+    keeps dilation 1), applied the same way to BasicBlock's two 3x3 convolutions, which torchvision refuses to dilate.
+    No weight changes shape, so a stride-32 checkpoint loads into a dilated model."""
+    for b, block in enumerate(layer4):
+        for conv in block.modules():
+            if not isinstance(conv, nn.Conv2d):
+                continue
+            conv.stride = (1, 1)
+            if conv.kernel_size == (3, 3) and b > 0:
+                conv.dilation, conv.padding = (2, 2), (2, 2)
+
+
 class Backbone(nn.Module):
-    """torchvision ResNet up to layer4 (stride 32, no dilation) with frozen batch norm; held as `body`.
+    """torchvision ResNet up to layer4 (stride 32, or 16 with dilation) with frozen batch norm; held as `body`.
 
     width != 64 gives a narrow BasicBlock ResNet with the same key names (norm_layer: BatchNorm2d to train one)."""
 
-    def __init__(self, depth, width=64, norm_layer=FrozenBatchNorm2d):
+    def __init__(self, depth, width=64, norm_layer=FrozenBatchNorm2d, dilation=False):
         super().__init__()
         if width == 64:
             resnet = getattr(torchvision.models, f"resnet{depth}")(
@@ -91,6 +109,8 @@ class Backbone(nn.Module):
             self.num_channels = 512 if depth in (18, 34) else 2048
         else:
             resnet, self.num_channels = narrow_resnet(depth, width, norm_layer)
+        if dilation:
+            dilate_last_stage(resnet.layer4)
         self.body = IntermediateLayerGetter(resnet, return_layers={"layer4": "0"})
 
     def forward(self, x):
@@ -232,7 +252,7 @@ class Detector(nn.Module):
         for name, _, width in HEADS:
             setattr(self, name, MLP(d, d, width, 3))
         self.query_embed = nn.Embedding(cfg.num_queries, d)
-        backbone = Backbone(cfg.backbone_depth, cfg.backbone_width, norm_layer)
+        backbone = Backbone(cfg.backbone_depth, cfg.backbone_width, norm_layer, cfg.dilation)
         self.input_proj = nn.Conv2d(backbone.num_channels, d, kernel_size=1)
         # "backbone.0.": DETR's Joiner holds the backbone as .0 and its weightless position encoding as .1
         self.backbone = nn.Sequential(backbone)

@@ -1,8 +1,10 @@
-// The detector on the device against PyTorch, on the two fixture configurations (full:
-// ResNet-50 6+6 at 256x341; tiny: ResNet-18 2+2 at 96x128). Tiny runs in both kernel tiers,
-// full in the cpu tier only (the portable tier takes some 40 s for it on lavapipe).
+// The detector on the device against PyTorch, on the fixture configurations (full: ResNet-50
+// 6+6 at 256x341; tiny: ResNet-18 2+2 at 96x128; tiny_dc5: tiny with args.dilation, layer4 at
+// stride 16). The tiny ones run in both kernel tiers, full in the cpu tier only (the portable
+// tier takes some 40 s for it on lavapipe).
 #include <gtest/gtest.h>
 
+#include "host/detector/architecture.h"
 #include "host/detector/detector.h"
 #include "host/detector/preprocess.h"
 #include "tests/host/detector/parity.h"
@@ -44,6 +46,19 @@ size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions op
 
 TEST(DetectorParity, TinyCpuTier) { check_config("tiny", rt::Tier::CpuDriver); }
 TEST(DetectorParity, TinyPortableTier) { check_config("tiny", rt::Tier::Portable); }
+TEST(DetectorParity, TinyDilatedCpuTier) { check_config("tiny_dc5", rt::Tier::CpuDriver); }
+TEST(DetectorParity, TinyDilatedPortableTier) { check_config("tiny_dc5", rt::Tier::Portable); }
+TEST(DetectorParity, DilationComesFromTheCheckpointArgs) {
+  for (const std::string config : {"tiny", "tiny_dc5"}) {
+    const auto dir = test::detector_fixture(config);
+    ASSERT_FALSE(dir.empty()) << "ODAM_DETECTOR_FIXTURES is not set (ctest sets it)";
+    const Architecture a = infer_architecture(io::read_checkpoint(dir / "detector.pth"));
+    EXPECT_EQ(a.dilation, config == "tiny_dc5") << config;
+    EXPECT_EQ(a.stride(3, 0), a.dilation ? 1u : 2u) << config;
+    EXPECT_EQ(a.dilation_of(3, 1), a.dilation ? 2u : 1u) << config;
+    EXPECT_EQ(a.dilation_of(3, 0), 1u) << config;
+  }
+}
 TEST(DetectorParity, TinyPushedShapes) { check_config("tiny", rt::Tier::CpuDriver, {false, rt::ShapeMode::Push}); }
 TEST(DetectorParity, TinyReRecordsWhenTheSizeChanges) {
   const auto dir = test::detector_fixture("tiny");

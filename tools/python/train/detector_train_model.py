@@ -85,7 +85,7 @@ def export(model, path, epoch, meta, fp16=False):
     args = argparse.Namespace(nheads=cfg.nheads, enc_layers=cfg.enc_layers, dec_layers=cfg.dec_layers,
                               hidden_dim=cfg.d_model, dim_feedforward=cfg.ffn, num_queries=cfg.num_queries,
                               backbone=f"resnet{cfg.backbone_depth}", backbone_width=cfg.backbone_width,
-                              num_classes=cfg.num_classes)
+                              dilation=cfg.dilation, num_classes=cfg.num_classes)
     tmp = path + ".tmp"
     torch.save({"model": sd, "args": args, "epoch": epoch, "odam_meta": meta}, tmp)
     os.replace(tmp, path)
@@ -97,7 +97,8 @@ def load_exported(path):
     a = ck["args"]
     cfg = odam_detr.Config(backbone_depth=int(a.backbone[len("resnet"):]), backbone_width=a.backbone_width,
                            enc_layers=a.enc_layers, dec_layers=a.dec_layers, d_model=a.hidden_dim, nheads=a.nheads,
-                           ffn=a.dim_feedforward, num_queries=a.num_queries, num_classes=a.num_classes)
+                           ffn=a.dim_feedforward, num_queries=a.num_queries, num_classes=a.num_classes,
+                           dilation=getattr(a, "dilation", False))
     model = odam_detr.Detector(cfg, norm_layer=FrozenBatchNorm2d)
     model.load_state_dict({k: v.float() for k, v in ck["model"].items()}, strict=True)
     model.eval()

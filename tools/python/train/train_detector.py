@@ -11,6 +11,7 @@ learning rate drops 10x after 75% of --minutes. Every --eval-every steps the hel
 printed and the model is exported to RUN_DIR/detector.pth, so a cut-off run still leaves a usable model.
 """
 import argparse
+import dataclasses
 import os
 import random
 import time
@@ -72,7 +73,7 @@ def run(rank, a):
     val = torch.load(a.val) if lead else None
     meta = {"short_side": train["images"].shape[1], "max_size": train["images"].shape[2], "yaw": train["yaw"],
             "boxes": train.get("box_mode", "modal")}
-    model = M.build()
+    model = M.build(dataclasses.replace(M.DEFAULT, dilation=a.dilation))
     opt = torch.optim.AdamW(model.parameters(), lr=a.lr, weight_decay=1e-4)
     n = len(train["meta"])
     step, elapsed, epoch, order_pos, order = 0, 0.0, 0, 0, torch.randperm(n).tolist()
@@ -161,6 +162,8 @@ def main():
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--port", type=int, default=29517)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--dilation", action="store_true",
+                   help="DETR's DC5: layer4 at stride 16 (about 2.2x the step time); an undilated --init loads into it")
     p.add_argument("--init", help="an exported detector.pth to start from (ignored when OUT/last.pt resumes a run)")
     p.add_argument("--eval-every", type=int, default=300)
     p.add_argument("--eval-frames", type=int, default=120)
