@@ -18,8 +18,9 @@ std::vector<double> gemm(const GemmProblem& p, const std::vector<float>& a, cons
                          const std::vector<float>& bias, const std::vector<float>& residual);
 
 struct ConvProblem {
-  uint32_t batch = 1, height = 0, width = 0, cin = 0, cout = 0, kh = 1, kw = 1, stride = 1, pad = 0, dilation = 1;
+  uint32_t batch = 1, height = 0, width = 0, cin = 0, cout = 0, kh = 1, kw = 1, stride = 1, pad = 0;
   bool relu = false;
+  uint32_t dilation = 1;  // last, so the positional initialisers above it keep their meaning
   // Tap (ky, kx) of output (y, x) reads input (y * stride + ky * dilation - pad, ...).
   uint32_t out_height() const { return (height + 2 * pad - dilation * (kh - 1) - 1) / stride + 1; }
   uint32_t out_width() const { return (width + 2 * pad - dilation * (kw - 1) - 1) / stride + 1; }
