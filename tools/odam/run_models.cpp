@@ -34,7 +34,7 @@ const char* const kModelOptionsHelp =
     "                        each size within --anchor-size-rel (default 0.05) of their average, so the boxes\n"
     "                        mostly move the centre; none: the paper's free fit (docs/backend.md)\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
-    "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 20; 1 keeps all,\n"
+    "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 30; 1 keeps all,\n"
     "                        as released)\n"
     "  --short-side S, --max-size M   detector input size; default: the checkpoint's, else 800 / 1333\n"
     "  --fp16-weights        store the detector's gemm/conv weights as fp16\n"

@@ -32,7 +32,7 @@ struct RunModels {
   backend::ScalePrior prior;
   backend::FitOptions fit;
   bool gnn = false, optimise = true;  // --association (default iou, docs/pipeline.md), --no-optimization
-  size_t min_frames = 20;             // --min-frames (docs/pipeline.md)
+  size_t min_frames = 30;             // --min-frames (docs/pipeline.md)
 
   // Device, prior and the fit options from the arguments; the networks load on demand.
   explicit RunModels(const Args& a);

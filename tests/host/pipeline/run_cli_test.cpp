@@ -72,13 +72,13 @@ TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
       << err;
   for (const char* f : {"map.json", "objects.ply", "topdown.png", "eval.json", "overlays/0.jpg"})
     EXPECT_TRUE(std::filesystem::exists(out_dir / f)) << f;
-  EXPECT_NE(err.find("detector: ResNet-18"), std::string::npos) << err;
+  EXPECT_NE(err.find("detector: ResNet-18-DC5"), std::string::npos) << err;  // run 7, dilated
   EXPECT_NE(out.find("IoU > 0.25"), std::string::npos) << out;
   // odam run's defaults with the bundled models (docs/pipeline.md, docs/backend.md).
   const auto meta = json(out_dir / "map.json")["meta"];
   EXPECT_EQ(meta["association"], "iou");
   EXPECT_EQ(meta["representation"], "cuboid");
-  EXPECT_EQ(meta["min_frames"], 20);
+  EXPECT_EQ(meta["min_frames"], 30);
 }
 
 TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
