@@ -175,9 +175,9 @@ uint32_t Architecture::resnet_depth() const {
 
 std::string Architecture::summary() const {
   return "ResNet-" + std::to_string(resnet_depth()) + (dilation ? "-DC5" : "") + ", " +
-         std::to_string(encoder_layers) + "+" + std::to_string(decoder_layers) + " layers, d " + std::to_string(d_model) + ", " + std::to_string(heads) +
-         " heads, FFN " + std::to_string(ffn) + ", " + std::to_string(queries) + " queries, " +
-         std::to_string(classes) + "+1 classes";
+         std::to_string(encoder_layers) + "+" + std::to_string(decoder_layers) + " layers, d " +
+         std::to_string(d_model) + ", " + std::to_string(heads) + " heads, FFN " + std::to_string(ffn) + ", " +
+         std::to_string(queries) + " queries, " + std::to_string(classes) + "+1 classes";
 }
 
 std::array<uint32_t, 5> mlp_head_widths(const Architecture& a) { return {4, 2, a.angle_bins, 3, 1}; }
