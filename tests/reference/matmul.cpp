@@ -76,7 +76,7 @@ std::vector<double> conv2d_batchnorm_nchw(const ConvProblem& p, const std::vecto
             for (uint32_t ky = 0; ky < p.kh; ++ky)
               for (uint32_t kx = 0; kx < p.kw; ++kx) {
                 const int iy = int(y * p.stride + ky * p.dilation) - int(p.pad);
-              const int ix = int(x * p.stride + kx * p.dilation) - int(p.pad);
+                const int ix = int(x * p.stride + kx * p.dilation) - int(p.pad);
                 if (iy < 0 || ix < 0 || iy >= int(p.height) || ix >= int(p.width)) continue;
                 acc += double(input[((size_t(n) * p.cin + c) * p.height + iy) * p.width + ix]) *
                        oihw[((size_t(o) * p.cin + c) * p.kh + ky) * p.kw + kx];

@@ -63,7 +63,8 @@ def training_args(cfg):
     """The argparse Namespace DETR's training script stores beside the weights (the C++ reader must skip it)."""
     return argparse.Namespace(
         lr=1e-4, lr_backbone=1e-5, batch_size=2, weight_decay=1e-4, epochs=300, lr_drop=200, clip_max_norm=0.1,
-        frozen_weights=None, backbone=f"resnet{cfg.backbone_depth}", dilation=cfg.dilation, position_embedding="sine",
+        frozen_weights=None, backbone=f"resnet{cfg.backbone_depth}", dilation=cfg.dilation,
+        position_embedding="sine",
         enc_layers=cfg.enc_layers, dec_layers=cfg.dec_layers, dim_feedforward=cfg.ffn, hidden_dim=cfg.d_model,
         dropout=0.1, nheads=cfg.nheads, num_queries=cfg.num_queries, num_classes=cfg.num_classes, pre_norm=False,
         masks=False, aux_loss=True, set_cost_class=1, set_cost_bbox=5, set_cost_giou=2, eos_coef=0.1,
