@@ -187,10 +187,11 @@ struct Associator::Recording {
         proj0(dev, {m_, c.descriptor_dim}, rt::DType::F32, "tracks.final_proj"),
         proj1(dev, {n_, c.descriptor_dim}, rt::DType::F32, "detections.final_proj"),
         scores(dev, {m_, n_}, rt::DType::F32, "scores"),
+        potentials(dev, {m_ + 1 + n_ + 1}, rt::DType::F32, "sinkhorn.potentials"),
         out(dev, {m_ + 1, n_ + 1}, rt::DType::F32, "log_assignment") {}
   uint32_t m, n;
   Side history, tracks, detections;
-  rt::Tensor proj0, proj1, scores, out;
+  rt::Tensor proj0, proj1, scores, potentials, out;
   std::unique_ptr<rt::Stream> stream;
 };
 
@@ -274,7 +275,8 @@ void Associator::record(uint32_t m, uint32_t n) {
   g.M = m, g.N = n, g.K = d, g.b_layout = rt::ops::BLayout::NK;
   rt::ops::gemm(*rec->stream, rec->proj0, rec->proj1, rec->scores, g, {nullptr, nullptr, false, 1.0f / std::sqrt(float(d))},
                 "scores");
-  rt::ops::log_sinkhorn(*rec->stream, rec->scores, weights_->bin_score, rec->out, 1, m, n, config_.sinkhorn_iterations);
+  rt::ops::log_sinkhorn(*rec->stream, rec->scores, weights_->bin_score, rec->potentials, rec->out, 1, m, n,
+                        config_.sinkhorn_iterations);
   rec_ = std::move(rec);
 }
 

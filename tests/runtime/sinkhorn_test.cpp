@@ -21,9 +21,10 @@ class SinkhornTest : public KernelTest {
                          uint32_t iters) {
     auto ts = tensor(scores, {batch, m, n}, "scores");
     auto tb = tensor({bin}, {1}, "bin_score");
+    auto uv = zeros({batch, m + 1 + n + 1}, "potentials");
     auto out = zeros({batch, m + 1, n + 1});
     rt::Stream s(device(), stream_options());
-    rt::ops::log_sinkhorn(s, ts, tb, out, batch, m, n, iters);
+    rt::ops::log_sinkhorn(s, ts, tb, uv, out, batch, m, n, iters);
     s.run();
     return out.download();
   }
@@ -41,7 +42,7 @@ TEST(SinkhornReference, OneByOneHasClosedForm) {
 
 TEST_P(SinkhornTest, MatchesReference) {
   // {batch, m, n}: the GNN's 60 tracks x 30 detections, m > n and n > m, sides of 1, and sides
-  // past the 64-invocation workgroup (an invocation then takes several rows or columns).
+  // past the 64-invocation workgroup (a pass then spans several workgroups).
   const uint32_t shapes[][3] = {{1, 1, 1}, {1, 60, 30}, {1, 29, 61}, {3, 7, 5}, {2, 5, 9},
                                 {1, 1, 17}, {1, 17, 1}, {1, 130, 40}, {2, 20, 70}};
   uint32_t seed = 70;
@@ -62,20 +63,46 @@ TEST_P(SinkhornTest, LargeScoresAndFewIterations) {
                  std::to_string(iters) + " iterations");
 }
 
+TEST_P(SinkhornTest, ManyTracksAndGnnSizedScores) {
+  // Sides up to the limit, with scores of the trained GNN's magnitude (|s| up to 128). 263 x 11
+  // couplings is where the one-dispatch kernel this replaced crossed llvmpipe's 65535 loop
+  // iterations per invocation and returned wrong values, then +inf (docs/kernels.md).
+  const uint32_t shapes[][3] = {{1, 262, 10}, {1, 264, 10}, {2, 300, 300}, {1, 1023, 40}, {1, 40, 1023}};
+  uint32_t seed = 120;
+  for (const auto& sh : shapes) {
+    const auto scores = random_values(size_t(sh[0]) * sh[1] * sh[2], seed++, -128, 90);
+    expect_close(run(scores, 2.0f, sh[0], sh[1], sh[2], 100), ref::log_sinkhorn(scores, 2.0f, sh[0], sh[1], sh[2], 100),
+                 kTol, std::to_string(sh[0]) + "x" + std::to_string(sh[1]) + "x" + std::to_string(sh[2]));
+  }
+}
+
+TEST_P(SinkhornTest, RecordsTwoPassesPerIteration) {
+  auto scores = zeros({1, 4, 3}, "scores");
+  auto bin = zeros({1}, "bin_score");
+  auto uv = zeros({1, 9}, "potentials");
+  auto out = zeros({1, 5, 4});
+  rt::Stream s(device(), stream_options());
+  rt::ops::log_sinkhorn(s, scores, bin, uv, out, 1, 4, 3, 7);
+  EXPECT_EQ(s.dispatch_count(), 2u * 7 + 2);  // clear, 7 x (rows, columns), assignment
+}
+
 TEST_P(SinkhornTest, RejectsBadArguments) {
   auto scores = zeros({1, 4, 3}, "scores");
   auto bin = zeros({1}, "bin_score");
   auto bins = zeros({2}, "bins");
+  auto uv = zeros({1, 9}, "potentials");
   auto out = zeros({1, 5, 4});
   auto small = zeros({1, 4, 4}, "small");
   auto big = zeros({1, 1025}, "big");
+  auto big_uv = zeros({1, 1028}, "big_uv");
   auto big_out = zeros({2, 1026}, "big_out");
   rt::Stream s(device(), stream_options());
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bins, out, 1, 4, 3), rt::Error);     // 2 bin scores
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, small, 1, 4, 3), rt::Error);    // out has 16, needs 20
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, out, 1, 0, 12), rt::Error);     // empty side
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, out, 2, 4, 3), rt::Error);      // scores hold one item
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, big, bin, big_out, 1, 1, 1025), rt::Error);  // past shared u, v
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bins, uv, out, 1, 4, 3), rt::Error);        // 2 bin scores
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, small, 1, 4, 3), rt::Error);       // out has 16, needs 20
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, small, out, 1, 4, 3), rt::Error);      // potentials need 9
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, out, 1, 0, 12), rt::Error);        // empty side
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, out, 2, 4, 3), rt::Error);         // scores hold one item
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, big, bin, big_uv, big_out, 1, 1, 1025), rt::Error);  // past the limit
   EXPECT_EQ(s.dispatch_count(), 0u);
 }
 

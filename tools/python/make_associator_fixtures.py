@@ -9,8 +9,8 @@ For each configuration, OUT_DIR/<config>/ gets
   <name>.out.json    {"log_assignment": (m+1) x (n+1), "matches": [track or -1 per detection]}  (PyTorch, float32)
 
 Configurations: default (the released sizes: 127 tensors) and small (d 64, encoder [32, 64], layers
-[self, cross, cross], fuser [self], 50 Sinkhorn iterations). Problems: m=1, n=1, m>n, n>m, 1x1 and 60 tracks x 30
-detections, with histories of 1 to 250 observations (so some are windowed to the last 100, some padded).
+[self, cross, cross], fuser [self], 50 Sinkhorn iterations). Problems: m=1, n=1, m>n, n>m, 1x1, 60 tracks x 30
+detections and 300 tracks x 10 detections, with histories of 1 to 250 observations (so some are windowed to the last 100, some padded).
 Detections are noisy re-observations of some tracks plus new objects; the weights are scaled so that the
 assignment mixes confident matches, weak ones and dustbins. Seeded and deterministic.
 
@@ -40,6 +40,8 @@ PROBLEMS = {
     "m_gt_n": (12, 5, [1, 37, 100, 150, 250, 8]),
     "n_gt_m": (4, 9, [99, 2, 180, 45]),
     "t60x30": (60, 30, [100, 1, 250, 64, 130, 12]),
+    # Past 262 tracks: where Sinkhorn once crossed llvmpipe's loop cap (docs/kernels.md).
+    "t300x10": (300, 10, [1, 3, 2]),
 }
 SMALL_PROBLEMS = ("m1", "n1", "m_gt_n", "n_gt_m")
 SEEDS = {"default": 3, "small": 4}

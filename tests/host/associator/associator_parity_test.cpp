@@ -47,7 +47,7 @@ void check(const std::string& config, rt::Tier tier, const std::set<std::string>
 }
 
 TEST(AssociatorParity, DefaultCpuTier) { check("default", rt::Tier::CpuDriver); }
-TEST(AssociatorParity, DefaultPortableTier) { check("default", rt::Tier::Portable, {"t60x30"}); }
+TEST(AssociatorParity, DefaultPortableTier) { check("default", rt::Tier::Portable, {"t60x30", "t300x10"}); }
 TEST(AssociatorParity, SmallCpuTier) { check("small", rt::Tier::CpuDriver); }
 TEST(AssociatorParity, SmallPortableTier) { check("small", rt::Tier::Portable); }
 TEST(AssociatorParity, SmallSpecializedShapes) {
