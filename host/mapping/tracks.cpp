@@ -51,15 +51,33 @@ WorldObservation to_world(const detector::Detection& det, const Eigen::Matrix4d&
 }
 
 TrackEstimate estimate(const MapTrack& track) {
+  // A box turned by a quarter turn, with its two horizontal sides swapped, is the same box, and
+  // the detector gives either form (a quarter of its table detections on the tuning rooms). So
+  // each observation is first put in the form nearest the track's axis, the circular mean of
+  // 4 yaw (period pi/2); averaging the forms as they come would blend a table's length with
+  // its width.
+  double s4 = 0, c4 = 0;
+  for (const WorldObservation& o : track.observations) {
+    s4 += std::sin(4 * o.yaw_wo);
+    c4 += std::cos(4 * o.yaw_wo);
+  }
+  const double axis = std::atan2(s4, c4) / 4;
   TrackEstimate e;
   double s = 0, c = 0;
   for (const WorldObservation& o : track.observations) {
+    std::array<double, 3> dims = o.dims;
+    double yaw = o.yaw_wo;
+    const double off = std::remainder(yaw - axis, std::numbers::pi);  // in [-pi/2, pi/2]
+    if (std::abs(off) > std::numbers::pi / 4) {
+      std::swap(dims[0], dims[1]);
+      yaw -= std::copysign(std::numbers::pi / 2, off);
+    }
     for (int a = 0; a < 3; ++a) {
       e.t_wo[a] += o.t_wo[a];
-      e.dims[a] += o.dims[a];
+      e.dims[a] += dims[a];
     }
-    s += std::sin(2 * o.yaw_wo);
-    c += std::cos(2 * o.yaw_wo);
+    s += std::sin(2 * yaw);
+    c += std::cos(2 * yaw);
   }
   const double n = double(track.observations.size());
   for (int a = 0; a < 3; ++a) {

@@ -56,7 +56,8 @@ double camera_azimuth(const Eigen::Matrix4d& t_wc);
 WorldObservation to_world(const detector::Detection& det, const Eigen::Matrix4d& t_wc, uint32_t frame);
 
 // Mean t_wo, mean dims and the circular mean of yaw taken with period pi (a box turned by pi is
-// the same box, and the detector's yaw only covers [0, pi)).
+// the same box, and the detector's yaw only covers [0, pi)), after turning each observation by
+// a quarter turn, sides swapped, where that brings it nearer the track's axis.
 TrackEstimate estimate(const MapTrack& track);
 
 // The class most observations of the track have (the earliest such on ties).

@@ -197,5 +197,25 @@ TEST(TrackStore, EstimateAndClass) {
   EXPECT_LT(std::abs(e.yaw_wo), 0.05);
 }
 
+TEST(TrackStore, EstimateTakesBothFormsOfABoxAsOne) {
+  // A 2 x 1 footprint at yaw 0.1, seen twice as the same box turned a quarter turn with its sides
+  // swapped (1 x 2 at 0.1 + pi/2) and once at 0.1 - pi/2: one box, 2 x 1 at 0.1.
+  TrackStore store;
+  WorldObservation o{1, 0.9, {}, {2, 1, 0.5}, {0, 0, 0}, 0.1, 0};
+  store.start(o);
+  o.dims = {1, 2, 0.5};
+  for (const double yaw : {0.1 + kPi / 2, 0.1 - kPi / 2}) {
+    o.yaw_wo = yaw;
+    store.attach(0, o);
+  }
+  const TrackEstimate e = estimate(store.tracks()[0]);
+  // Either form of the answer is right; bring it to the first.
+  const bool turned = std::abs(std::remainder(e.yaw_wo - 0.1, kPi)) > kPi / 4;
+  EXPECT_NEAR(std::remainder(e.yaw_wo - 0.1 - (turned ? kPi / 2 : 0), kPi), 0.0, 1e-12);
+  EXPECT_NEAR(e.dims[turned ? 1 : 0], 2.0, 1e-12);
+  EXPECT_NEAR(e.dims[turned ? 0 : 1], 1.0, 1e-12);
+  EXPECT_NEAR(e.dims[2], 0.5, 1e-12);
+}
+
 }  // namespace
 }  // namespace odam::mapping
