@@ -14,6 +14,7 @@
 #include "host/io/oracle.h"
 #include "host/pipeline/instance_labels.h"
 #include "host/pipeline/map_scores.h"
+#include "host/pipeline/run_outputs.h"
 #include "host/pipeline/run_sequence.h"
 #include "tools/odam/run_models.h"
 #include "tools/odam/sequence_args.h"
@@ -117,8 +118,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "when the detector's odam_meta says it learned those).\n"
         "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"
         "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
-        "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json and\n"
-        "DIR/<sequence>/detections.json.\n"
+        "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json,\n"
+        "DIR/<sequence>/detections.json and each row's map, DIR/<sequence>/<row key>/map.json and objects.ply.\n"
         "  --rows KEY,...        only these rows (default: all), of\n"
         "                        %s\n%s%s",
         row_keys().c_str(), kSequenceOptionsHelp, kModelOptionsHelp);
@@ -177,6 +178,11 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       pipeline::SequenceMapper mapper(camera, var.prior == P::None ? nullptr : &models.prior, mo);
       const io::DetectionsFile& dets = var.oracle ? oracle : detected;
       const auto run = pipeline::run_sequence(sequence, pipeline::file_source(sequence, dets, sequence.name()), mapper, nullptr);
+      pipeline::write_map_files(out / sequence.name() / var.key, run.map.objects,
+                                {{"sequence", sequence.name()},
+                                 {"row", variant_name(var, gnn)},
+                                 {"min_frames", models.min_frames},
+                                 {"tracks", run.map.tracks}});
       for (auto& p : pipeline::predictions(run.map.objects, sequence.name())) pooled[v].pred.push_back(p);
       pooled[v].gt.insert(pooled[v].gt.end(), gt.begin(), gt.end());
       if (const auto s = pipeline::score_association(run.map.assignments)) {

@@ -1,6 +1,7 @@
 // odam ablate end to end on a small synthetic room, with the test suite's random detector and
 // associator (their maps mean nothing; the oracle rows' inputs are exact): every ablation row is
 // written, and the association accuracy of the oracle rows counts exactly the oracle detections.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -44,6 +45,21 @@ TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
   for (std::string line; std::getline(md, line);) rows += line.rfind("| ", 0) == 0;
   EXPECT_EQ(rows, 2 + 10);  // the header, its rule and one row per variant
   EXPECT_TRUE(std::filesystem::exists(dir() / "abl" / "synth8_0000" / "detections.json"));
+  // Each row's map is written; scoring one again gives the row's scores.
+  for (const char* key : {"full", "superquadric", "ellipsoid", "no-opt", "no-prior", "free-fit", "other-assoc",
+                          "gt-assoc", "oracle", "oracle-other"})
+    EXPECT_TRUE(std::filesystem::exists(dir() / "abl" / "synth8_0000" / key / "map.json")) << key;
+  const auto rescored = dir() / "oracle_eval.json";
+  ASSERT_EQ(odam("eval --pred " + (dir() / "abl" / "synth8_0000" / "oracle" / "map.json").string() + " --gt " +
+                 (seq / "gt" / "objects.json").string() + " --json " + rescored.string()),
+            0)
+      << err;
+  const auto row = std::find_if(j["variants"].begin(), j["variants"].end(),
+                                [](const auto& v) { return v["name"] == "oracle detections (3D IoU)"; });
+  ASSERT_NE(row, j["variants"].end());
+  const auto again = nlohmann::json::parse(std::ifstream(rescored));
+  for (const char* t : {"0.25", "0.5"})
+    EXPECT_EQ(again["thresholds"][t]["average"], (*row)["scores"]["thresholds"][t]["average"]) << t;
 }
 
 TEST_F(AblateCli, RowsPicksRowsInTableOrder) {
