@@ -122,6 +122,9 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
                              nullptr, q.axes.data());
     if (hold_yaw) problem.SetParameterBlockConstant(rotation);
   }
+  if (o.floor && !o.full_rotation)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FloorCost, 1, 3, 3>(new FloorCost{*o.floor, o.floor_sigma}),
+                             nullptr, q.center.data(), q.axes.data());
   for (int a = 0; a < 3; ++a) {
     problem.SetParameterLowerBound(q.axes.data(), a, kMinAxis);
     problem.SetParameterUpperBound(q.axes.data(), a, kMaxAxis);

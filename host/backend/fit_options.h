@@ -1,6 +1,7 @@
 #pragma once
 // The choices of a back-end fit: representation, scale prior, loss on the box sides, and the
 // constants of the objective (ODAM-REFERENCE.md, "Back-end"; docs/backend.md).
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -44,6 +45,10 @@ struct FitOptions {
   double cauchy_scale = 3;     // the robust loss's scale, in sigmas (measured: docs/backend.md)
   double border = 20;          // px: a detected side this close to the image border is truncated
   double min_depth = 0.5;      // m: surface points closer to the camera are not projected
+  // World height of the floor the object stands on: its lowest point is pulled there with
+  // sigma floor_sigma (docs/backend.md, "The floor"). Ignored with full_rotation.
+  std::optional<double> floor;
+  double floor_sigma = 0.02;  // m
 };
 
 // Names as the CLI spells them; parse_* throw std::invalid_argument listing the choices.

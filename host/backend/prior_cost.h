@@ -49,4 +49,15 @@ struct SizeAnchorCost {
   }
 };
 
+// The floor (FitOptions::floor): the lowest point of an upright shape, its centre's height less
+// its vertical semi-axis, at the floor's height, with sigma `sigma` metres.
+struct FloorCost {
+  double floor, sigma;
+  template <typename T>
+  bool operator()(const T* center, const T* axes, T* residual) const {
+    residual[0] = (center[2] - axes[2] - floor) / sigma;
+    return true;
+  }
+};
+
 }  // namespace odam::backend

@@ -29,8 +29,9 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
   }
 
   std::vector<MappedObject> map;
+  std::vector<mapping::MapTrack> kept;  // each map object's (merged) track
   for (const std::vector<size_t>& group : merge_groups(tracks, boxes, options.merge)) {
-    const mapping::MapTrack merged = group.size() == 1 ? tracks[group[0]] : merge_tracks(tracks, group);
+    mapping::MapTrack merged = group.size() == 1 ? tracks[group[0]] : merge_tracks(tracks, group);
     std::vector<uint32_t> frames = mapping::frame_ids(merged);
     if (frames.size() < options.min_frames) continue;
     MappedObject o;
@@ -45,7 +46,20 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
     for (size_t t : group) o.tracks.push_back(tracks[t].id);
     o.score = mean_score(merged);
     map.push_back(std::move(o));
+    kept.push_back(std::move(merged));
   }
+  if (options.floor.prior == FloorPrior::Estimate)
+    if (const std::optional<double> floor = estimate_floor(map, options.floor.min_objects)) {
+      FitOptions fit = options.fit;
+      fit.floor = *floor;
+      fit.floor_sigma = options.floor.sigma;
+      for (size_t k = 0; k < map.size(); ++k) {
+        MappedObject& o = map[k];
+        if (!o.fit.optimised || !near_floor(o, *floor, options.floor.gate)) continue;
+        o.fit = fit_object(o.class_id, mapping::estimate(kept[k]), track_views(kept[k], poses), camera, prior, fit,
+                           &o.fit.shape);
+      }
+    }
   return map;
 }
 

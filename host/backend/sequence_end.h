@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "host/backend/fit.h"
+#include "host/backend/floor.h"
 #include "host/backend/mapped_object.h"
 #include "host/backend/merge.h"
 #include "host/backend/online.h"
@@ -18,10 +19,12 @@ struct SequenceOptions {
   // Merged objects seen in fewer frames are left out of the map. 1 keeps every object, as the
   // released code does; a weaker detector's one-off false positives make short tracks (docs/pipeline.md).
   size_t min_frames = 1;
+  FloorOptions floor;  // none, as released
 };
 
 // The map, one object per merged group seen in at least min_frames frames, in the order of the
-// groups' first tracks; ids 0, 1, ...
+// groups' first tracks; ids 0, 1, ... With a floor prior, the objects near the map's floor are
+// then refitted from their fits with the floor term.
 // `online` (optional) supplies warm starts; `poses` the pose of every frame the tracks saw.
 std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, const FramePoses& poses,
                                           const mapping::CameraModel& camera, const ScalePrior* prior,

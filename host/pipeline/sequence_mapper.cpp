@@ -72,6 +72,7 @@ MapResult SequenceMapper::finish() {
   backend::SequenceOptions end;
   end.fit = options_.optimise ? options_.fit : without_optimisation(options_.fit);
   end.min_frames = options_.min_frames;
+  end.floor = options_.floor;
   MapResult r;
   r.tracks = tracker_->store().size();
   r.objects = backend::finish_sequence(tracker_->store(), online_ ? online_->poses() : poses_, camera_, prior_, end,

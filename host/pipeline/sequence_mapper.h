@@ -32,6 +32,7 @@ struct MapperOptions {
   bool optimise = true;
   // Objects seen in fewer frames are left out of the map (backend::SequenceOptions::min_frames).
   size_t min_frames = 1;
+  backend::FloorOptions floor;  // backend::SequenceOptions::floor
 };
 
 // For the association accuracy: the track each detection of a frame joined or started (-1:

@@ -33,17 +33,19 @@ struct Variant {
   bool optimise = true;
   bool by_instance = false;  // detections join their ground-truth instance's track
   bool free_fit = false;     // --anchor none: the paper's fit, whatever the run's anchor
+  bool no_floor = false;     // --floor none, whatever the run's floor
 };
 
 using R = backend::Representation;
 using P = backend::PriorKind;
 const Variant kVariants[] = {
-    {"full", "full: cuboid, prior, anchor"},
+    {"full", "full: cuboid, prior, anchor, floor"},
     {.key = "superquadric", .name = "super-quadric (the paper's)", .representation = R::SuperQuadric},
     {.key = "ellipsoid", .name = "ellipsoid", .representation = R::Ellipsoid},
     {.key = "no-opt", .name = "no optimisation", .optimise = false},
     {.key = "no-prior", .name = "no prior", .prior = P::None},
     {.key = "free-fit", .name = "no anchor (the paper's free fit)", .free_fit = true},
+    {.key = "no-floor", .name = "no floor", .no_floor = true},
     {"other-assoc", "other association", false, true},
     {.key = "gt-assoc", .name = "ground-truth association", .by_instance = true},
     {"oracle", "oracle detections", true},
@@ -112,7 +114,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "usage: odam ablate SEQ... --out DIR [options]\n"
         "Runs the ablations of the paper's Tables 2 and 3 on sequences that have ground truth (gt/objects.json\n"
         "and gt/instances/): the full system (odam run's defaults: cuboids), super-quadrics and ellipsoids instead,\n"
-        "no optimisation, no prior, no anchor (the paper's free fit), the other association (rows use\n"
+        "no optimisation, no prior, no anchor (the paper's free fit), no floor, the other association (rows use\n"
         "--association, default iou; \"other\" rows swap GNN and 3D IoU), the detector's detections associated\n"
         "by their ground-truth instances, and exact oracle detections instead of the detector (amodal boxes\n"
         "when the detector's odam_meta says it learned those).\n"
@@ -175,6 +177,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       if (var.free_fit) mo.fit.anchor = backend::Anchor::None;
       mo.optimise = var.optimise;
       mo.min_frames = models.min_frames;
+      mo.floor = models.floor;
+      if (var.no_floor) mo.floor.prior = backend::FloorPrior::None;
       pipeline::SequenceMapper mapper(camera, var.prior == P::None ? nullptr : &models.prior, mo);
       const io::DetectionsFile& dets = var.oracle ? oracle : detected;
       const auto run = pipeline::run_sequence(sequence, pipeline::file_source(sequence, dets, sequence.name()), mapper, nullptr);

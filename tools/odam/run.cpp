@@ -89,6 +89,7 @@ int cmd_run(const std::vector<std::string>& argv) {
   mo.fit = models.fit;
   mo.optimise = models.optimise;
   mo.min_frames = models.min_frames;
+  mo.floor = models.floor;
   pipeline::SequenceMapper mapper({sequence.k(), sequence.width(), sequence.height()}, models.prior_or_null(), mo, prof);
   pipeline::Progress progress("odam run", sequence.size());
   const pipeline::SequenceRun run = pipeline::run_sequence(sequence, source, mapper, &progress);
@@ -103,6 +104,7 @@ int cmd_run(const std::vector<std::string>& argv) {
                                  {"loss", backend::name(models.fit.loss)},
                                  {"anchor", backend::name(models.fit.anchor)},
                                  {"optimised", models.optimise},
+                                 {"floor", backend::name(models.floor.prior)},
                                  {"min_frames", models.min_frames},
                                  {"tracks", run.map.tracks}};
   {

@@ -15,7 +15,7 @@ namespace odam::cli {
 const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights"};
 const std::vector<std::string> kModelValued = {"detector",  "associator",     "config", "association", "representation",
                                                "prior",     "loss",       "short-side",     "max-size", "device",    "scale-prior",
-                                               "min-frames", "box-sigma", "anchor", "anchor-size-rel"};
+                                               "min-frames", "box-sigma", "anchor", "anchor-size-rel", "floor"};
 const char* const kModelOptionsHelp =
     "  --detector W          detector checkpoint (.pth/.safetensors); default assets/detector.pth\n"
     "  --associator W        associator checkpoint; default assets/associator.pth\n"
@@ -33,6 +33,9 @@ const char* const kModelOptionsHelp =
     "  --anchor detections|none  detections (default): the fit holds the detections' average yaw and keeps\n"
     "                        each size within --anchor-size-rel (default 0.05) of their average, so the boxes\n"
     "                        mostly move the centre; none: the paper's free fit (docs/backend.md)\n"
+    "  --floor estimate|none  estimate: the floor's height from the map, and the objects of floor-standing\n"
+    "                        classes that end near it refitted standing on it; none: the paper's fit\n"
+    "                        (default estimate; docs/backend.md, \"The floor\")\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
     "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 30; 1 keeps all,\n"
     "                        as released)\n"
@@ -52,6 +55,7 @@ RunModels::RunModels(const Args& a) {
   defaults.representation = backend::Representation::Cuboid;
   fit = fit_options(a, defaults);
   optimise = !a.has("no-optimization");
+  floor.prior = backend::parse_floor_prior(a.get("floor", std::string(backend::name(floor.prior))));
   min_frames = a.get_positive("min-frames", uint32_t(min_frames));
   prior = backend::read_scale_prior(a.has("scale-prior") ? std::filesystem::path(a.get("scale-prior"))
                                                          : io::asset_path("scale_prior.json"));

@@ -10,6 +10,7 @@
 
 #include "host/associator/associator.h"
 #include "host/backend/fit_options.h"
+#include "host/backend/floor.h"
 #include "host/backend/scale_prior.h"
 #include "host/detector/checkpoint_meta.h"
 #include "host/detector/detector.h"
@@ -33,6 +34,7 @@ struct RunModels {
   backend::FitOptions fit;
   bool gnn = false, optimise = true;  // --association (default iou, docs/pipeline.md), --no-optimization
   size_t min_frames = 30;             // --min-frames (docs/pipeline.md)
+  backend::FloorOptions floor{.prior = backend::FloorPrior::Estimate};  // --floor (docs/backend.md)
 
   // Device, prior and the fit options from the arguments; the networks load on demand.
   explicit RunModels(const Args& a);

@@ -79,6 +79,7 @@ TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
   EXPECT_EQ(meta["association"], "iou");
   EXPECT_EQ(meta["representation"], "cuboid");
   EXPECT_EQ(meta["min_frames"], 30);
+  EXPECT_EQ(meta["floor"], "estimate");
 }
 
 TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
@@ -89,6 +90,8 @@ TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
   EXPECT_NE(err.find("--out DIR is required"), std::string::npos) << err;
   EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --representation blob"), 2);
   EXPECT_NE(err.find("blob"), std::string::npos) << err;
+  EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --floor wall"), 2);
+  EXPECT_NE(err.find("--floor: 'wall', expected estimate or none"), std::string::npos) << err;
   // A detections file made for other frames' size.
   auto j = json(dir() / "dets.json");
   j["width"] = 640;
