@@ -52,7 +52,6 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
     if (const std::optional<double> floor = estimate_floor(map, options.floor.min_objects)) {
       FitOptions fit = options.fit;
       fit.floor = *floor;
-      fit.floor_sigma = options.floor.sigma;
       for (size_t k = 0; k < map.size(); ++k) {
         MappedObject& o = map[k];
         if (!o.fit.optimised || !near_floor(o, *floor, options.floor.gate)) continue;

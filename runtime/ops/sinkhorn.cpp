@@ -25,11 +25,13 @@ void log_sinkhorn(Stream& s, const Tensor& scores, const Tensor& bin_score, Tens
   } push{m, n, batch};
   // Invocations per batch item of each pass: u and v, the rows, the columns, the entries.
   const uint64_t per_item[] = {uint64_t(m) + n + 2, uint64_t(m) + 1, uint64_t(n) + 1, (uint64_t(m) + 1) * (n + 1)};
+  // One pipeline per pass, looked up once: the iterations record 2 * iters dispatches of two.
+  const Kernel* kernels[4];
+  for (uint32_t p = 0; p < 4; ++p)
+    kernels[p] = &s.device().pipelines().get({variant(s, "sinkhorn"), {in, in, rw, rw}, sizeof(push), {local, 1, 1},
+                                              {p, shape_constant(s, m), shape_constant(s, n), shape_constant(s, batch)}});
   auto pass = [&](uint32_t p, const std::string& suffix) {
-    const Kernel& k = s.device().pipelines().get(
-        {variant(s, "sinkhorn"), {in, in, rw, rw}, sizeof(push), {local, 1, 1},
-         {p, shape_constant(s, m), shape_constant(s, n), shape_constant(s, batch)}});
-    s.dispatch(k,
+    s.dispatch(*kernels[p],
                {Arg(scores, Access::Read), Arg(bin_score, Access::Read),
                 Arg(potentials, p == 3 ? Access::Read : p == 0 ? Access::Write : Access::ReadWrite),
                 Arg(out, p == 3 ? Access::Write : Access::Read)},  // bound, unread, before the last pass
