@@ -1,6 +1,6 @@
 #pragma once
 // The choices of a back-end fit: representation, scale prior, loss on the box sides, and the
-// constants of the objective (ODAM-REFERENCE.md, "Back-end"; docs/backend.md).
+// constants of the objective (docs/released-code.md, "Back-end"; docs/backend.md).
 #include <optional>
 #include <string>
 #include <string_view>

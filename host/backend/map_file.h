@@ -1,5 +1,5 @@
 #pragma once
-// map.json (../shared/DESIGN.md, "Files"; docs/backend.md):
+// map.json (docs/backend.md, "Files"):
 //   {"objects": [{"id", "class", "class_id", "center": [x, y, z], "yaw", "axes": [a1, a2, a3],
 //                 "epsilon": [e1, e2], "box": {"center", "size", "yaw"}, "observations": [frame ids],
 //                 "n_views", "optimised", "score"?}],

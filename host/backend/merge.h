@@ -1,5 +1,5 @@
 #pragma once
-// Merging the tracks of one object that the tracker split (ODAM-REFERENCE.md, "Merging"): two
+// Merging the tracks of one object that the tracker split (docs/released-code.md, "Back-end"): two
 // tracks may merge when their median classes agree (sofa and chair also agree with each other);
 // their distance is 1 - the oriented 3D IoU of their boxes; average-linkage agglomerative
 // clustering joins clusters while their distance is below 0.95. A merged track keeps, in each

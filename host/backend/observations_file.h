@@ -1,5 +1,5 @@
 #pragma once
-// OBS.json, the input of `odam fit` (../shared/DESIGN.md):
+// OBS.json, the input of `odam fit` (docs/backend.md, "Files"):
 //   {"K": 3x3, "width": W, "height": H,
 //    "objects": [{"class": name and/or "class_id": id,
 //                 "init": {"center": [x, y, z], "yaw": r, "size": [sx, sy, sz]},

@@ -1,5 +1,5 @@
 #pragma once
-// The detector's sizes, read from a checkpoint's tensor names and shapes (ODAM-REFERENCE.md,
+// The detector's sizes, read from a checkpoint's tensor names and shapes (docs/released-code.md,
 // "Checkpoints"): ResNet block type and counts, transformer depth and widths, queries, classes
 // and head widths. Two settings are not in the tensors and come from the pickled `args` when the
 // checkpoint has them: `nheads` (else 8) and DETR's `dilation` (DC5; else false).

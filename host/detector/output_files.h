@@ -12,7 +12,7 @@
 
 namespace odam::detector {
 
-// The evaluated classes' names (ODAM-REFERENCE.md, "Classes"); "class_<id>" for the others.
+// The evaluated classes' names (docs/released-code.md, "Classes"); "class_<id>" for the others.
 std::string class_name(uint32_t class_id);
 
 // {"image": {"width", "height"}, "K": 3x3, "detections": [{"query", "class_id", "class",

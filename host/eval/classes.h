@@ -1,5 +1,5 @@
 #pragma once
-// The 8 evaluation classes of the Scan2CAD benchmark (ODAM-REFERENCE.md, Detector/Classes): the
+// The 8 evaluation classes of the Scan2CAD benchmark (docs/released-code.md, "Classes"): the
 // detector's first 8 class ids. Predictions and ground truth of any other class are not scored.
 #include <array>
 #include <string_view>

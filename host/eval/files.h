@@ -1,5 +1,5 @@
 #pragma once
-// The files of `odam eval` (DESIGN.md, Files): map.json predictions and GT.json ground truth in,
+// The files of `odam eval` (docs/files.md): map.json predictions and GT.json ground truth in,
 // the result JSON out. Malformed input throws rt::Error naming the file and the key, e.g.
 // "GT.json: objects[3].size: expected 3 numbers".
 #include <filesystem>

@@ -14,7 +14,7 @@ namespace {
 
 using nlohmann::json;
 
-// ODAM-REFERENCE.md, "Classes": the synsets of class ids 0..7.
+// docs/released-code.md, "Classes": the synsets of class ids 0..7.
 constexpr std::array<std::string_view, eval::kNumClasses> kSynsets = {"03211117", "04379243", "02808440", "02747177",
                                                                       "04256520", "03001627", "02933112", "02871439"};
 

@@ -1,6 +1,6 @@
 #pragma once
 // Ground truth from Scan2CAD's full_annotations.json, by the released evaluation's transform
-// chain (ODAM-REFERENCE.md, "Evaluation"; docs/data.md): for each aligned model of the 8
+// chain (docs/released-code.md, "Evaluation"; docs/data.md): for each aligned model of the 8
 // evaluation classes with min(scale) >= 1e-3, the box of half extents `bbox` scaled by the
 // model's trs, placed by it, taken into the scan by the inverse of the scan's trs and into the
 // aligned world by ScanNet's axisAlignment.

@@ -1,5 +1,5 @@
 #pragma once
-// The files `odam run` writes into its output folder (DESIGN.md, "odam run"): map.json,
+// The files `odam run` writes into its output folder (docs/pipeline.md): map.json,
 // objects.ply, overlays/<frame>.jpg (the final map's boxes projected into the frames) and
 // topdown.png (with the ground truth, when the sequence has it, and the camera path).
 #include <filesystem>

@@ -1,6 +1,6 @@
 #pragma once
 // The odam command line: one function per verb, a shared option parser, and the exit codes of
-// DESIGN.md (0 success, 2 bad input or unavailable device, 1 an internal failure).
+// docs/design.md (0 success, 2 bad input or unavailable device, 1 an internal failure).
 #include <cstdint>
 #include <map>
 #include <optional>

@@ -1,4 +1,4 @@
-// odam fit: the back-end alone on given observations (../shared/DESIGN.md): one super-quadric per
+// odam fit: the back-end alone on given observations (docs/backend.md): one super-quadric per
 // object of OBS.json, fitted to its boxes, printed as map.json.
 #include <algorithm>
 #include <cstdio>

@@ -1,7 +1,7 @@
 """ODAM's detector in PyTorch: DETR (ResNet + post-norm transformer) with five per-query heads.
 
 The modules and their registration order reproduce the state-dict names of the authors' released
-detector.pth (docs: /work/shared/ODAM-REFERENCE.md, "Detector: DETR with 3D heads"), so a released
+detector.pth (docs/released-code.md, "Detector: DETR with 3D heads"), so a released
 checkpoint loads with load_state_dict(strict=True) and a state dict written here reads like one.
 
   model = Detector(FULL); model.eval()
