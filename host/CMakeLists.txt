@@ -14,3 +14,20 @@ if(host_sources)
   find_package(Ceres REQUIRED)
   target_link_libraries(odam_host PUBLIC Ceres::ceres)
 endif()
+# map.html's parts (host/viewer/viewer_assets.h): the page from viewer/, and three.js from
+# Debian's libjs-three (docs/viewer.md says why).
+if(host_sources)
+  find_path(ODAM_THREE_DIR three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+  find_file(ODAM_THREE_ORBIT OrbitControls.js PATHS ${ODAM_THREE_DIR}/examples/js/controls NO_DEFAULT_PATH REQUIRED)
+  find_file(ODAM_THREE_LICENCE copyright PATHS /usr/share/doc/libjs-three NO_DEFAULT_PATH REQUIRED)
+  include(EmbedText)
+  set(viewer_assets ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
+  odam_embed_text(${viewer_assets} NAMESPACE odam::viewer::assets ENTRIES
+    page_html ${PROJECT_SOURCE_DIR}/viewer/page.html
+    viewer_css ${PROJECT_SOURCE_DIR}/viewer/viewer.css
+    viewer_js ${PROJECT_SOURCE_DIR}/viewer/viewer.js
+    three_js ${ODAM_THREE_DIR}/three.min.js
+    orbit_controls ${ODAM_THREE_ORBIT}
+    three_licence ${ODAM_THREE_LICENCE})
+  target_sources(odam_host PRIVATE ${viewer_assets})
+endif()

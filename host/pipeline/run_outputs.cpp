@@ -1,8 +1,10 @@
 #include "host/pipeline/run_outputs.h"
 
+#include "host/backend/gltf_file.h"
 #include "host/backend/map_file.h"
 #include "host/backend/ply_file.h"
 #include "host/pipeline/drawing.h"
+#include "host/viewer/map_page.h"
 
 namespace odam::pipeline {
 
@@ -21,6 +23,7 @@ void write_map_files(const std::filesystem::path& dir, std::span<const backend::
   std::filesystem::create_directories(dir);
   backend::write_map(dir / "map.json", objects, meta);
   backend::write_ply(dir / "objects.ply", objects);
+  backend::write_glb(dir / "objects.glb", objects);
 }
 
 void write_pictures(const std::filesystem::path& dir, const io::Sequence& sequence,
@@ -33,13 +36,17 @@ void write_pictures(const std::filesystem::path& dir, const io::Sequence& sequen
   for (const auto& f : sequence.frames()) path.push_back(f.t_wc.block<3, 1>(0, 3));
   std::filesystem::create_directories(dir);
   write_image(dir / "topdown.png", draw_topdown({map, gt, path}));
-  if (options.overlay_every == 0) return;
-  std::filesystem::create_directories(dir / "overlays");
-  for (size_t k = 0; k < sequence.size(); k += options.overlay_every) {
-    detector::RgbImage frame = sequence.load_rgb(k);
-    draw_boxes(frame, map, sequence.k(), sequence.frames()[k].t_wc);
-    write_image(dir / "overlays" / (sequence.frames()[k].stem + ".jpg"), frame);
+  if (options.overlay_every > 0) {
+    std::filesystem::create_directories(dir / "overlays");
+    for (size_t k = 0; k < sequence.size(); k += options.overlay_every) {
+      detector::RgbImage frame = sequence.load_rgb(k);
+      draw_boxes(frame, map, sequence.k(), sequence.frames()[k].t_wc);
+      write_image(dir / "overlays" / (sequence.frames()[k].stem + ".jpg"), frame);
+    }
   }
+  // After the overlays, which its frames show.
+  viewer::write_map_page(dir / "map.html", {.title = sequence.name(), .objects = objects, .ground_truth = ground_truth},
+                         &sequence, dir / "overlays");
 }
 
 }  // namespace odam::pipeline

@@ -1,7 +1,8 @@
 #pragma once
 // The files `odam run` writes into its output folder (docs/pipeline.md): map.json,
-// objects.ply, overlays/<frame>.jpg (the final map's boxes projected into the frames) and
-// topdown.png (with the ground truth, when the sequence has it, and the camera path).
+// objects.ply and objects.glb, overlays/<frame>.jpg (the final map's boxes projected into the
+// frames), topdown.png (with the ground truth, when the sequence has it, and the camera path)
+// and map.html (all of it in 3D, docs/viewer.md).
 #include <filesystem>
 #include <span>
 

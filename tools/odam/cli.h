@@ -49,6 +49,7 @@ int bench_associate(const Args& a, int repeats);
 int cmd_detect(const std::vector<std::string>& argv);
 int cmd_profile(const std::vector<std::string>& argv);
 int cmd_eval(const std::vector<std::string>& argv);
+int cmd_view(const std::vector<std::string>& argv);
 int cmd_associate(const std::vector<std::string>& argv);
 int cmd_synth(const std::vector<std::string>& argv);
 int cmd_oracle(const std::vector<std::string>& argv);

@@ -26,6 +26,7 @@ const Verb kVerbs[] = {
     {"profile", odam::cli::cmd_profile, "per-dispatch GPU time of the detector on one image"},
     {"associate", odam::cli::cmd_associate, "match tracks to detections with the association GNN (log assignment, matches)"},
     {"fit", odam::cli::cmd_fit, "fit one super-quadric per object to its posed 2D boxes (the back-end alone): map.json"},
+    {"view", odam::cli::cmd_view, "a map.json as map.html: the objects, ground truth and camera path in 3D, in the browser"},
     {"eval", odam::cli::cmd_eval, "precision/recall/F1 of a map.json against GT.json boxes (Scan2CAD protocol)"},
     {"synth", odam::cli::cmd_synth, "render synthetic rooms (or a mesh) as sequences with exact ground truth"},
     {"oracle", odam::cli::cmd_oracle, "detections from a sequence's ground truth, with seeded noise (--detections format)"},
