@@ -27,6 +27,7 @@ include(EmbedShaders)
 add_subdirectory(shaders)
 add_subdirectory(runtime)
 add_subdirectory(host)
+add_subdirectory(reference)
 add_subdirectory(tools)
 
 include(CTest)

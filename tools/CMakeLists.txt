@@ -1,7 +1,8 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/odam/*.cpp)
 add_executable(odam ${cli_sources})
-# `odam demo` checks the device against the same CPU references the kernel tests use.
-target_link_libraries(odam PRIVATE odam_host odam_runtime odam_reference Eigen3::Eigen Threads::Threads)
+# `odam demo` checks the device against the same CPU references the kernel tests use, and
+# `odam bench fit` fits the back-end tests' simulated scans.
+target_link_libraries(odam PRIVATE odam_host odam_runtime odam_reference odam_reference_scenes Eigen3::Eigen Threads::Threads)
 # The Eigen baseline of `odam bench` runs on 2 threads, which Eigen does through OpenMP.
 find_package(OpenMP REQUIRED)
 target_link_libraries(odam PRIVATE OpenMP::OpenMP_CXX)

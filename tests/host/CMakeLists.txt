@@ -2,7 +2,7 @@
 file(GLOB_RECURSE host_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(host_tests)
   add_executable(odam_host_tests ${host_tests} ${PROJECT_SOURCE_DIR}/tests/support/vulkan_test.cpp)
-  target_link_libraries(odam_host_tests PRIVATE odam_host odam_reference GTest::gtest GTest::gtest_main)
+  target_link_libraries(odam_host_tests PRIVATE odam_host odam_reference odam_reference_scenes GTest::gtest GTest::gtest_main)
   # The io tests write colour and 16-bit instance images, and read the shared Scan2CAD example.
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
   target_include_directories(odam_host_tests PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -4,7 +4,7 @@
 
 #include "runtime/error.h"
 #include "runtime/ops/attention.h"
-#include "tests/reference/attention.h"
+#include "reference/attention.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "runtime/ops/conv2d.h"
-#include "tests/reference/matmul.h"
+#include "reference/matmul.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

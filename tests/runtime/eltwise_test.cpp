@@ -1,6 +1,6 @@
 // Elementwise kernels against the Eigen reference, over tiers, shape paths and fp16 storage.
 #include "runtime/ops/eltwise.h"
-#include "tests/reference/eltwise.h"
+#include "reference/eltwise.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

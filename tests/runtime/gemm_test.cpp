@@ -2,7 +2,7 @@
 // batches with shared B, padded row strides, shapes off the tile grid, and K = 2048.
 #include "runtime/error.h"
 #include "runtime/ops/gemm.h"
-#include "tests/reference/matmul.h"
+#include "reference/matmul.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

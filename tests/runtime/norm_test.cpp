@@ -2,7 +2,7 @@
 // storage.
 #include "runtime/error.h"
 #include "runtime/ops/norm.h"
-#include "tests/reference/norm.h"
+#include "reference/norm.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

@@ -2,7 +2,7 @@
 // storage.
 #include "runtime/error.h"
 #include "runtime/ops/pool.h"
-#include "tests/reference/pool.h"
+#include "reference/pool.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

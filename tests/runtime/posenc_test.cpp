@@ -4,7 +4,7 @@
 
 #include "runtime/error.h"
 #include "runtime/ops/posenc.h"
-#include "tests/reference/posenc.h"
+#include "reference/posenc.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

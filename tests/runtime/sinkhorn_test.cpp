@@ -4,7 +4,7 @@
 
 #include "runtime/error.h"
 #include "runtime/ops/sinkhorn.h"
-#include "tests/reference/sinkhorn.h"
+#include "reference/sinkhorn.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

@@ -18,7 +18,7 @@
 #include "host/backend/sampling.h"
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 #include "tools/odam/bench_timing.h"
 #include "tools/odam/cli.h"
 
@@ -32,7 +32,7 @@ std::string adam_script() {
   return (std::filesystem::path(__FILE__).parent_path().parent_path() / "python" / "bench_fit_adam.py").string();
 }
 
-// OBS.json of the object (../shared/DESIGN.md), plus what the Adam baseline needs beyond it:
+// OBS.json of the object (docs/backend.md, "Files"), plus what the Adam baseline needs beyond it:
 // the surface angles, the border and depth cut, and the class's inverse covariance.
 nlohmann::json bench_input(const backend::test::Simulated& s, const mapping::CameraModel& cam,
                            const std::vector<backend::SurfaceAngle>& angles, const backend::ClassPrior& prior,

@@ -16,12 +16,12 @@
 #include "runtime/ops/pool.h"
 #include "runtime/ops/posenc.h"
 #include "runtime/stream.h"
-#include "tests/reference/attention.h"
-#include "tests/reference/eltwise.h"
-#include "tests/reference/matmul.h"
-#include "tests/reference/norm.h"
-#include "tests/reference/pool.h"
-#include "tests/reference/posenc.h"
+#include "reference/attention.h"
+#include "reference/eltwise.h"
+#include "reference/matmul.h"
+#include "reference/norm.h"
+#include "reference/pool.h"
+#include "reference/posenc.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {

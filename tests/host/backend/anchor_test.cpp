@@ -1,5 +1,5 @@
 // The detections anchor (FitOptions::anchor): the fit keeps the detector average's yaw, keeps the
-// sizes near the average's, and lets the boxes move the centre. Scenes of tests/host/backend/scene.h,
+// sizes near the average's, and lets the boxes move the centre. Scenes of reference/scenes/backend.h,
 // exact boxes.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "host/backend/fit.h"
 #include "host/eval/classes.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 
 namespace odam::backend {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "host/backend/fit.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 
 namespace odam::backend {
 namespace {

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host/backend/json_matrix.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 #include "tests/support/cli_test.h"
 
 namespace odam::backend {

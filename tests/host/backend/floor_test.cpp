@@ -1,6 +1,6 @@
 // The floor prior (host/backend/floor.h, FitOptions::floor): the floor estimate is the median
 // bottom of the floor-standing objects, and the floor term pulls an object's lowest point onto
-// the floor, harder the smaller its sigma. Scenes of tests/host/backend/scene.h, exact boxes.
+// the floor, harder the smaller its sigma. Scenes of reference/scenes/backend.h, exact boxes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "host/backend/fit.h"
 #include "host/backend/floor.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 
 namespace odam::backend {
 namespace {

@@ -6,7 +6,7 @@
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
 #include "host/backend/sequence_end.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 
 namespace odam::backend {
 namespace {

@@ -7,7 +7,7 @@
 #include "host/backend/online.h"
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 
 namespace odam::backend {
 namespace {

@@ -1,4 +1,4 @@
-// Recovery of each evaluation class's object from simulated scans (tests/host/backend/scene.h):
+// Recovery of each evaluation class's object from simulated scans (reference/scenes/backend.h):
 // exact boxes, noisy boxes and occluded boxes, starting 20% off in size, 0.3 m off in position
 // and 30 degrees off in yaw. The true shapes are super-quadrics, rendered through their own
 // implicit function, and their true boxes the 2a boxes around them.
@@ -10,7 +10,7 @@
 
 #include "host/backend/fit.h"
 #include "host/eval/classes.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 
 namespace odam::backend {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "host/backend/fit.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 
 namespace odam::backend {
 namespace {

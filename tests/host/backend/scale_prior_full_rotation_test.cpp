@@ -8,7 +8,7 @@
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
 #include "runtime/error.h"
-#include "tests/host/backend/scene.h"
+#include "reference/scenes/backend.h"
 #include "tests/support/scratch_dir.h"
 
 namespace odam::backend {

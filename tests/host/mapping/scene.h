@@ -1,25 +1,16 @@
 #pragma once
-// Cameras for the mapping tests: a roll-free pose looking at a point, and a 640x480 pinhole.
-#include <Eigen/Geometry>
+// Cameras for the mapping tests: a roll-free pose looking at a point (the one of the back-end
+// scenes, reference/scenes/look_at.h), and a 640x480 pinhole.
 #include <numbers>
 
 #include "host/mapping/tracks.h"
+#include "reference/scenes/look_at.h"
 
 namespace odam::mapping::test {
 
 constexpr double kPi = std::numbers::pi;
 
-// Camera-to-world pose at `eye` looking at `target`, without roll (its x axis horizontal).
-inline Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d f = (target - eye).normalized();
-  const Eigen::Vector3d r = f.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
-  t.block<3, 1>(0, 0) = r;
-  t.block<3, 1>(0, 1) = f.cross(r);
-  t.block<3, 1>(0, 2) = f;
-  t.block<3, 1>(0, 3) = eye;
-  return t;
-}
+using ref::look_at;
 
 inline CameraModel camera() {
   CameraModel c;

@@ -1,4 +1,4 @@
-#include "tests/reference/pool.h"
+#include "reference/pool.h"
 
 #include <Eigen/Core>
 #include <limits>

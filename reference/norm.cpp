@@ -1,4 +1,4 @@
-#include "tests/reference/norm.h"
+#include "reference/norm.h"
 
 #include <Eigen/Core>
 

@@ -1,13 +1,14 @@
 #pragma once
-// Simulated ground truth for the back-end tests, independent of the code under test: true
-// objects (boxes, upright cylinders, super-quadrics through their own implicit function), a
-// scan-like camera trajectory around them, and the exact 2D boxes they project to, clipped to
-// the image as a detector's boxes are.
+// Simulated ground truth for the back-end tests and `odam bench fit`, independent of the code
+// under test: true objects (boxes, upright cylinders, super-quadrics through their own implicit
+// function), a scan-like camera trajectory around them, and the exact 2D boxes they project to,
+// clipped to the image as a detector's boxes are.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -15,12 +16,13 @@
 #include "host/backend/scale_prior.h"
 #include "host/eval/box3d.h"
 #include "host/io/assets.h"
-#include "tests/host/mapping/scene.h"
+#include "host/mapping/tracks.h"
+#include "reference/scenes/look_at.h"
 
 namespace odam::backend::test {
 
-using mapping::test::kPi;
-using mapping::test::look_at;
+constexpr double kPi = std::numbers::pi;
+using ref::look_at;
 
 // The bundled class scale prior (assets/scale_prior.json), read once for all the fits of a test run.
 inline const ScalePrior& bundled_prior() {

@@ -1,4 +1,4 @@
-#include "tests/reference/eltwise.h"
+#include "reference/eltwise.h"
 
 #include <Eigen/Core>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "tests/reference/posenc.h"
+#include "reference/posenc.h"
 
 #include <Eigen/Core>
 #include <cmath>

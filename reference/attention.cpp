@@ -1,4 +1,4 @@
-#include "tests/reference/attention.h"
+#include "reference/attention.h"
 
 #include <Eigen/Core>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "tests/reference/matmul.h"
+#include "reference/matmul.h"
 
 #include <Eigen/Core>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "tests/reference/sinkhorn.h"
+#include "reference/sinkhorn.h"
 
 #include <Eigen/Core>
 #include <cmath>
