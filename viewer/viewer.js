@@ -282,6 +282,8 @@
     d.appendChild(element('h2', {}, 'frame ' + id));
     if (!f) {
       d.appendChild(element('p', { class: 'missing' }, 'This frame is not in the sequence given to odam.'));
+    } else if (!f.image) {
+      d.appendChild(element('p', { class: 'missing' }, 'No picture: the frame is inside a .sens file and has no overlay.'));
     } else {
       const img = element('img', { src: f.image, alt: 'frame ' + id });
       img.addEventListener('error', () => img.replaceWith(element('p', { class: 'missing' }, 'picture not found: ' + f.image)));

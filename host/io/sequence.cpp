@@ -5,10 +5,12 @@
 #include <charconv>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "host/detector/intrinsics.h"
 #include "host/io/axis_alignment.h"
 #include "host/io/matrix_text.h"
+#include "host/io/sens_file.h"
 #include "runtime/error.h"
 
 namespace odam::io {
@@ -66,10 +68,40 @@ cv::Mat decode(const fs::path& path, int flags, const char* what) {
   return m;
 }
 
+// `p` itself when it is a .sens file; the one .sens in the folder `p` when it has no color/;
+// else "".
+fs::path sens_file_of(const fs::path& p) {
+  if (fs::is_regular_file(p)) return p.extension() == ".sens" ? p : fs::path();
+  if (!fs::is_directory(p) || fs::exists(p / "color")) return {};
+  fs::path found;
+  for (const auto& entry : fs::directory_iterator(p)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".sens") continue;
+    if (!found.empty()) throw rt::Error(p.string() + ": two .sens files (" + found.filename().string() + " and " + entry.path().filename().string() + "), expected one");
+    found = entry.path();
+  }
+  return found;
+}
+
+detector::RgbImage decode_sens_frame(const SensFile& sens, uint32_t index) {
+  const cv::Mat bgr = cv::imdecode(sens.color_bytes(index), cv::IMREAD_COLOR);
+  if (bgr.empty())
+    throw rt::Error(sens.path().string() + ": frame " + std::to_string(index) + "'s colour image is not one OpenCV can decode");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  detector::RgbImage out;
+  out.height = uint32_t(rgb.rows), out.width = uint32_t(rgb.cols);
+  out.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);  // cvtColor's output is continuous
+  return out;
+}
+
 }  // namespace
 
 Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(dir) {
   if (options.stride == 0) throw rt::Error("sequence: stride must be at least 1");
+  if (const fs::path sens = sens_file_of(dir); !sens.empty()) {
+    read_sens(sens, options);
+    return;
+  }
   if (!fs::is_directory(dir)) throw rt::Error(dir.string() + ": no such sequence directory");
   const std::map<uint32_t, fs::path> colour = colour_frames(dir);
   total_ = colour.size();
@@ -109,6 +141,14 @@ std::string Sequence::name() const {
 }
 
 detector::RgbImage Sequence::load_rgb(size_t k) const {
+  if (sens_) {
+    detector::RgbImage image = decode_sens_frame(*sens_, frames_.at(k).id);
+    if (image.width != width_ || image.height != height_)
+      throw rt::Error(sens_->path().string() + ": frame " + std::to_string(frames_.at(k).id) + " is " + std::to_string(image.width) +
+                      "x" + std::to_string(image.height) + ", expected " + std::to_string(width_) + "x" + std::to_string(height_) +
+                      " as the header says");
+    return image;
+  }
   const fs::path& path = frames_.at(k).color;
   detector::RgbImage image = detector::load_rgb(path);
   if (image.width != width_ || image.height != height_)
@@ -140,6 +180,35 @@ InstanceImage Sequence::load_instances(size_t k) const {
   for (int y = 0; y < ids.rows; ++y)
     std::copy_n(ids.ptr<uint16_t>(y), ids.cols, out.ids.begin() + ptrdiff_t(y) * ids.cols);
   return out;
+}
+
+// The .sens counterpart of the constructor: the same frame selection, from the file's index.
+void Sequence::read_sens(const fs::path& file, const SequenceOptions& options) {
+  dir_ = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  sens_ = std::make_shared<const SensFile>(file);
+  const SensHeader& h = sens_->header();
+  k_ = h.intrinsic_color.topLeftCorner<3, 3>();
+  axis_alignment_file_ = alignment_file(dir_, name(), axis_alignment_);
+  total_ = sens_->frames().size();
+  size_t valid = 0;
+  for (size_t i = 0; i < total_; ++i) {
+    const Eigen::Matrix4d& pose = sens_->frames()[i].camera_to_world;
+    if (!pose.allFinite()) {
+      ++skipped_;
+      continue;
+    }
+    if (!is_rigid(pose))
+      throw rt::Error(file.string() + ": frame " + std::to_string(i) + "'s camera_to_world is not a rigid transform");
+    const bool kept = valid++ % options.stride == 0;
+    if (!kept || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
+    frames_.push_back({uint32_t(i), axis_alignment_ * pose, file, std::to_string(i)});
+  }
+  if (frames_.empty())
+    throw rt::Error(file.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
+                    std::to_string(total_) + " poses hold inf or NaN)");
+  width_ = h.color_width;
+  height_ = h.color_height;
+  load_rgb(0);  // the first frame decodes, at the header's size
 }
 
 }  // namespace odam::io

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "host/detector/preprocess.h"
 
 namespace odam::io {
+
+class SensFile;
 
 struct SequenceOptions {
   uint32_t stride = 1;      // >= 1
@@ -40,6 +43,9 @@ class Sequence {
   // Reads the layout, every pose and the intrinsics, and decodes the first selected colour
   // image for the image size. Throws rt::Error naming the file (and line) on anything missing
   // or malformed, or when no frame is left.
+  // `dir` may also be a ScanNet .sens file, or a folder holding one and no color/: its frames,
+  // poses and colour intrinsics are read from it in place (io/sens_file.h), frame i of the
+  // file being frame id i, and its folder holds the optional alignment and gt/ as above.
   explicit Sequence(const std::filesystem::path& dir, const SequenceOptions& options = {});
 
   const std::filesystem::path& dir() const { return dir_; }
@@ -76,6 +82,8 @@ class Sequence {
   std::filesystem::path axis_alignment_file_;
   std::vector<SequenceFrame> frames_;
   size_t total_ = 0, skipped_ = 0;
+  std::shared_ptr<const SensFile> sens_;  // the .sens the frames are in; null for the export layout
+  void read_sens(const std::filesystem::path& file, const SequenceOptions& options);
 };
 
 }  // namespace odam::io

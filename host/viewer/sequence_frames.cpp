@@ -30,7 +30,10 @@ std::vector<ViewerFrame> sequence_frames(const io::Sequence& sequence, const std
     const std::filesystem::path overlay = overlays_dir / (f.stem + ".jpg");
     const bool has_overlay = std::filesystem::is_regular_file(overlay);
     if (has_overlay) with_overlay.push_back(out.size());
-    out.push_back({f.id, f.stem, f.t_wc, relative_url(has_overlay ? overlay : f.color, page_dir), false});
+    // A frame inside a .sens file has no picture of its own to point at.
+    const bool own_picture = f.color.extension() != ".sens";
+    out.push_back({f.id, f.stem, f.t_wc,
+                   has_overlay ? relative_url(overlay, page_dir) : own_picture ? relative_url(f.color, page_dir) : "", false});
   }
   if (with_overlay.empty())
     for (size_t k = 0; k < out.size(); ++k) with_overlay.push_back(k);
