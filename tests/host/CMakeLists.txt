@@ -3,11 +3,10 @@ file(GLOB_RECURSE host_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tes
 if(host_tests)
   add_executable(odam_host_tests ${host_tests} ${PROJECT_SOURCE_DIR}/tests/support/vulkan_test.cpp)
   target_link_libraries(odam_host_tests PRIVATE odam_host odam_reference odam_reference_scenes GTest::gtest GTest::gtest_main)
-  # The io tests write colour and 16-bit instance images, and read the shared Scan2CAD example.
+  # The io tests write colour and 16-bit instance images.
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
   target_include_directories(odam_host_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(odam_host_tests PRIVATE ${OpenCV_LIBS})
-  target_compile_definitions(odam_host_tests PRIVATE "ODAM_SHARED_DATA=\"${PROJECT_SOURCE_DIR}/../shared/data\"")
 
   # Checkpoints written by PyTorch itself (Debian's python3-torch), for the io tests.
   set(ODAM_TORCH_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with torch, to write the test checkpoints")

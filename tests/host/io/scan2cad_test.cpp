@@ -1,5 +1,6 @@
-// Scan2CAD ground truth: handmade annotations whose boxes are known by construction, the public
-// example annotation read in place, and one-line errors naming the file and key.
+// Scan2CAD ground truth: handmade annotations whose boxes are known by construction, a scene in
+// the layout of real annotations and meta files with its boxes worked out by hand, and one-line
+// errors naming the file and key.
 #include "host/io/scan2cad.h"
 
 #include <gtest/gtest.h>
@@ -7,9 +8,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <numbers>
 
+#include "host/io/axis_alignment.h"
 #include "host/io/cad_box.h"
 #include "tests/host/io/builders.h"
 #include "tests/support/scratch_dir.h"
@@ -110,66 +111,86 @@ TEST_F(Scan2Cad, AxisAlignmentAndModelCentre) {
   expect_box(read_scan2cad(path, "scene0099_00", o).boxes[0].box, {5, 19.5, -1.6 + 0.09}, {0.48, 0.6, 0.9}, kPi / 6);
 }
 
-const std::filesystem::path kExample =
-    std::filesystem::path(ODAM_SHARED_DATA) / "scan2cad-example" / "example_annotation.json";
+// A scene written in the layout of Scan2CAD's full_annotations.json and ScanNet's <scene>.txt, as
+// real ones come: the scan's trs turns it by -90 degrees about x with the quaternion's sign
+// flipped (w < 0) and moves it, the models turn about their up axis by angles off the quarter
+// turns, scales differ per axis, every model has a bbox centre offset, and the meta file has other
+// keys around axisAlignment. The expected boxes follow the released chain by hand:
+//  - scan: p_scan = R_scan^-1 (p - t_scan), with R_scan mapping (x, y, z) to (x, z, -y), so its
+//    inverse maps (x, y, z) to (x, -z, y): Scan2CAD's up (y) becomes the scan's z;
+//  - world: A = a turn about z by phi (cos 0.8, sin 0.6), then (1.5, -2, 0.25);
+//  - a model turned by theta about its y (quaternion (cos theta/2, 0, sin theta/2, 0)) has its depth
+//    axis (model z) along (sin theta, 0, cos theta), in the scan (sin theta, -cos theta, 0): yaw
+//    theta - 90 degrees, plus phi in the world, modulo 180 degrees;
+//  - size = 2 * bbox * scale along (depth, width, up) = model (z, x, y).
+constexpr const char* kSceneAnnotations = R"([
+ {"id_scan": "scene0001_00", "trs": {"translation": [0, 0, 0], "rotation": [1, 0, 0, 0], "scale": [1, 1, 1]},
+  "aligned_models": []},
+ {"id_scan": "scene0007_00", "n_aligned_models": 5,
+  "trs": {"translation": [-1.75, -0.68, 1.43], "rotation": [-0.7071067811865476, 0.7071067811865475, -0.0, -0.0],
+          "scale": [1.0, 1.0, 1.0]},
+  "aligned_models": [
+   {"catid_cad": "03001627", "id_cad": "chair-40", "sym": "__SYM_NONE",
+    "bbox": [0.28, 0.45, 0.3], "center": [0, 0.05, 0.01],
+    "trs": {"translation": [0.6, -0.3, -0.9], "rotation": [0.9396926207859084, 0, 0.3420201433256687, 0],
+            "scale": [1.1, 0.95, 1.05]}},
+   {"catid_cad": "03636649", "id_cad": "lamp", "bbox": [0.2, 0.8, 0.2], "center": [0, 0, 0],
+    "trs": {"translation": [1, 1, 1], "rotation": [1, 0, 0, 0], "scale": [1, 1, 1]}},
+   {"catid_cad": "04379243", "id_cad": "table-minus-110", "sym": "__SYM_ROTATE_UP_2",
+    "bbox": [0.5, 0.37, 0.6], "center": [0.02, -0.04, 0],
+    "trs": {"translation": [-1.1, -0.35, 0.4], "rotation": [0.5735764363510462, 0, -0.8191520442889918, 0],
+            "scale": [1.2, 1.0, 0.9]}},
+   {"catid_cad": "02747177", "id_cad": "flat-bin", "bbox": [0.2, 0.3, 0.2], "center": [0, 0, 0],
+    "trs": {"translation": [0, 0, 0], "rotation": [1, 0, 0, 0], "scale": [0.0005, 1, 1]}},
+   {"catid_cad": "04256520", "id_cad": "sofa-60-negated", "bbox": [1.0, 0.42, 0.45], "center": [0, 0.1, 0],
+    "trs": {"translation": [0.2, -0.25, 1.6], "rotation": [-0.8660254037844387, 0, -0.5, 0],
+            "scale": [1, 1, 1]}}]}])";
+constexpr const char* kSceneMeta =
+    "axisAlignment = 0.8 -0.6 0 1.5 0.6 0.8 0 -2 0 0 1 0.25 0 0 0 1\n"
+    "colorHeight = 968\n"
+    "colorWidth = 1296\n"
+    "sceneType = Living room / Lounge\n";
 
-TEST_F(Scan2Cad, PublicExampleGivesSensibleUprightBoxes) {
-  if (!std::filesystem::exists(kExample)) GTEST_SKIP() << kExample << " is absent";
-  const Scan2CadScene s = read_scan2cad(kExample, "scene0470_00");
-  ASSERT_EQ(s.boxes.size(), 7u);
-  EXPECT_EQ(s.other_classes + s.degenerate, 0u);
-  std::map<int, int> per_class;
-  for (const Scan2CadBox& b : s.boxes) {
-    ++per_class[b.class_id];
-    EXPECT_LT(b.tilt_deg, 10) << b.cad_id;  // chairs, a table and a bin stand upright
-    const auto& d = b.box.size;
-    if (b.class_id == 5) {  // chairs: seat footprint 0.45-0.8 m, 0.75-1.1 m tall
-      EXPECT_GT(std::min(d[0], d[1]), 0.45);
-      EXPECT_LT(std::max(d[0], d[1]), 0.8);
-      EXPECT_GT(d[2], 0.75);
-      EXPECT_LT(d[2], 1.1);
-    } else if (b.class_id == 1) {  // a round table about 1 m across, 0.6-0.85 m tall
-      EXPECT_GT(std::min(d[0], d[1]), 0.8);
-      EXPECT_LT(std::max(d[0], d[1]), 1.2);
-      EXPECT_GT(d[2], 0.6);
-      EXPECT_LT(d[2], 0.85);
-    } else {  // the trash bin: every side 0.2-0.5 m
-      EXPECT_EQ(b.class_id, 3);
-      EXPECT_GT(*std::min_element(d.begin(), d.end()), 0.2);
-      EXPECT_LT(*std::max_element(d.begin(), d.end()), 0.5);
-    }
-  }
-  EXPECT_EQ(per_class, (std::map<int, int>{{1, 1}, {3, 1}, {5, 5}}));
+TEST_F(Scan2Cad, WrittenSceneGivesTheReleasedChainsBoxes) {
+  const auto annotations = write("full_annotations.json", kSceneAnnotations);
+  const auto alignment = read_axis_alignment(write("scene0007_00.txt", kSceneMeta));
+  ASSERT_TRUE(alignment.has_value());
+  Scan2CadOptions o;
+  o.axis_alignment = *alignment;
+  const Scan2CadScene s = read_scan2cad(annotations, "scene0007_00", o);
+  EXPECT_EQ(s.other_classes, 1u);  // the lamp
+  EXPECT_EQ(s.degenerate, 1u);     // the bin of scale 0.0005
+  ASSERT_EQ(s.boxes.size(), 3u);
 
-  // The fourth model by hand: a chair turned by about -3.2 degrees about its up axis (quaternion
-  // y component -0.0279 / w 0.9995), under the scan's -90 degree turn about x. Centre: its
-  // translation minus the scan's, mapped (x, y, z) -> (x, -z, y). Size: 2 * bbox * scale along
-  // model (z, x, y). Yaw: its depth axis points along -y turned by -3.2 degrees: 86.8 degrees.
-  const eval::Box3D& chair = s.boxes[3].box;
-  const double t[3] = {0.552670493067325 + 1.743154195486568, -0.34759338100140713 + 0.6799398784060032,
-                       0.8956542759794115 - 1.425440548118786};
-  EXPECT_NEAR(chair.center[0], t[0], 1e-12);
-  EXPECT_NEAR(chair.center[1], -t[2], 1e-12);
-  EXPECT_NEAR(chair.center[2], t[1], 1e-12);
-  EXPECT_NEAR(chair.size[0], 2 * 0.2352440059185028 * 1.4512195329609925, 1e-12);
-  EXPECT_NEAR(chair.size[1], 2 * 0.21595700085163116 * 1.4135582112510432, 1e-12);
-  EXPECT_NEAR(chair.size[2], 2 * 0.3847369849681854 * 1.2199660025243242, 1e-12);
-  EXPECT_NEAR(chair.yaw, kPi / 2 + 2 * std::atan2(-0.02791120671406333, 0.9994920066199124), 0.02);
-
-  // With the models' bbox centres the boxes stand on one floor: their bottoms agree to 10 cm.
-  // The released evaluation's model origins scatter them by about 35 cm.
-  const auto bottoms = [&](bool centred) {
-    Scan2CadOptions o;
-    o.model_center = centred;
-    double lo = 1e9, hi = -1e9;
-    for (const Scan2CadBox& b : read_scan2cad(kExample, "scene0470_00", o).boxes) {
-      lo = std::min(lo, b.box.center[2] - b.box.size[2] / 2);
-      hi = std::max(hi, b.box.center[2] - b.box.size[2] / 2);
-    }
-    return hi - lo;
+  // A model's origin t: minus t_scan, into the scan by (x, y, z) -> (x, -z, y), then A.
+  const auto world = [](double x, double y, double z) {
+    const double sx = x + 1.75, sy = -(z - 1.43), sz = y + 0.68;
+    return std::array<double, 3>{0.8 * sx - 0.6 * sy + 1.5, 0.6 * sx + 0.8 * sy - 2, sz + 0.25};
   };
-  EXPECT_LT(bottoms(true), 0.1);
-  EXPECT_GT(bottoms(false), 0.3);
+  const double phi = std::atan2(0.6, 0.8), deg = kPi / 180;
+  // The chair: theta = 40 degrees, yaw 40 - 90 + phi = -13.1 degrees, + 180.
+  EXPECT_EQ(s.boxes[0].class_id, 5);
+  EXPECT_EQ(s.boxes[0].cad_id, "chair-40");
+  expect_box(s.boxes[0].box, world(0.6, -0.3, -0.9), {2 * 0.3 * 1.05, 2 * 0.28 * 1.1, 2 * 0.45 * 0.95},
+             40 * deg - kPi / 2 + phi + kPi);
+  // The table: theta = -110 degrees, yaw -110 - 90 + phi = -163.1 degrees, + 180.
+  EXPECT_EQ(s.boxes[1].class_id, 1);
+  expect_box(s.boxes[1].box, world(-1.1, -0.35, 0.4), {2 * 0.6 * 0.9, 2 * 0.5 * 1.2, 2 * 0.37 * 1.0},
+             -110 * deg - kPi / 2 + phi + kPi);
+  // The sofa: -(cos 30, 0, sin 30, 0) is the turn of theta = 60 degrees: yaw 60 - 90 + phi = 6.9.
+  EXPECT_EQ(s.boxes[2].class_id, 4);
+  expect_box(s.boxes[2].box, world(0.2, -0.25, 1.6), {2 * 0.45, 2 * 1.0, 2 * 0.42}, 60 * deg - kPi / 2 + phi);
+  for (const Scan2CadBox& b : s.boxes) EXPECT_NEAR(b.tilt_deg, 0, 1e-6) << b.cad_id;
+
+  // With the models' bbox centres: the chair moves by R_cad S centre = R_y(40) (0, 0.0475, 0.0105)
+  // = (0.0105 sin 40, 0.0475, 0.0105 cos 40), in the scan (0.0105 sin 40, -0.0105 cos 40, 0.0475),
+  // turned by phi in the world.
+  o.model_center = true;
+  const double a = 0.0105 * std::sin(40 * deg), b = -0.0105 * std::cos(40 * deg);
+  const auto c = world(0.6, -0.3, -0.9);
+  expect_box(read_scan2cad(annotations, "scene0007_00", o).boxes[0].box,
+             {c[0] + 0.8 * a - 0.6 * b, c[1] + 0.6 * a + 0.8 * b, c[2] + 0.0475},
+             {2 * 0.3 * 1.05, 2 * 0.28 * 1.1, 2 * 0.45 * 0.95}, 40 * deg - kPi / 2 + phi + kPi);
 }
 
 TEST_F(Scan2Cad, ErrorsNameTheFileAndKey) {
