@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "host/io/json_fields.h"
 #include "runtime/error.h"
 
 namespace odam::associator {
@@ -143,11 +144,7 @@ AssociatorConfig parse_config(std::string_view text, const std::string& origin) 
   std::map<std::string, RawValue> found;
   const std::string t = trim(text);
   if (!t.empty() && t[0] == '{') {
-    try {
-      scan_json(nlohmann::json::parse(t), found);
-    } catch (const nlohmann::json::exception& e) {
-      throw rt::Error(origin + ": " + e.what());
-    }
+    scan_json(io::parse_json(t, origin), found);  // depth-checked: scan_json recurses
   } else {
     found = scan_yaml(text, origin);
   }

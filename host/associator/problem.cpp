@@ -1,8 +1,8 @@
 #include "host/associator/problem.h"
 
 #include <cmath>
-#include <fstream>
 
+#include "host/io/json_fields.h"
 #include "runtime/error.h"
 
 namespace odam::associator {
@@ -47,15 +47,7 @@ Problem problem_from_json(const nlohmann::json& j, const std::string& origin) {
 }
 
 Problem read_problem(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw rt::Error(path + ": cannot open");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw rt::Error(path + ": " + e.what());
-  }
-  return problem_from_json(j, path);
+  return problem_from_json(io::parse_json_file(path), path);
 }
 
 nlohmann::json result_to_json(const LogAssignment& z, const std::vector<int>& matches) {

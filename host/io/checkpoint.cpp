@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "host/io/file.h"
+#include "host/io/json_fields.h"
 #include "host/io/zip_archive.h"
 #include "runtime/error.h"
 #include "runtime/half.h"
@@ -54,7 +55,8 @@ std::int64_t checked_numel(std::span<const std::int64_t> shape) {
 template <class T>
 std::vector<T> copy_contiguous(std::span<const std::uint8_t> bytes) {
   std::vector<T> out(bytes.size() / sizeof(T));
-  std::memcpy(out.data(), bytes.data(), out.size() * sizeof(T));
+  // An empty tensor's data may be null, which memcpy must not be given even for 0 bytes.
+  if (!out.empty()) std::memcpy(out.data(), bytes.data(), out.size() * sizeof(T));
   return out;
 }
 
@@ -250,12 +252,8 @@ std::vector<HostTensor> read_safetensors(const std::string& file, std::span<cons
                     " bytes runs past the end of the file (" + std::to_string(bytes.size()) + " bytes)");
   const auto header = bytes.subspan(8, static_cast<std::size_t>(header_len));
   const auto data = bytes.subspan(8 + static_cast<std::size_t>(header_len));
-  nlohmann::ordered_json json;
-  try {
-    json = nlohmann::ordered_json::parse(header.begin(), header.end());
-  } catch (const nlohmann::json::exception& e) {
-    throw rt::Error(file + ": safetensors header is not valid JSON: " + e.what());
-  }
+  const nlohmann::ordered_json json =
+      parse_ordered_json({reinterpret_cast<const char*>(header.data()), header.size()}, file + ": safetensors header");
   if (!json.is_object()) throw rt::Error(file + ": safetensors header is not a JSON object");
   std::vector<HostTensor> out;
   for (const auto& [key, entry] : json.items()) {

@@ -7,16 +7,56 @@ namespace odam::io {
 
 using nlohmann::json;
 
+namespace {
+
+// The deepest nesting of arrays and objects, counted outside strings, stopping early once it
+// passes kMaxJsonDepth. Malformed text is left to the parser.
+bool nests_too_deep(std::string_view text) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return true;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return false;
+}
+
+template <class Json>
+Json parse_checked(std::string_view text, const std::string& what) {
+  if (nests_too_deep(text))
+    throw rt::Error(what + ": JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  try {
+    return Json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // Drop nlohmann's "[json.exception.parse_error.101] " prefix.
+    const std::string why = e.what();
+    const auto cut = why.find("] ");
+    throw rt::Error(what + ": not valid JSON: " + (cut == std::string::npos ? why : why.substr(cut + 2)));
+  }
+}
+
+}  // namespace
+
+json parse_json(std::string_view text, const std::string& what) { return parse_checked<json>(text, what); }
+
+nlohmann::ordered_json parse_ordered_json(std::string_view text, const std::string& what) {
+  return parse_checked<nlohmann::ordered_json>(text, what);
+}
+
 json parse_json_file(const std::filesystem::path& path) {
   const auto bytes = read_file(path);
-  try {
-    return json::parse(bytes.begin(), bytes.end());
-  } catch (const json::parse_error& e) {
-    // Drop nlohmann's "[json.exception.parse_error.101] " prefix.
-    const std::string what = e.what();
-    const auto cut = what.find("] ");
-    throw rt::Error(path.string() + ": not valid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
-  }
+  return parse_json({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, path.string());
 }
 
 JsonWhere JsonWhere::operator/(const std::string& member) const {

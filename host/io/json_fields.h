@@ -8,10 +8,21 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace odam::io {
 
-// The whole file parsed; "<file>: not valid JSON: <why>" when it is not JSON.
+// Deep enough for every file odam reads; bounded because nlohmann's dump() and a reader's own
+// walk recurse once per level, so a hostile file 100,000 levels deep would overflow the stack.
+inline constexpr int kMaxJsonDepth = 100;
+
+// `text` parsed, after checking that its arrays and objects nest at most kMaxJsonDepth deep;
+// "<what>: not valid JSON: <why>" or "<what>: JSON nests deeper than 100 levels" otherwise
+// (a number out of double range is invalid JSON too).
+nlohmann::json parse_json(std::string_view text, const std::string& what);
+// The same, keeping the order of object members.
+nlohmann::ordered_json parse_ordered_json(std::string_view text, const std::string& what);
+// The whole file parsed by parse_json, `what` being the file's path.
 nlohmann::json parse_json_file(const std::filesystem::path& path);
 
 // Where a value sits: the file and the key path to it ("" for the top level).

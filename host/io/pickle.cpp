@@ -64,6 +64,25 @@ const char* opcode_name(std::uint8_t op) {
   }
 }
 
+// The only globals a checkpoint may name: torch's storage classes, tensor rebuilds, dtypes and
+// device, collections.OrderedDict, and the argparse.Namespace that training scripts save as
+// `args`. Everything else (os.system, builtins.eval, ...) is refused where it is named, so that a
+// file naming it never loads, even though nothing here would ever call it.
+bool allowed_global(std::string_view module, std::string_view name) {
+  static constexpr std::string_view torch_names[] = {
+      "FloatStorage", "HalfStorage", "DoubleStorage", "BFloat16Storage", "LongStorage", "IntStorage",
+      "ShortStorage", "CharStorage", "ByteStorage",   "BoolStorage",     "float32",     "float16",
+      "float64",      "bfloat16",    "int64",         "int32",           "int16",       "int8",
+      "uint8",        "bool",        "device"};
+  static constexpr std::string_view rebuilds[] = {"_rebuild_tensor_v2", "_rebuild_parameter",
+                                                  "_rebuild_parameter_with_state"};
+  const auto in = [&](const auto& names) {
+    return std::find(std::begin(names), std::end(names), name) != std::end(names);
+  };
+  return (module == "torch" && in(torch_names)) || (module == "torch._utils" && in(rebuilds)) ||
+         (module == "collections" && name == "OrderedDict") || (module == "argparse" && name == "Namespace");
+}
+
 }  // namespace
 
 const char* Value::describe() const {
@@ -217,6 +236,39 @@ class Unpickler {
     if (!l) fail(std::string("appends to ") + list_value.describe() + ", expected a list");
     adopt(list_value, *item);
     l->items.push_back(std::move(item));
+  }
+
+  // The str keys of the dicts being filled, outermost first ("extra.b"), or empty at the root:
+  // a key is open when it is the last value of its stretch of the stack (its value is not begun)
+  // or the last but one with a MARK after it (its value is still being filled). The stretches
+  // are split by the marks; a key belongs to the dict just below its MARK (SETITEMS), or, with
+  // no MARK between them, to the dict just before it (SETITEM).
+  std::string open_entry() const {
+    std::string path;
+    std::size_t m = 0;  // marks_[m] is the first mark after position i
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
+      while (m < marks_.size() && marks_[m] <= i) ++m;
+      const auto* key = stack_[i]->get_if<String>();
+      if (!key) continue;
+      const std::size_t begin = m == 0 ? 0 : marks_[m - 1];
+      const bool marked_after = m < marks_.size();
+      const std::size_t end = marked_after ? marks_[m] : stack_.size();
+      const bool open = i + 1 == end || (i + 2 == end && marked_after);
+      const bool setitems = begin > 0 && (i - begin) % 2 == 0 && stack_[begin - 1]->get_if<Dict>();
+      const bool setitem = i > begin && stack_[i - 1]->get_if<Dict>();
+      if (open && (setitems || setitem)) path += (path.empty() ? "" : ".") + key->text;
+    }
+    return path;
+  }
+  void push_global(std::string module, std::string name) {
+    if (!allowed_global(module, name)) {
+      const std::string entry = open_entry();
+      const std::string where = entry.empty() ? " at the root" : " in entry '" + entry + "'";
+      fail("refuses the global " + module + "." + name + where +
+           "; a checkpoint may name only torch's storages, tensor rebuilds, dtypes and device, "
+           "collections.OrderedDict and argparse.Namespace");
+    }
+    push(Global{std::move(module), std::move(name)});
   }
 
   const Global& global_of(const Value& v, const char* role) {
@@ -407,7 +459,7 @@ class Unpickler {
       case 'c': {
         auto module = line();
         auto name = line();
-        push(Global{std::move(module), std::move(name)});
+        push_global(std::move(module), std::move(name));
         break;
       }
       case 0x93: {
@@ -416,7 +468,7 @@ class Unpickler {
         const auto* n = name->get_if<String>();
         const auto* m = module->get_if<String>();
         if (!n || !m) fail("module and name must be str");
-        push(Global{m->text, n->text});
+        push_global(m->text, n->text);
         break;
       }
       case 'R': {

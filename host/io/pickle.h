@@ -2,8 +2,11 @@
 // A strict unpickler for the subset of pickle that torch.save writes (protocol 2, plus the
 // protocol 3-4 opcodes for bytes, FRAME, MEMOIZE and STACK_GLOBAL). Python values become
 // Values; torch's persistent storage ids and tensor rebuild calls become Storage and TensorRef;
-// collections.OrderedDict becomes a Dict; any other class or function call (argparse.Namespace,
-// torch.device, ...) is kept as an opaque Object so that unknown entries never fail a load.
+// collections.OrderedDict becomes a Dict. A GLOBAL or STACK_GLOBAL may name only an allow-list
+// (torch's storage classes, tensor rebuilds, dtypes and device, collections.OrderedDict,
+// argparse.Namespace); any other global (os.system, builtins.eval, ...) fails the load where it
+// is named, with the dict entry it sits in. Calls of the allowed classes that have no meaning
+// here (argparse.Namespace, torch.device) are kept as opaque Objects, never run.
 // Recursive structures (a list that contains itself) are rejected.
 #include <cstdint>
 #include <memory>

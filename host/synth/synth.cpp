@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host/io/file.h"
+#include "host/io/json_fields.h"
 #include "host/synth/layout.h"
 #include "host/synth/mesh_area.h"
 #include "host/synth/ply.h"
@@ -50,12 +51,7 @@ SceneReport write_mesh_scene(const std::filesystem::path& out, const std::filesy
   if (gt) {
     const auto bytes = io::read_file(*gt);
     gt_text.assign(bytes.begin(), bytes.end());
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(gt_text);
-    } catch (const nlohmann::json::exception& e) {
-      throw rt::Error(gt->string() + ": not valid JSON: " + e.what());
-    }
+    nlohmann::json j = io::parse_json(gt_text, gt->string());
     if (!j.is_object() || !j.contains("objects") || !j["objects"].is_array())
       throw rt::Error(gt->string() + ": expected an object with an \"objects\" array (GT.json)");
     if (j.contains("scene")) {

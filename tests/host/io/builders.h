@@ -155,7 +155,7 @@ struct PickleBuilder {
     put_le(b, v, n);
     return *this;
   }
-  PickleBuilder& proto() { return raw({0x80, 2}); }
+  PickleBuilder& proto() { return op(0x80).op(2); }  // (raw() on an empty vector trips GCC 12 -Wnonnull)
   PickleBuilder& str(std::string_view s) {  // BINUNICODE
     op('X').le(s.size(), 4);
     b.insert(b.end(), s.begin(), s.end());
@@ -188,6 +188,21 @@ struct PickleBuilder {
     return b;
   }
 };
+
+// A copy of the torch.save archive `zip` whose root dict gets one more entry: `entry` (a key and
+// a value) and SETITEM, put before the pickle's STOP. `at` is the entry's offset in the pickle.
+inline ZipBuilder with_root_entry(const io::ZipArchive& zip, const PickleBuilder& entry, std::size_t* at = nullptr) {
+  ZipBuilder b = ZipBuilder::copy_of(zip);
+  for (auto& item : b.items) {
+    if (!item.name.ends_with("/data.pkl")) continue;
+    EXPECT_EQ(item.data.back(), '.');
+    item.data.pop_back();
+    if (at) *at = item.data.size();
+    item.data.insert(item.data.end(), entry.b.begin(), entry.b.end());
+    item.data.insert(item.data.end(), {'s', '.'});
+  }
+  return b;
+}
 
 // The fixture directory, or empty when ODAM_IO_FIXTURES is not set (outside ctest).
 inline std::filesystem::path io_fixtures() {

@@ -235,6 +235,32 @@ TEST(Checkpoint, HandBuiltPthErrors) {
             empty_path.string() + ": no tensor 'x': the checkpoint holds no tensors");
 }
 
+// The bundled models name only allowed globals (argparse.Namespace among them, under "args").
+TEST(Checkpoint, BundledModelsLoad) {
+  for (const char* name : {"detector.pth", "associator.pth"}) {
+    const Checkpoint ck = read_checkpoint(std::filesystem::path(ODAM_SOURCE_DIR) / "assets" / name);
+    EXPECT_GT(ck.size(), 50u) << name;
+  }
+}
+
+// The issue's reproduction: the bundled detector with an extra root entry "evil": os.system(...).
+TEST(Checkpoint, RefusesADangerousGlobalInTheBundledDetector) {
+  const auto zip = io::ZipArchive::open(std::filesystem::path(ODAM_SOURCE_DIR) / "assets/detector.pth");
+  PickleBuilder evil;
+  evil.str("evil").global("os", "system").str("touch PWNED").op(0x85).op('R');
+  std::size_t at = 0;
+  const ScratchDir scratch;
+  const auto path = scratch.write("evil.pth", with_root_entry(zip, evil, &at).build());
+  at += 9;  // after BINUNICODE "evil"
+  std::string pkl;
+  for (const auto& e : zip.entries())
+    if (e.name.ends_with("/data.pkl")) pkl = e.name;
+  EXPECT_EQ(error_reading(path), path.string() + ": " + pkl + ": GLOBAL at offset " + std::to_string(at) +
+                                     ": refuses the global os.system in entry 'evil'; a checkpoint may name only "
+                                     "torch's storages, tensor rebuilds, dtypes and device, collections.OrderedDict "
+                                     "and argparse.Namespace");
+}
+
 Bytes safetensors(const std::string& header, const Bytes& data) {
   Bytes b;
   put_le(b, header.size(), 8);
@@ -267,7 +293,7 @@ TEST(Checkpoint, SafetensorsErrors) {
   EXPECT_EQ(error_reading(bf16), bf16.string() + ": key 'a' has unsupported dtype BF16; expected F32, F16 or I64");
 
   const auto json = write("json.safetensors", safetensors(R"({"a":)", eight));
-  EXPECT_EQ(error_reading(json).rfind(json.string() + ": safetensors header is not valid JSON: ", 0), 0u);
+  EXPECT_EQ(error_reading(json).rfind(json.string() + ": safetensors header: not valid JSON: ", 0), 0u);
 
   Bytes huge;
   put_le(huge, 1000, 8);
@@ -276,6 +302,32 @@ TEST(Checkpoint, SafetensorsErrors) {
             header.string() + ": safetensors header of 1000 bytes runs past the end of the file (8 bytes)");
   const auto tiny = write("tiny.safetensors", {1, 2});
   EXPECT_EQ(error_reading(tiny), tiny.string() + ": not a safetensors file (shorter than its 8-byte header length)");
+}
+
+// An empty tensor, alone in a file with no data bytes: its values are copied from nowhere.
+TEST(Checkpoint, SafetensorsEmptyTensor) {
+  const ScratchDir scratch;
+  const auto path =
+      scratch.write("empty.safetensors", safetensors(R"({"e":{"dtype":"F32","shape":[0,4],"data_offsets":[0,0]}})",
+                                                     {}));
+  const Checkpoint ck = read_checkpoint(path);
+  EXPECT_EQ(ck.tensor("e").shape(), (std::vector<std::int64_t>{0, 4}));
+  EXPECT_TRUE(ck.tensor("e").f32().empty());
+}
+
+// The issue's header: a shape nested 100,000 deep, which overflowed the stack.
+TEST(Checkpoint, SafetensorsDeepNestingIsRefused) {
+  const ScratchDir scratch;
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const auto header = [](const std::string& shape) {
+    return safetensors(R"({"w":{"dtype":"F32","shape":)" + shape + R"(,"data_offsets":[0,64]}})", Bytes(64));
+  };
+  const auto path = scratch.write("deep.safetensors", header(deep));
+  EXPECT_EQ(error_reading(path), path.string() + ": safetensors header: JSON nests deeper than 100 levels");
+  // 100 levels in all are fine (the header object is the first).
+  const std::string ok = std::string(98, '[') + std::string(98, ']');
+  const auto shallow = scratch.write("shallow.safetensors", header(ok));
+  EXPECT_NE(error_reading(shallow).find("key 'w': shape [[[["), std::string::npos);
 }
 
 // Every prefix and every byte flip of the real files reads or fails with rt::Error; so does

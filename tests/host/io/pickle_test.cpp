@@ -78,7 +78,7 @@ TEST(Pickle, ScalarsStringsAndContainers) {
   EXPECT_EQ(g->module + "." + g->name, "torch.float16");
 }
 
-TEST(Pickle, UnknownClassesBecomeOpaqueObjects) {
+TEST(Pickle, AllowedClassesBecomeOpaqueObjects) {
   // argparse.Namespace(lr=1e-4, name='x') and torch.device('cpu'), as protocol 2 writes them.
   PickleBuilder p;
   p.proto().op('(').str("args").global("argparse", "Namespace").op(')').op(0x81);
@@ -94,6 +94,49 @@ TEST(Pickle, UnknownClassesBecomeOpaqueObjects) {
   EXPECT_EQ(device.type.name, "device");
   ASSERT_EQ(device.args.size(), 1u);
   EXPECT_EQ(device.args[0]->as_str(), "cpu");
+}
+
+// A global outside the allow-list fails the load at the GLOBAL or STACK_GLOBAL that names it, so
+// it is never called, built or kept; the message names the global and the entry it sits in.
+TEST(Pickle, RefusesEveryGlobalOutsideTheAllowList) {
+  const std::string rule =
+      "; a checkpoint may name only torch's storages, tensor rebuilds, dtypes and device, "
+      "collections.OrderedDict and argparse.Namespace";
+  for (const auto& [module, name] : std::vector<std::pair<std::string, std::string>>{
+           {"os", "system"}, {"posix", "system"}, {"builtins", "eval"}, {"subprocess", "Popen"}}) {
+    const std::string global = module + "." + name;
+    SCOPED_TRACE(global);
+    // The whole pickle is the call: os.system('touch PWNED').
+    PickleBuilder root;
+    root.proto().global(module, name).str("touch PWNED").op(0x85).op('R');
+    EXPECT_EQ(error_of(root.stop()), "t.pkl: GLOBAL at offset 2: refuses the global " + global + " at the root" + rule);
+
+    // {"model": {}, "evil": <call>} as SETITEMS writes it; 24 is the GLOBAL's offset.
+    PickleBuilder entry;
+    entry.proto().op('}').op('(').str("model").op('}').str("evil").global(module, name).str("x").op(0x85).op('R');
+    EXPECT_EQ(error_of(entry.op('u').stop()),
+              "t.pkl: GLOBAL at offset 24: refuses the global " + global + " in entry 'evil'" + rule);
+
+    // {"evil": <call>} with one SETITEM, the form the reproduction appends.
+    PickleBuilder single;
+    single.proto().op('}').str("evil").global(module, name).str("x").op(0x85).op('R');
+    EXPECT_EQ(error_of(single.op('s').stop()),
+              "t.pkl: GLOBAL at offset 12: refuses the global " + global + " in entry 'evil'" + rule);
+
+    // Deep inside: {"epoch": 1, "extra": OrderedDict(b=[1, <call>])}, by STACK_GLOBAL.
+    PickleBuilder nested;
+    nested.proto().op('}').op('(').str("epoch").int1(1).str("extra");
+    nested.global("collections", "OrderedDict").op(')').op('R').op('(').str("b").op(']').op('(').int1(1);
+    const std::size_t at = nested.b.size() + 2 * 5 + module.size() + name.size();  // after both BINUNICODEs
+    nested.str(module).str(name).op(0x93).str("x").op(0x85).op('R').op('e').op('u').op('u');
+    EXPECT_EQ(error_of(nested.stop()), "t.pkl: STACK_GLOBAL at offset " + std::to_string(at) +
+                                           ": refuses the global " + global + " in entry 'extra.b'" + rule);
+
+    // Not even as an inert name (a storage type, a class that is only built).
+    PickleBuilder as_type;
+    as_type.proto().op('}').str("s").op('(').str("storage").global(module, name);
+    EXPECT_NE(error_of(as_type.stop()).find("refuses the global " + global + " in entry 's'"), std::string::npos);
+  }
 }
 
 TEST(Pickle, TensorRebuildsAndOrderedDicts) {
