@@ -95,11 +95,21 @@ detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
   image.rgb.assign(size_t(image.width) * image.height * 3, 255);
   cv::Mat m = as_mat(image);
   // x to the right, y up (north-up), legend strip at the bottom.
+  // Clamped, so that no coordinate, however far, overflows an int.
+  const auto to_px = [](double v) { return int(std::lround(std::clamp(v, -1e6, 1e6))); };
   const auto px = [&](double x, double y) {
-    return cv::Point(int(std::lround((x - lo.x()) * scale)), int(std::lround((hi.y() - y) * scale)));
+    return cv::Point(to_px((x - lo.x()) * scale), to_px((hi.y() - y) * scale));
   };
-  for (double g = std::ceil(lo.x()); g <= hi.x(); g += 1) cv::line(m, px(g, lo.y()), px(g, hi.y()), {225, 225, 225});
-  for (double g = std::ceil(lo.y()); g <= hi.y(); g += 1) cv::line(m, px(lo.x(), g), px(hi.x(), g), {225, 225, 225});
+  // A 1 m grid, coarser by powers of ten while its lines would fall closer than 8 px: the picture,
+  // not the metres, bounds the count (a far object once made it 10^16 lines).
+  double step = 1;
+  while (step * scale < 8 && step < 1e300) step *= 10;
+  const auto grid = [&](double from, double to, const auto& draw) {
+    const double first = std::ceil(from / step);
+    for (int i = 0; i <= size / 8 + 1 && (first + i) * step <= to; ++i) draw((first + i) * step);
+  };
+  grid(lo.x(), hi.x(), [&](double g) { cv::line(m, px(g, lo.y()), px(g, hi.y()), {225, 225, 225}); });
+  grid(lo.y(), hi.y(), [&](double g) { cv::line(m, px(lo.x(), g), px(hi.x(), g), {225, 225, 225}); });
   const auto footprint = [&](const eval::Box3D& b) {
     const auto c = eval::box_corners(b);
     return std::vector<cv::Point>{px(c[0].x(), c[0].y()), px(c[1].x(), c[1].y()), px(c[3].x(), c[3].y()),

@@ -30,7 +30,8 @@ struct TopdownInput {
   std::span<const ObjectView> ground_truth;  // outlines in grey (class_id ignored)
   std::span<const Eigen::Vector3d> camera_path;  // world positions, drawn as a polyline
 };
-// North-up plot of the xy plane, 1 m grid, a class legend; `size` px on the longer side.
+// North-up plot of the xy plane, a class legend; `size` px on the longer side. The grid is 1 m,
+// or 10 m, 100 m, ... when a plot that large would put its lines closer than 8 px.
 detector::RgbImage draw_topdown(const TopdownInput& in, int size = 800);
 
 // Throws rt::Error naming the file when the extension is unknown or the write fails.

@@ -57,6 +57,28 @@ TEST(Drawing, TopdownFillsFootprintsInTheClassColour) {
   EXPECT_GE(gap[0], 220);
 }
 
+// Issue 26: an object 1e8 m away (or a camera 1e16 m away) once drew a line per metre. The grid
+// coarsens by powers of ten until its lines are at least 8 px apart.
+TEST(Drawing, TopdownGridIsBoundedByThePicture) {
+  const std::vector<ObjectView> objects = {{{{0, 0, 0.5}, {1, 1, 1}, 0}, 1, 1},
+                                           {{{1e8, 0, 0.5}, {1, 1, 1}, 0}, 6, 2},
+                                           {{{0, 1e8, 0.5}, {1, 1, 1}, 0}, 6, 3}};
+  const detector::RgbImage im = draw_topdown({objects, {}, {}}, 800);
+  ASSERT_EQ(im.width, 800u);
+  // 1e8 + 2 m on 799 px is 7.99 px per 1e6 m, so the lines fall every 1e7 m, 79.9 px apart: 11
+  // of them across row 40, which lies between two horizontal lines and away from the objects.
+  std::vector<int> grey;
+  for (int x = 0; x < int(im.width); ++x)
+    if (pixel(im, x, 40) == (eval::Rgb{225, 225, 225})) grey.push_back(x);
+  ASSERT_EQ(grey.size(), 11u);
+  for (size_t i = 1; i < grey.size(); ++i) {
+    EXPECT_GE(grey[i] - grey[i - 1], 79) << grey[i];
+    EXPECT_LE(grey[i] - grey[i - 1], 80) << grey[i];
+  }
+  const std::vector<Eigen::Vector3d> path = {{0, 0, 1}, {1e16, 0, 1}};
+  EXPECT_GE(draw_topdown({objects, {}, path}, 800).width, 799u);  // drawn, in a moment
+}
+
 class DrawingFiles : public test::ScratchDirTest {};
 
 TEST_F(DrawingFiles, PngRoundTripsAndBadNamesAreRejected) {
