@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "host/detector/intrinsics.h"
 #include "host/io/axis_alignment.h"
+#include "host/io/image_header.h"
 #include "host/io/matrix_text.h"
 #include "host/io/sens_file.h"
 #include "runtime/error.h"
@@ -63,9 +66,26 @@ fs::path alignment_file(const fs::path& dir, const std::string& scene, Eigen::Ma
 
 cv::Mat decode(const fs::path& path, int flags, const char* what) {
   if (!fs::is_regular_file(path)) throw rt::Error(path.string() + ": no such " + std::string(what));
+  read_image_header(path);  // refuses a huge declared size before OpenCV allocates it
   cv::Mat m = cv::imread(path.string(), flags);
   if (m.empty()) throw rt::Error(path.string() + ": not an image OpenCV can decode");
   return m;
+}
+
+// A pinhole K that can project: finite, with focal lengths and a principal point of sane
+// magnitude in pixels (NaN or 1e-300 gave an empty map and null centres).
+void check_intrinsics(const Eigen::Matrix3d& k, const fs::path& file) {
+  const auto fail = [&](const std::string& why) { throw rt::Error(file.string() + ": " + why); };
+  const auto text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  if (!k.allFinite()) fail("K holds inf or NaN, expected finite intrinsics");
+  for (const auto& [name, f] : {std::pair{"fx", k(0, 0)}, std::pair{"fy", k(1, 1)}})
+    if (!(f >= 1 && f <= 1e6)) fail(std::string(name) + " is " + text(f) + ", expected 1 to 1e6 pixels");
+  for (const auto& [name, c] : {std::pair{"cx", k(0, 2)}, std::pair{"cy", k(1, 2)}, std::pair{"the skew", k(0, 1)}})
+    if (std::abs(c) > 1e6) fail(std::string(name) + " is " + text(c) + ", expected at most 1e6 pixels");
 }
 
 // `p` itself when it is a .sens file; the one .sens in the folder `p` when it has no color/;
@@ -107,6 +127,7 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
   total_ = colour.size();
   axis_alignment_file_ = alignment_file(dir, name(), axis_alignment_);
   k_ = detector::read_intrinsics(dir / "intrinsic" / "intrinsic_color.txt");
+  check_intrinsics(k_, dir / "intrinsic" / "intrinsic_color.txt");
 
   size_t valid = 0;
   for (const auto& [id, path] : colour) {
@@ -130,9 +151,26 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
   if (frames_.empty())
     throw rt::Error(dir.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
                     std::to_string(total_) + " poses hold inf or NaN)");
+  first_declared_ = read_image_header(frames_.front().color);
   const cv::Mat first = decode(frames_.front().color, cv::IMREAD_COLOR, "colour image");
   width_ = uint32_t(first.cols);
   height_ = uint32_t(first.rows);
+  // Every frame's header now, so that a broken or odd-sized frame stops the run before it
+  // starts rather than after its outputs are half made.
+  for (const SequenceFrame& f : frames_) check_header(f.color);
+}
+
+namespace {
+rt::Error wrong_size(const fs::path& path, uint32_t w, uint32_t h, uint32_t want_w, uint32_t want_h) {
+  return rt::Error(path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) + ", expected " +
+                   std::to_string(want_w) + "x" + std::to_string(want_h) + " like the first frame");
+}
+}  // namespace
+
+void Sequence::check_header(const fs::path& color) const {
+  const ImageSize declared = read_image_header(color);
+  if (declared.width != first_declared_.width || declared.height != first_declared_.height)
+    throw wrong_size(color, declared.width, declared.height, first_declared_.width, first_declared_.height);
 }
 
 std::string Sequence::name() const {
@@ -150,10 +188,11 @@ detector::RgbImage Sequence::load_rgb(size_t k) const {
     return image;
   }
   const fs::path& path = frames_.at(k).color;
+  check_header(path);  // again: the file may have changed since, and must not be decoded if huge
   detector::RgbImage image = detector::load_rgb(path);
+  // The decoded size can differ from the header's, as OpenCV applies a JPEG's EXIF rotation.
   if (image.width != width_ || image.height != height_)
-    throw rt::Error(path.string() + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                    ", expected " + std::to_string(width_) + "x" + std::to_string(height_) + " like the first frame");
+    throw wrong_size(path, image.width, image.height, width_, height_);
   return image;
 }
 

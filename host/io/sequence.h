@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "host/detector/preprocess.h"
+#include "host/io/image_header.h"
 
 namespace odam::io {
 
@@ -40,9 +41,11 @@ struct InstanceImage {
 
 class Sequence {
  public:
-  // Reads the layout, every pose and the intrinsics, and decodes the first selected colour
-  // image for the image size. Throws rt::Error naming the file (and line) on anything missing
-  // or malformed, or when no frame is left.
+  // Reads the layout, every pose and the intrinsics, decodes the first selected colour image
+  // for the image size, and reads every selected frame's header (io/image_header.h). Throws
+  // rt::Error naming the file (and line) on anything missing or malformed (non-finite or absurd
+  // intrinsics, a frame that is not a PNG or JPEG, or whose header gives another size than the
+  // first frame's), or when no frame is left.
   // `dir` may also be a ScanNet .sens file, or a folder holding one and no color/: its frames,
   // poses and colour intrinsics are read from it in place (io/sens_file.h), frame i of the
   // file being frame id i, and its folder holds the optional alignment and gt/ as above.
@@ -63,7 +66,8 @@ class Sequence {
   size_t skipped_invalid() const { return skipped_; }  // of those, with an inf/NaN pose
 
   // Frame k's colour image in RGB order, as detector::preprocess takes it. Throws rt::Error
-  // when it cannot be decoded or its size differs from the first frame's.
+  // when it cannot be decoded or its size differs from the first frame's (checked in the
+  // header before decoding).
   detector::RgbImage load_rgb(size_t k) const;
 
   bool has_gt_objects() const;  // gt/objects.json exists
@@ -75,9 +79,13 @@ class Sequence {
   InstanceImage load_instances(size_t k) const;
 
  private:
+  // Throws unless the header of `color` gives the first frame's size.
+  void check_header(const std::filesystem::path& color) const;
+
   std::filesystem::path dir_;
   Eigen::Matrix3d k_;
   uint32_t width_ = 0, height_ = 0;
+  ImageSize first_declared_;  // the first frame's size as its header gives it
   Eigen::Matrix4d axis_alignment_ = Eigen::Matrix4d::Identity();
   std::filesystem::path axis_alignment_file_;
   std::vector<SequenceFrame> frames_;

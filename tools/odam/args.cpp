@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 #include "tools/odam/cli.h"
 
@@ -29,6 +30,15 @@ uint32_t Args::get_positive(const std::string& k, uint32_t fallback) const {
   const int v = get_int(k, int(fallback));
   if (v < 1) throw std::invalid_argument("--" + k + " expects a positive integer");
   return uint32_t(v);
+}
+
+int Args::get_int_in(const std::string& k, int fallback, int lo, int hi) const {
+  if (!has(k)) return fallback;
+  const int v = get_int(k, fallback);
+  if (v < lo || v > hi)
+    throw std::invalid_argument("--" + k + " expects an integer from " + std::to_string(lo) + " to " +
+                                std::to_string(hi) + ", got " + std::to_string(v));
+  return v;
 }
 
 double Args::get_real(const std::string& k, double fallback, double lo, double hi, const char* range) const {

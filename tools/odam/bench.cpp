@@ -164,6 +164,12 @@ int cmd_bench(const std::vector<std::string>& argv) {
   const Args a = parse(argv, {"help", "quick", "fp16", "losses"}, {"device", "repeat", "weights", "config", "python"});
   const std::string what = a.positional.size() == 1 ? a.positional[0] : "";
   if (a.has("help") || (what != "kernels" && what != "associate" && what != "fit")) {
+    if (!a.has("help")) {
+      std::string got = "nothing";
+      for (size_t i = 0; i < a.positional.size(); ++i) got = (i ? got + " " : "'") + a.positional[i];
+      if (!a.positional.empty()) got += "'";
+      std::fprintf(stderr, "odam bench: expected kernels, associate or fit, got %s (usage on stdout)\n", got.c_str());
+    }
     std::printf("usage: odam bench kernels [--device NAME|INDEX] [--repeat N] [--quick] [--fp16]\n"
                 "GFLOP/s of gemm, conv and attention at DETR-R50 shapes (800x1071 input) on the device, beside\n"
                 "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes;\n"

@@ -17,6 +17,10 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
 
+// The largest --short-side / --max-size: DETR's released input is 800 / 1333, and a side of
+// 100000 asked the device for 22.5 GB.
+constexpr int kMaxDetectorInputSide = 2048;
+
 // --name value / --flag options and positional arguments, checked against what a verb knows.
 struct Args {
   std::map<std::string, std::string> options;
@@ -26,6 +30,10 @@ struct Args {
   int get_int(const std::string& k, int fallback) const;
   // get_int, and std::invalid_argument unless the value is at least 1.
   uint32_t get_positive(const std::string& k, uint32_t fallback) const;
+  // get_int, and std::invalid_argument "--k expects an integer from lo to hi" when the given
+  // value lies outside [lo, hi] (the fallback is not checked): for counts and sizes where a typo
+  // would otherwise allocate gigabytes or run for hours.
+  int get_int_in(const std::string& k, int fallback, int lo, int hi) const;
   // A real number in [lo, hi], else std::invalid_argument "--k expects <range>, got '...'".
   double get_real(const std::string& k, double fallback, double lo, double hi, const char* range) const;
 };

@@ -9,6 +9,7 @@
 #include "host/detector/output_files.h"
 #include "host/detector/preprocess.h"
 #include "host/io/checkpoint.h"
+#include "host/io/image_header.h"
 #include "runtime/device.h"
 #include "tools/odam/cli.h"
 
@@ -36,13 +37,14 @@ int cmd_detect(const std::vector<std::string>& argv) {
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
   if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
   if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
+  io::read_image_header(a.get("image"));  // a huge declared size is refused before decoding
   const detector::RgbImage image = detector::load_rgb(a.get("image"));
   const Eigen::Matrix3d k = a.has("intrinsics") ? detector::read_intrinsics(a.get("intrinsics"))
                                                 : detector::default_intrinsics(image.width, image.height);
   const io::Checkpoint ckpt = io::read_checkpoint(a.get("weights"));
   const detector::CheckpointMeta meta = detector::read_meta(ckpt);
-  const uint32_t short_side = a.get_positive("short-side", meta.short_side);
-  const uint32_t max_size = a.get_positive("max-size", meta.max_size);
+  const uint32_t short_side = uint32_t(a.get_int_in("short-side", int(meta.short_side), 1, kMaxDetectorInputSide));
+  const uint32_t max_size = uint32_t(a.get_int_in("max-size", int(meta.max_size), 1, kMaxDetectorInputSide));
   rt::DeviceOptions o;
   o.device = a.get("device");
   rt::Device dev(o);

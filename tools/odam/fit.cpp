@@ -19,6 +19,10 @@ int cmd_fit(const std::vector<std::string>& argv) {
                        {"input", "representation", "prior", "loss", "iterations", "points", "prior-file", "ply",
                         "box-sigma", "anchor", "anchor-size-rel"});
   if (a.has("help") || !a.has("input") || !a.positional.empty()) {
+    if (!a.has("help"))
+      std::fprintf(stderr, "odam fit: %s (usage on stdout)\n",
+                   a.positional.empty() ? "--input OBS.json is required"
+                                        : ("unexpected argument '" + a.positional[0] + "'").c_str());
     std::printf(
         "usage: odam fit --input OBS.json [--representation superquadric|cuboid|ellipsoid] [--prior paper|released|none]\n"
         "                [--loss robust|gaussian|l1] [--box-sigma PX] [--anchor none|detections [--anchor-size-rel R]]\n"
@@ -30,11 +34,9 @@ int cmd_fit(const std::vector<std::string>& argv) {
     return a.has("help") ? kExitOk : kExitBadInput;
   }
   backend::FitOptions o = fit_options(a);
-  o.iterations = a.get_int("iterations", o.iterations);
-  o.points = a.get_int("points", o.points);
+  o.iterations = a.get_int_in("iterations", o.iterations, 1, 10000);
+  o.points = a.get_int_in("points", o.points, 4, 100000);
   o.full_rotation = a.has("full-rotation");
-  if (o.iterations < 1) throw std::invalid_argument("--iterations expects a positive integer");
-  if (o.points < 4) throw std::invalid_argument("--points expects an integer >= 4");
 
   const backend::FitInput in = backend::read_fit_input(a.get("input"));
   const backend::ScalePrior prior = o.prior == backend::PriorKind::None

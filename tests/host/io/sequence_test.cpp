@@ -143,9 +143,14 @@ TEST_F(SequenceReader, JpegFramesAndTheirSizeCheck) {
   s.color("1.jpg", 30, 24);
   s.pose("0", Eigen::Matrix4d::Identity());
   s.pose("1", Eigen::Matrix4d::Identity());
+  // Every frame's header is read when the sequence opens, before any frame is processed.
+  EXPECT_EQ(error_of([&] { Sequence seq(s.dir()); }),
+            (s.dir() / "color/1.jpg").string() + ": 30x24, expected 32x24 like the first frame");
+  s.color("1.jpg", 32, 24);
   const Sequence seq(s.dir());
   EXPECT_EQ(seq.width(), 32u);
   EXPECT_EQ(seq.load_rgb(0).width, 32u);
+  s.color("1.jpg", 30, 24);  // changed after opening: still refused before decoding
   EXPECT_EQ(error_of([&] { seq.load_rgb(1); }),
             (s.dir() / "color/1.jpg").string() + ": 30x24, expected 32x24 like the first frame");
 }
@@ -184,7 +189,26 @@ TEST_F(SequenceReader, MalformedInputNamesTheFileAndLine) {
 
   std::filesystem::remove(s.dir() / "intrinsic/intrinsic_color.txt");
   expect(p + "/intrinsic/intrinsic_color.txt: cannot open the intrinsics file");
+  // Issue 26: intrinsics that cannot project (they once gave an empty map and null centres).
+  const std::string k_file = p + "/intrinsic/intrinsic_color.txt: ";
+  s.text("intrinsic/intrinsic_color.txt", "500 0 nan\n0 510 240\n0 0 1\n");
+  expect(k_file + "K holds inf or NaN, expected finite intrinsics");
+  s.text("intrinsic/intrinsic_color.txt", "500 0 320\n0 inf 240\n0 0 1\n");
+  expect(k_file + "K holds inf or NaN, expected finite intrinsics");
+  s.text("intrinsic/intrinsic_color.txt", "1e-300 0 320\n0 510 240\n0 0 1\n");
+  expect(k_file + "fx is 1e-300, expected 1 to 1e6 pixels");
+  s.text("intrinsic/intrinsic_color.txt", "500 0 320\n0 1e9 240\n0 0 1\n");
+  expect(k_file + "fy is 1e+09, expected 1 to 1e6 pixels");
+  s.text("intrinsic/intrinsic_color.txt", "500 0 320\n0 510 -1e300\n0 0 1\n");
+  expect(k_file + "cy is -1e+300, expected at most 1e6 pixels");
   s.intrinsics(k_640());
+
+  // A frame that is no image, or whose header gives another size, stops the sequence at once.
+  s.text("color/1.png", "x\n");
+  expect(p + "/color/1.png: not a PNG or JPEG image");
+  s.color("1.png", 64, 40);
+  expect(p + "/color/1.png: 64x40, expected 64x48 like the first frame");
+  s.color("1.png", 64, 48);
 
   const std::string inf = "inf 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n";
   s.text("pose/0.txt", inf);

@@ -1,0 +1,70 @@
+// The size in a PNG's or JPEG's header against the size OpenCV wrote, and the refusals of what
+// is not one, is cut short, or declares more pixels than the limit (issue 26).
+#include "host/io/image_header.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/host/io/builders.h"
+#include "tests/support/scratch_dir.h"
+
+namespace odam::io {
+namespace {
+
+class ImageHeader : public test::ScratchDirTest {
+ protected:
+  std::filesystem::path image(const std::string& name, int width, int height, const std::vector<int>& params = {}) {
+    const auto path = dir() / name;
+    cv::imwrite(path.string(), cv::Mat(height, width, CV_8UC3, cv::Scalar(10, 200, 30)), params);
+    return path;
+  }
+  std::filesystem::path bytes(const std::string& name, const test::Bytes& b) {
+    return write(name, std::string(b.begin(), b.end()));
+  }
+  // A PNG signature and IHDR chunk declaring width x height (the rest of the file missing).
+  static test::Bytes png_header(std::uint32_t width, std::uint32_t height) {
+    test::Bytes b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+    for (const std::uint32_t v : {width, height})
+      for (int s = 24; s >= 0; s -= 8) b.push_back(std::uint8_t(v >> s));
+    b.insert(b.end(), {8, 2, 0, 0, 0});
+    return b;
+  }
+};
+
+TEST_F(ImageHeader, ReadsTheSizeOpenCvWrote) {
+  for (const auto& [name, params] : std::vector<std::pair<std::string, std::vector<int>>>{
+           {"a.png", {}},
+           {"a.jpg", {}},
+           {"progressive.jpg", {cv::IMWRITE_JPEG_PROGRESSIVE, 1}},
+           {"b.jpeg", {cv::IMWRITE_JPEG_QUALITY, 20}}}) {
+    const ImageSize s = read_image_header(image(name, 37, 21, params));
+    EXPECT_EQ(s.width, 37u) << name;
+    EXPECT_EQ(s.height, 21u) << name;
+  }
+}
+
+TEST_F(ImageHeader, RefusesHugeTruncatedAndForeignFiles) {
+  const auto error = [](const std::filesystem::path& p) { return test::error_of([&] { read_image_header(p); }); };
+  const auto huge = bytes("huge.png", png_header(100000, 100000));
+  EXPECT_EQ(error(huge),
+            huge.string() + ": the header declares 100000x100000 pixels, more than the limit of 64 megapixels");
+  const auto big = bytes("big.png", png_header(20000, 20000));
+  EXPECT_NE(error(big).find("declares 20000x20000 pixels"), std::string::npos);
+  EXPECT_EQ(read_image_header(bytes("fine.png", png_header(8000, 8000))).width, 8000u);  // 64 M, the limit
+  const auto empty = bytes("empty.png", png_header(0, 10));
+  EXPECT_EQ(error(empty), empty.string() + ": the header declares an empty 0x10 image");
+
+  const auto text = write("x.jpg", "x\n");
+  EXPECT_EQ(error(text), text.string() + ": not a PNG or JPEG image");
+  const test::Bytes jpeg = io::read_file(image("whole.jpg", 16, 16));
+  const auto cut = bytes("cut.jpg", test::Bytes(jpeg.begin(), jpeg.begin() + 30));
+  EXPECT_EQ(error(cut), cut.string() + ": the file ends inside its header (truncated image?)");
+  const test::Bytes png = png_header(4, 4);
+  const auto cut_png = bytes("cut.png", test::Bytes(png.begin(), png.begin() + 18));
+  EXPECT_EQ(error(cut_png), cut_png.string() + ": the file ends inside its header (truncated image?)");
+  EXPECT_EQ(error(dir() / "none.png"), (dir() / "none.png").string() + ": no such image file");
+}
+
+}  // namespace
+}  // namespace odam::io
