@@ -50,7 +50,7 @@ Evaluation evaluate(std::span<const Prediction> pred, std::span<const GroundTrut
                     Protocol protocol) {
   Evaluation e;
   e.threshold = threshold;
-  e.matched.assign(pred.size(), -1);
+  e.taken_by.assign(gt.size(), -1);
 
   // Ground-truth indices in file order, per (scene, class).
   std::map<std::pair<std::string, int>, std::vector<int>> gt_of;
@@ -79,22 +79,25 @@ Evaluation evaluate(std::span<const Prediction> pred, std::span<const GroundTrut
     ++c.n_pred;
     const auto it = gt_of.find({q.scene, q.class_id});
     if (it == gt_of.end()) continue;
-    // Released: the first unused box above the threshold. Best: the highest IoU above it, where
-    // the strict comparison keeps the earlier box of two equal ones.
-    int take = -1;
-    double take_iou = threshold;
+    // Released: every unused box above the threshold (the released loop has no break). Best: the
+    // one of highest IoU, where the strict comparison keeps the earlier box of two equal ones.
+    std::vector<int> takes;
+    double floor_iou = threshold;
     for (const int g : it->second) {
       if (used[g]) continue;
       const double v = iou(q.box, gt[g].box);
-      if (v <= take_iou) continue;
-      take = g;
-      take_iou = v;
-      if (protocol == Protocol::Released) break;
+      if (v <= floor_iou) continue;
+      if (protocol == Protocol::BestIou) {
+        takes.clear();
+        floor_iou = v;
+      }
+      takes.push_back(g);
     }
-    if (take < 0) continue;
-    used[take] = true;
-    e.matched[p] = take;
-    ++c.tp;
+    for (const int g : takes) {
+      used[g] = true;
+      e.taken_by[g] = p;
+      ++c.tp;
+    }
   }
 
   for (const Counts& c : e.classes) {

@@ -1,8 +1,9 @@
 #pragma once
-// The Scan2CAD detection protocol (ODAM-REFERENCE.md, Evaluation): per scene and per class, a
-// prediction is a true positive when it takes a not-yet-used ground-truth box of its class whose
-// IoU with it is above (strictly) the threshold. Precision is TP/predictions and recall TP/GT,
-// per class and pooled over the classes (a micro average); a ratio with a zero denominator is 0.
+// The Scan2CAD detection protocol (docs/released-code.md, "Evaluation"): per scene and per
+// class, a prediction is a true positive when it takes a not-yet-used ground-truth box of its
+// class whose IoU with it is above (strictly) the threshold. Precision is TP/predictions and
+// recall TP/GT, per class and pooled over the classes (a micro average); a ratio with a zero
+// denominator is 0.
 #include <array>
 #include <span>
 #include <string>
@@ -28,7 +29,9 @@ struct GroundTruth {
 };
 
 enum class Protocol {
-  // The released code: predictions in file order, each taking the first eligible ground truth.
+  // The released code (match_sequence of the authors' eval_scan2cad.py): predictions in file
+  // order, each taking EVERY eligible ground truth, one TP apiece (its loop has no break). Where
+  // boxes overlap, a class's TP can exceed its predictions: precision, and F1, above 1.
   Released,
   // Predictions by descending score (file order among equal scores), each taking the eligible
   // ground truth of highest IoU (the first in file order among equal IoUs).
@@ -50,7 +53,7 @@ struct Evaluation {
   double threshold = 0;
   std::array<Counts, kNumClasses> classes{};
   Counts average;                // the counts of all classes summed
-  std::vector<int> matched;      // per prediction: the index of the ground truth it took, or -1
+  std::vector<int> taken_by;     // per ground truth: the index of the prediction that took it, or -1
   int ignored_pred = 0, ignored_gt = 0;  // of classes outside the evaluation classes
 };
 

@@ -39,7 +39,7 @@ TEST(Protocol, DuplicatesArePenalised) {
     EXPECT_EQ(e.classes[kChair].precision(), 0.5);
     EXPECT_EQ(e.classes[kChair].recall(), 1.0);
     EXPECT_DOUBLE_EQ(e.classes[kChair].f1(), 2.0 / 3);  // 2PR/(P+R) = 1/1.5
-    EXPECT_EQ(e.matched, (std::vector<int>{0, -1}));
+    EXPECT_EQ(e.taken_by, (std::vector<int>{0}));
   }
 }
 
@@ -77,19 +77,60 @@ TEST(Protocol, IoUMustBeAboveTheThreshold) {
   EXPECT_EQ(evaluate(p, gt, 0.24, Protocol::Released).average.tp, 1);
 }
 
+// Two chairs that overlap each other, unit cubes A at x=0 and B at x=0.6, and one prediction P
+// between them at x=0.3: it overlaps each over 0.7 of a unit, IoU 0.7/1.3 = 0.538 with both.
+// The released loop has no break, so P takes A and B: TP 2 of 1 prediction, P = 2, R = 1,
+// F1 = 2TP/(pred+GT) = 4/3. One-to-one, P takes A (equal IoUs: the first): P = 1, R = 1/2,
+// F1 = 2/3. Above 0.6 neither overlap counts.
+TEST(Protocol, ReleasedCountsOnePredictionOnceForEveryGroundTruthItOverlaps) {
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0)), truth(kChair, cube_at(0.6))};
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0.3))};
+  for (const double t : {0.25, 0.5}) {
+    const Evaluation released = evaluate(p, gt, t, Protocol::Released);
+    expect_counts(released.classes[kChair], 2, 1, 2);
+    expect_counts(released.average, 2, 1, 2);
+    EXPECT_EQ(released.taken_by, (std::vector<int>{0, 0}));
+    EXPECT_EQ(released.average.precision(), 2.0);
+    EXPECT_EQ(released.average.recall(), 1.0);
+    EXPECT_DOUBLE_EQ(released.average.f1(), 4.0 / 3);
+
+    const Evaluation best = evaluate(p, gt, t, Protocol::BestIou);
+    expect_counts(best.classes[kChair], 1, 1, 2);
+    EXPECT_EQ(best.taken_by, (std::vector<int>{0, -1}));
+    EXPECT_DOUBLE_EQ(best.average.f1(), 2.0 / 3);
+  }
+  for (const Protocol protocol : {Protocol::Released, Protocol::BestIou})
+    EXPECT_EQ(evaluate(p, gt, 0.6, protocol).average.tp, 0);
+}
+
 // Unit cubes: ground truth A at x=0 and B at x=0.6; prediction P1 at x=0.5 has IoU 1/3 with A
 // and 0.9/1.1 with B, P2 at x=-0.1 has IoU 0.9/1.1 with A and 0.3/1.7 < 0.25 with B.
-TEST(Protocol, ReleasedOrderCanTakeAWorseGroundTruth) {
+TEST(Protocol, ReleasedOrderLetsTheFirstPredictionTakeEveryOverlap) {
   const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0)), truth(kChair, cube_at(0.6))};
   const std::vector<Prediction> p = {pred(kChair, cube_at(0.5), 0.9), pred(kChair, cube_at(-0.1), 0.8)};
-  // File order: P1 takes A, the first box above 0.25; B is too far from P2.
+  // File order: P1 takes both A and B; none is left for P2.
   const Evaluation released = evaluate(p, gt, 0.25, Protocol::Released);
-  EXPECT_EQ(released.matched, (std::vector<int>{0, -1}));
-  expect_counts(released.classes[kChair], 1, 2, 2);
+  EXPECT_EQ(released.taken_by, (std::vector<int>{0, 0}));
+  expect_counts(released.classes[kChair], 2, 2, 2);
   // Best IoU: P1 takes B, which leaves A to P2.
   const Evaluation best = evaluate(p, gt, 0.25, Protocol::BestIou);
-  EXPECT_EQ(best.matched, (std::vector<int>{1, 0}));
+  EXPECT_EQ(best.taken_by, (std::vector<int>{1, 0}));
   expect_counts(best.classes[kChair], 2, 2, 2);
+}
+
+// Three chairs in a row, A at x=0, B at x=0.6, C at x=1.2; P1 at x=0.3 overlaps A and B (IoU
+// 0.538 each) and C over 0.1 (IoU 0.1/1.9 < 0.25); P2 at x=1.1 overlaps B (IoU 0.5/1.5 = 1/3) and
+// C (0.9/1.1). Released: P1 takes A and B, P2 takes C: TP 3. The same file with P2 first: P2
+// takes B and C, and P1 then takes A: TP 3 again, in another pairing.
+TEST(Protocol, ReleasedFileOrderDecidesWhoTakesAnOverlap) {
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0)), truth(kChair, cube_at(0.6)),
+                                       truth(kChair, cube_at(1.2))};
+  const std::vector<Prediction> p = {pred(kChair, cube_at(0.3)), pred(kChair, cube_at(1.1))};
+  const Evaluation e = evaluate(p, gt, 0.25, Protocol::Released);
+  EXPECT_EQ(e.taken_by, (std::vector<int>{0, 0, 1}));
+  expect_counts(e.average, 3, 2, 3);
+  const std::vector<Prediction> swapped = {p[1], p[0]};
+  EXPECT_EQ(evaluate(swapped, gt, 0.25, Protocol::Released).taken_by, (std::vector<int>{1, 0, 0}));
 }
 
 TEST(Protocol, BestIoUTakesPredictionsByDescendingScore) {
@@ -97,8 +138,8 @@ TEST(Protocol, BestIoUTakesPredictionsByDescendingScore) {
   // the file. The released protocol keeps file order.
   const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0))};
   const std::vector<Prediction> p = {pred(kChair, cube_at(0.1), 0.3), pred(kChair, cube_at(0.2), 0.7)};
-  EXPECT_EQ(evaluate(p, gt, 0.25, Protocol::BestIou).matched, (std::vector<int>{-1, 0}));
-  EXPECT_EQ(evaluate(p, gt, 0.25, Protocol::Released).matched, (std::vector<int>{0, -1}));
+  EXPECT_EQ(evaluate(p, gt, 0.25, Protocol::BestIou).taken_by, (std::vector<int>{1}));
+  EXPECT_EQ(evaluate(p, gt, 0.25, Protocol::Released).taken_by, (std::vector<int>{0}));
 }
 
 TEST(Protocol, AverageIsMicro) {
@@ -121,14 +162,14 @@ TEST(Protocol, OtherClassesAreIgnoredAndCounted) {
   expect_counts(e.average, 1, 1, 1);
   EXPECT_EQ(e.ignored_pred, 2);
   EXPECT_EQ(e.ignored_gt, 1);
-  EXPECT_EQ(e.matched, (std::vector<int>{-1, -1, 1}));
+  EXPECT_EQ(e.taken_by, (std::vector<int>{-1, 2}));
 }
 
 TEST(Protocol, MatchingNeverCrossesScenes) {
   const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0), "scene_a")};
   const std::vector<Prediction> p = {pred(kChair, cube_at(0), 0, "scene_b"), pred(kChair, cube_at(0), 0, "scene_a")};
   const Evaluation e = evaluate(p, gt, 0.5, Protocol::Released);
-  EXPECT_EQ(e.matched, (std::vector<int>{-1, 0}));
+  EXPECT_EQ(e.taken_by, (std::vector<int>{1}));
   expect_counts(e.average, 1, 2, 1);
 }
 
