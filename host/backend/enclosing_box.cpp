@@ -1,6 +1,7 @@
 #include "host/backend/enclosing_box.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -38,6 +39,37 @@ Rectangle rectangle_at(std::span<const Eigen::Vector2d> points, double yaw) {
   return r;
 }
 
+// The smallest of the rectangles with a side along one of the hull's edges. Rotating calipers:
+// as the edge turns, the points extreme along it and along its normal only move forward, so
+// this is O(n), not O(n^2) (an upright super-quadric's footprint is 4096 hull points, which
+// took 25 ms an object). The sides are rectangle_at's, from the same extreme points.
+Rectangle smallest_edge_rectangle(std::span<const Eigen::Vector2d> hull) {
+  const size_t n = hull.size();
+  Rectangle best;
+  const auto next = [n](size_t k) { return (k + 1) % n; };
+  std::array<size_t, 4> extreme{};  // the farthest along +u, +v, -u, -v
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d edge = hull[next(i)] - hull[i];
+    const double yaw = std::atan2(edge.y(), edge.x());
+    const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), v(-u.y(), u.x());
+    const std::array<Eigen::Vector2d, 4> axes = {u, v, -u, -v};
+    for (size_t k = 0; k < 4; ++k) {
+      size_t& e = extreme[k];
+      if (i == 0) {
+        for (size_t j = 1; j < n; ++j)
+          if (hull[j].dot(axes[k]) > hull[e].dot(axes[k])) e = j;
+      } else {
+        for (size_t steps = 0; steps < n && hull[next(e)].dot(axes[k]) >= hull[e].dot(axes[k]); ++steps) e = next(e);
+      }
+    }
+    const std::array<Eigen::Vector2d, 4> extremes = {hull[extreme[0]], hull[extreme[1]], hull[extreme[2]],
+                                                     hull[extreme[3]]};
+    const Rectangle r = rectangle_at(extremes, yaw);
+    if (r.area < best.area) best = r;
+  }
+  return best;
+}
+
 // Rectangles within 1% of the hint's area count as ties, which the hint wins: the footprint of
 // a round object has nearly the same area at every turn, and its own axes are the meaningful one.
 constexpr double kTie = 0.01;
@@ -72,12 +104,7 @@ eval::Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hi
     z_hi = std::max(z_hi, p.z());
   }
   const std::vector<Eigen::Vector2d> hull = convex_hull(std::move(xy));
-  Rectangle best;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
-    const Rectangle r = rectangle_at(hull, std::atan2(edge.y(), edge.x()));
-    if (r.area < best.area) best = r;
-  }
+  Rectangle best = smallest_edge_rectangle(hull);
   if (const Rectangle hinted = rectangle_at(hull, yaw_hint); !(hinted.area > best.area * (1 + kTie))) best = hinted;
   // The rectangle turned by k * 90 degrees is the same one with its sides swapped: take the
   // turn nearest the hint.

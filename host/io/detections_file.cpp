@@ -1,6 +1,7 @@
 #include "host/io/detections_file.h"
 
 #include <algorithm>
+#include <numeric>
 #include <limits>
 #include <optional>
 #include <string>
@@ -93,6 +94,23 @@ detector::Detection read_detection(const json& d, uint32_t query, const JsonWher
     if (const auto v = integer_in(*id, 0, kMaxId, w / "instance"); v > 0) instance = int(v);
   return det;
 }
+// Into ascending frame order, once: inserting each frame in place was quadratic (177k frames
+// in descending order took a minute). A repeated frame is named at its second listing.
+void sort_frames(std::vector<FrameDetections>& frames, const JsonWhere& where) {
+  std::vector<size_t> order(frames.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return frames[a].frame < frames[b].frame; });
+  size_t twice = frames.size();
+  for (size_t i = 1; i < order.size(); ++i)
+    if (frames[order[i]].frame == frames[order[i - 1]].frame) twice = std::min(twice, order[i]);
+  if (twice < frames.size())
+    (where[twice] / "frame").fail("frame " + std::to_string(frames[twice].frame) + " is listed twice");
+  std::vector<FrameDetections> sorted;
+  sorted.reserve(frames.size());
+  for (const size_t i : order) sorted.push_back(std::move(frames[i]));
+  frames = std::move(sorted);
+}
+
 
 }  // namespace
 
@@ -123,10 +141,8 @@ DetectionsFile read_detections(const std::filesystem::path& path) {
       fd.detections.push_back(read_detection(list[i], uint32_t(i), (wf / "detections")[i], reading, instance));
       fd.instances.push_back(instance);
     }
-    if (out.find(fd.frame)) (wf / "frame").fail("frame " + std::to_string(fd.frame) + " is listed twice");
-    const auto at = std::lower_bound(out.frames.begin(), out.frames.end(), fd.frame,
-                                     [](const FrameDetections& x, uint32_t id) { return x.frame < id; });
-    out.frames.insert(at, std::move(fd));
+    out.frames.push_back(std::move(fd));
+  sort_frames(out.frames, top / "frames");
   }
   out.has_3d = reading.has_3d.value_or(false);
   out.has_instances = reading.has_instances.value_or(false);
