@@ -1,8 +1,8 @@
 #include "host/io/detections_file.h"
 
 #include <algorithm>
-#include <numeric>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <string>
 
@@ -142,8 +142,8 @@ DetectionsFile read_detections(const std::filesystem::path& path) {
       fd.instances.push_back(instance);
     }
     out.frames.push_back(std::move(fd));
-  sort_frames(out.frames, top / "frames");
   }
+  sort_frames(out.frames, top / "frames");
   out.has_3d = reading.has_3d.value_or(false);
   out.has_instances = reading.has_instances.value_or(false);
   return out;
