@@ -94,6 +94,7 @@ detector::Detection read_detection(const json& d, uint32_t query, const JsonWher
     if (const auto v = integer_in(*id, 0, kMaxId, w / "instance"); v > 0) instance = int(v);
   return det;
 }
+
 // Into ascending frame order, once: inserting each frame in place was quadratic (177k frames
 // in descending order took a minute). A repeated frame is named at its second listing.
 void sort_frames(std::vector<FrameDetections>& frames, const JsonWhere& where) {
@@ -110,7 +111,6 @@ void sort_frames(std::vector<FrameDetections>& frames, const JsonWhere& where) {
   for (const size_t i : order) sorted.push_back(std::move(frames[i]));
   frames = std::move(sorted);
 }
-
 
 }  // namespace
 
