@@ -6,6 +6,7 @@
 #include <string>
 #include <system_error>
 
+#include "host/io/interrupt_cleanup.h"
 #include "runtime/error.h"
 
 namespace odam::io {
@@ -14,6 +15,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   // The process id keeps two writers of the same file from sharing a temporary.
   std::filesystem::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid());
+  const RemoveOnInterrupt cleanup(tmp);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw rt::Error(path.string() + ": cannot create " + tmp.string());

@@ -74,8 +74,8 @@ void RunModels::load_detector(const Args& a) {
   detector = std::make_unique<detector::Detector>(*device, ckpt, options);
   detector_meta = detector::read_meta(ckpt);
   detector_run.detector = detector.get();
-  detector_run.short_side = a.get_positive("short-side", detector_meta.short_side);
-  detector_run.max_size = a.get_positive("max-size", detector_meta.max_size);
+  detector_run.short_side = uint32_t(a.get_int_in("short-side", int(detector_meta.short_side), 1, kMaxDetectorInputSide));
+  detector_run.max_size = uint32_t(a.get_int_in("max-size", int(detector_meta.max_size), 1, kMaxDetectorInputSide));
   detector_run.postprocess = detector::postprocess_options(detector_meta);
 }
 
