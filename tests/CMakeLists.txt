@@ -37,10 +37,22 @@ find_program(ODAM_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(ODAM_SYSTEM_PYTHON)
   add_test(NAME python.odam_detr_reference COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_odam_detr.py)
   set_tests_properties(python.odam_detr_reference PROPERTIES TIMEOUT 300)
+  # The associator's PyTorch mirror against the released inference, written from its formulas
+  # (tools/python/check_odam_associator.py): the 30-column padding, the cut, Sinkhorn's block.
+  add_test(NAME python.odam_associator_reference
+           COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_odam_associator.py)
   # The training labels' modal and amodal 2D boxes against odam oracle on a rendered scene.
   add_test(NAME python.training_labels_match_odam
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_labels.py $<TARGET_FILE:odam>
                    ${CMAKE_CURRENT_BINARY_DIR}/training_labels_scratch)
+  # The training labels' yaw conventions against the released formulas in vector form.
+  add_test(NAME python.label_conventions
+           COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_label_conventions.py)
+  # The bundled detector, converted to the released camera azimuth, gives the world yaws it gave before.
+  add_test(NAME python.yaw_conversion
+           COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_yaw_conversion.py $<TARGET_FILE:odam>
+                   ${CMAKE_CURRENT_BINARY_DIR}/yaw_conversion_scratch)
+  set_tests_properties(python.yaw_conversion PROPERTIES ENVIRONMENT "ODAM_VALIDATION=1")
   # swap_detections.py changes exactly the asked part of exactly the matched detections.
   add_test(NAME python.swap_detections_checks
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_swap_detections.py $<TARGET_FILE:odam>

@@ -24,6 +24,15 @@ CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file)
   if (!meta) return m;
   if (!meta->get_if<io::pickle::Dict>())
     throw rt::Error(file + ": odam_meta is " + meta->describe() + ", expected a dict");
+  // odam's checkpoints from before the released camera azimuth have bins a quarter turn off; read
+  // as they are, every object would turn by 90 degrees, so they are refused.
+  const io::pickle::Value* azimuth = meta->find("azimuth");
+  const auto* forward = azimuth ? azimuth->get_if<io::pickle::String>() : nullptr;
+  if (!forward || forward->text != "forward")
+    throw rt::Error(file + ": odam_meta.azimuth is " +
+                    (forward ? "'" + forward->text + "'" : azimuth ? std::string(azimuth->describe()) : "missing") +
+                    ", expected 'forward' (a checkpoint trained with odam's old right-axis azimuth: convert it "
+                    "with tools/python/convert_yaw_convention.py)");
   m.short_side = positive(*meta, "short_side", m.short_side, file);
   m.max_size = positive(*meta, "max_size", m.max_size, file);
   if (const io::pickle::Value* t = meta->find("score_threshold")) {

@@ -23,7 +23,8 @@ struct CheckpointMeta {
 
 // `root`: the checkpoint's whole pickled object; `file` names it in errors. Keys: short_side,
 // max_size (positive ints), yaw ("camera" | "allocentric"), score_threshold (a float in [0, 1)),
-// boxes ("modal" | "amodal"); each is optional, others are ignored.
+// boxes ("modal" | "amodal"); each is optional, others are ignored. One is required: azimuth
+// "forward", the camera azimuth the bins were trained with (host/mapping/tracks.h).
 CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file);
 inline CheckpointMeta read_meta(const io::Checkpoint& ckpt) { return read_meta(ckpt.root(), ckpt.path().string()); }
 

@@ -26,7 +26,7 @@ struct Detection {
 };
 
 // What the angle bins measure: the camera-frame yaw (released checkpoints), or the yaw relative to
-// the viewing ray to the object's centre (yaw_co - ray + pi/2, equal for an object straight ahead).
+// the viewing ray to the object's centre (yaw_co - ray, equal for an object straight ahead).
 enum class YawFrame { Camera, Allocentric };
 
 struct PostprocessOptions {
@@ -44,7 +44,8 @@ std::array<double, 3> unproject(const Eigen::Matrix3d& k, double u, double v, do
 // The arg-max bin times 180 / bins degrees, in radians (30 bins: 6 degrees each).
 double yaw_from_bins(std::span<const float> logits);
 // The camera-frame yaw in [0, pi) of a bin angle: itself, or for allocentric bins
-// bin_yaw + atan2(center.z, center.x) - pi/2 (the ray's angle measured as yaw_co is), modulo pi.
+// bin_yaw + atan2(center.z, center.x) - pi/2, modulo pi: plus the viewing ray's angle measured as
+// yaw_co is (from forward towards left, atan2(-x, z), which is that).
 double camera_yaw(double bin_yaw, const std::array<double, 3>& center, YawFrame frame);
 // IoU of two xyxy boxes; 0 when their union is empty.
 double iou_2d(const std::array<double, 4>& a, const std::array<double, 4>& b);

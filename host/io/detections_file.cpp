@@ -146,12 +146,23 @@ DetectionsFile read_detections(const std::filesystem::path& path) {
   sort_frames(out.frames, top / "frames");
   out.has_3d = reading.has_3d.value_or(false);
   out.has_instances = reading.has_instances.value_or(false);
+  // Yaws written before odam took the released camera azimuth are a quarter turn off; read as
+  // they are, every elongated object would swap its length and width in the world.
+  if (out.has_3d) {
+    const json* azimuth = json_optional(root, "azimuth");
+    if (!azimuth || !azimuth->is_string() || azimuth->get<std::string>() != kAzimuth)
+      (top / "azimuth")
+          .fail(std::string(azimuth ? "is " + azimuth->dump() : "is missing") + ", expected \"" + kAzimuth +
+                "\" (the yaws' camera azimuth, docs/files.md); a file from an older odam measured them from the "
+                "camera's right axis: make it again with this odam");
+  }
   return out;
 }
 
 void write_detections(const std::filesystem::path& path, const DetectionsFile& file, const nlohmann::json& meta) {
   // One frame per line: readable, and diffs of two runs line up by frame.
   std::string text = "{\"width\": " + std::to_string(file.width) + ", \"height\": " + std::to_string(file.height);
+  if (file.has_3d) text += std::string(", \"azimuth\": \"") + kAzimuth + "\"";
   if (!meta.is_null()) text += ", \"meta\": " + meta.dump();
   text += ",\n \"frames\": [";
   for (size_t n = 0; n < file.frames.size(); ++n) {

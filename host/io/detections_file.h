@@ -11,6 +11,10 @@
 
 namespace odam::io {
 
+// A file with 3D detections says which camera azimuth its yaws use: "azimuth": "forward", the
+// released one (host/mapping/tracks.h). Files without it are refused.
+inline constexpr const char* kAzimuth = "forward";
+
 struct FrameDetections {
   uint32_t frame = 0;
   // In file order. query is the index in the frame; without 3D attributes center, size and yaw

@@ -23,11 +23,9 @@ float normalised(double v, double extent) { return float(std::clamp(v / extent, 
 }  // namespace
 
 double camera_azimuth(const Eigen::Matrix4d& t_wc) {
-  const Eigen::Vector3d right = t_wc.block<3, 1>(0, 0);
-  if (std::hypot(right.x(), right.y()) > 1e-9) return std::atan2(right.y(), right.x());
-  // Right axis vertical (camera rolled by 90 degrees): the forward axis turned by -90 degrees.
-  const Eigen::Vector3d fwd = t_wc.block<3, 1>(0, 2);
-  return std::atan2(fwd.y(), fwd.x()) - std::numbers::pi / 2;
+  // The released get_cam_azi: the heading of the third column of R_wc. A camera looking straight
+  // up or down has no heading; atan2(0, 0) = 0 then, as released.
+  return std::atan2(t_wc(1, 2), t_wc(0, 2));
 }
 
 std::array<double, 3> camera_to_world(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_co) {
@@ -85,6 +83,26 @@ TrackEstimate estimate(const MapTrack& track) {
     e.dims[a] /= n;
   }
   e.yaw_wo = std::atan2(s, c) / 2;
+  return e;
+}
+
+TrackEstimate released_estimate(const MapTrack& track) {
+  constexpr double kMinDim = 0.05;  // m, the released clip
+  TrackEstimate e;
+  double yaw = 0;
+  for (const WorldObservation& o : track.observations) {
+    for (int a = 0; a < 3; ++a) {
+      e.t_wo[a] += o.t_wo[a];
+      e.dims[a] += o.dims[a];
+    }
+    yaw += o.yaw_wo;
+  }
+  const double n = double(track.observations.size());
+  for (int a = 0; a < 3; ++a) {
+    e.t_wo[a] /= n;
+    e.dims[a] = std::max(e.dims[a] / n, kMinDim);
+  }
+  e.yaw_wo = yaw / n;
   return e;
 }
 

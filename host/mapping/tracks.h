@@ -3,11 +3,12 @@
 // the track's current estimate, and the re-expression of a track (and of the current detections)
 // in the current camera frame as the associator's 79-value observations.
 //
-// Yaw convention: yaw_co is measured in the camera's gravity-aligned frame (the camera turned
-// level about its x axis), about up from the camera's right axis towards forward; for a level
-// camera that is the angle about -y from +x towards +z. The camera azimuth is the world yaw of
-// the camera's right axis projected onto the world xy plane, so yaw_wo = yaw_co + azimuth and
-// yaw_co = yaw_wo - azimuth, as released.
+// Yaw convention (the released code's, docs/files.md): the camera azimuth is the world heading
+// of the camera's forward (optical, +z) axis, atan2(f_y, f_x) with f the third column of R_wc,
+// and yaw_wo = yaw_co + azimuth, yaw_co = yaw_wo - azimuth. For a camera without roll, yaw_co is
+// the object's heading in the camera's gravity-aligned frame, measured about up from forward
+// towards the camera's left (-x): for a level camera atan2(-d_c.x, d_c.z) of the object's x axis
+// d_c. (odam before this convention used the right axis, 90 degrees less.)
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -50,7 +51,7 @@ struct CameraModel {
   uint32_t width = 1, height = 1;
 };
 
-// World yaw of the camera's right axis (see the convention above). T_wc: camera-to-world.
+// World heading of the camera's forward axis (see the convention above). T_wc: camera-to-world.
 double camera_azimuth(const Eigen::Matrix4d& t_wc);
 
 WorldObservation to_world(const detector::Detection& det, const Eigen::Matrix4d& t_wc, uint32_t frame);
@@ -59,6 +60,10 @@ WorldObservation to_world(const detector::Detection& det, const Eigen::Matrix4d&
 // the same box, and the detector's yaw only covers [0, pi)), after turning each observation by
 // a quarter turn, sides swapped, where that brings it nearer the track's axis.
 TrackEstimate estimate(const MapTrack& track);
+
+// The released _prepare_tracks estimate: mean t_wo, the arithmetic mean of the dims clipped
+// below at 0.05 m, the arithmetic (not circular) mean of the yaws as stored, epsilon 0.9.
+TrackEstimate released_estimate(const MapTrack& track);
 
 // The class most observations of the track have (the earliest such on ties).
 uint32_t track_class(const MapTrack& track);

@@ -23,11 +23,13 @@ void binfloat(PickleBuilder& p, double v) {
   for (int i = 7; i >= 0; --i) p.op(std::uint8_t(bits >> (8 * i)));
 }
 
-// {"epoch": 3, "odam_meta": {<entries>}} as torch.save pickles it; `entries` appends key, value pairs.
+// {"epoch": 3, "odam_meta": {"azimuth": "forward", <entries>}} as torch.save pickles it; `entries`
+// appends key, value pairs (a second "azimuth" replaces the first, as in a Python dict).
 template <class F>
 io::pickle::ValuePtr with_meta(F entries) {
   PickleBuilder p;
   p.proto().op('}').str("epoch").int1(3).op('s').str("odam_meta").op('}');
+  p.str("azimuth").str("forward").op('s');
   entries(p);
   p.op('s');
   const Bytes b = p.stop();
@@ -79,6 +81,17 @@ TEST(CheckpointMeta, BadValuesNameTheFileAndTheKey) {
   const auto bad_boxes = with_meta([](PickleBuilder& p) { p.str("boxes").int1(1).op('s'); });
   EXPECT_EQ(error_of([&] { detector::read_meta(*bad_boxes, "m.pth"); }),
             "m.pth: odam_meta.boxes is an int, expected 'modal' or 'amodal'");
+  // odam's checkpoints from before the released azimuth: their bins are a quarter turn off.
+  const auto right_axis = with_meta([](PickleBuilder& p) { p.str("azimuth").str("right").op('s'); });
+  EXPECT_EQ(error_of([&] { detector::read_meta(*right_axis, "m.pth"); }),
+            "m.pth: odam_meta.azimuth is 'right', expected 'forward' (a checkpoint trained with odam's old "
+            "right-axis azimuth: convert it with tools/python/convert_yaw_convention.py)");
+  PickleBuilder old;
+  old.proto().op('}').str("odam_meta").op('}').str("yaw").str("allocentric").op('s').op('s');
+  const Bytes old_bytes = old.stop();
+  EXPECT_EQ(error_of([&] { detector::read_meta(*io::pickle::load(old_bytes, "old.pth"), "old.pth"); }),
+            "old.pth: odam_meta.azimuth is missing, expected 'forward' (a checkpoint trained with odam's old "
+            "right-axis azimuth: convert it with tools/python/convert_yaw_convention.py)");
   const auto zero = with_meta([](PickleBuilder& p) { p.str("short_side").int1(0).op('s'); });
   EXPECT_EQ(error_of([&] { detector::read_meta(*zero, "m.pth"); }),
             "m.pth: odam_meta.short_side is 0, expected a positive int");

@@ -73,6 +73,7 @@ TEST_F(DetectionsFiles, WriteThenReadGivesTheSameValues) {
   // The spurious detection is written as instance 0, the class of id 12 by its generic name.
   EXPECT_NE(read("dets.json").find(R"("class":"class_12","class_id":12)"), std::string::npos);
   EXPECT_NE(read("dets.json").find(R"("instance":0)"), std::string::npos);
+  EXPECT_NE(read("dets.json").find(R"("azimuth": "forward")"), std::string::npos);
 }
 
 TEST_F(DetectionsFiles, ReadsAHandWrittenFileWithout3dOrInstances) {
@@ -139,6 +140,13 @@ TEST_F(DetectionsFiles, ErrorsNameTheFileAndKey) {
       {file(frame(5, ok) + "," + frame(5, ok)), "frames[1].frame: frame 5 is listed twice"},
       {file(R"({"frame": 1.5, "detections": []})"), "frames[0].frame: expected an integer"},
       {file(R"({"frame": 1})"), "frames[0]: missing \"detections\""},
+      // 3D detections must say their yaws use the released camera azimuth (older files do not).
+      {file(frame(0, ok3d)),
+       "azimuth: is missing, expected \"forward\" (the yaws' camera azimuth, docs/files.md); a file from an older "
+       "odam measured them from the camera's right axis: make it again with this odam"},
+      {R"({"width": 640, "height": 480, "azimuth": "right", "frames": [)" + frame(0, ok3d) + "]}",
+       "azimuth: is \"right\", expected \"forward\" (the yaws' camera azimuth, docs/files.md); a file from an older "
+       "odam measured them from the camera's right axis: make it again with this odam"},
       {R"({"height": 480, "frames": []})", "missing \"width\""},
       {R"({"width": 0, "height": 480, "frames": []})", "width: expected an integer in [1, 2147483647]"},
       {R"({"width": 640, "height": 480, "frames": {}})", "frames: expected an array"},

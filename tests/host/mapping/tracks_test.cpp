@@ -28,19 +28,21 @@ detector::Detection detection(std::array<double, 3> center, std::array<double, 3
   return d;
 }
 
-// A world yaw as the camera sees it: the direction in the camera's gravity-aligned frame (the
-// camera turned level about its x axis), about up from the right axis towards forward.
-double camera_yaw(const Eigen::Matrix4d& t_wc, double yaw_wo) {
-  const Eigen::Vector3d d(std::cos(yaw_wo), std::sin(yaw_wo), 0);
-  const Eigen::Vector3d right = t_wc.block<3, 1>(0, 0);
-  const Eigen::Vector3d fwd = Eigen::Vector3d::UnitZ().cross(right);  // horizontal, for a camera without roll
-  return std::atan2(d.dot(fwd), d.dot(right));
-}
+// A world yaw as a released detector reports it: yaw_co = yaw_wo - get_cam_azi(T_wc), the
+// heading atan2(f_y, f_x) of the camera's forward axis f, the third column of R_wc.
+double released_yaw_co(const Eigen::Matrix4d& t_wc, double yaw_wo) { return yaw_wo - std::atan2(t_wc(1, 2), t_wc(0, 2)); }
 
-// For a level camera that is the angle in the camera's x-z plane.
-double level_camera_yaw(const Eigen::Matrix4d& t_wc, double yaw_wo) {
-  const Eigen::Vector3d d = t_wc.block<3, 3>(0, 0).transpose() * Eigen::Vector3d(std::cos(yaw_wo), std::sin(yaw_wo), 0);
-  return std::atan2(d.z(), d.x());
+// R_wc of a camera looking along `heading` in the world xy plane, tilted up by `pitch` and
+// rolled by `roll` about its forward axis (x right, y down, z forward), at `eye`.
+Eigen::Matrix4d camera_pose(double heading, double pitch, double roll, const Eigen::Vector3d& eye) {
+  const Eigen::Vector3d fwd(std::cos(heading) * std::cos(pitch), std::sin(heading) * std::cos(pitch), std::sin(pitch));
+  const Eigen::Vector3d right0 = fwd.cross(Eigen::Vector3d::UnitZ()).normalized(), down0 = fwd.cross(right0);
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  t.block<3, 1>(0, 0) = std::cos(roll) * right0 + std::sin(roll) * down0;
+  t.block<3, 1>(0, 1) = -std::sin(roll) * right0 + std::cos(roll) * down0;
+  t.block<3, 1>(0, 2) = fwd;
+  t.block<3, 1>(0, 3) = eye;
+  return t;
 }
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
@@ -76,35 +78,82 @@ TEST(Reexpress, RoundTripWorldCameraWorld) {
     const associator::Observation r2 = reexpress(track, other, camera())[0];
     const std::array<double, 3> t_co2 = world_to_camera(other, track.observations[0].t_wo);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(r2[size_t(9 + a)], t_co2[a], 1e-5);
-    const double yaw2 = camera_yaw(other, track.observations[0].yaw_wo);
+    const double yaw2 = released_yaw_co(other, track.observations[0].yaw_wo);
     EXPECT_NEAR(r2[12], std::sin(yaw2), 1e-6);
     EXPECT_NEAR(r2[13], std::cos(yaw2), 1e-6);
   }
 }
 
-TEST(Reexpress, AzimuthOfCameraTurnedAboutZ) {
-  // Looking along +y: right is +x, azimuth 0. Turned by 90 degrees about z: looking along -x,
-  // right is +y, azimuth 90 degrees.
+TEST(Reexpress, AzimuthIsTheHeadingOfTheForwardAxis) {
+  // Looking along +y: the released azimuth is 90 degrees. Turned by 90 degrees about z, looking
+  // along -x: 180 degrees. Tilting or rolling the camera does not change where it looks.
   const Eigen::Matrix4d a = look_at({0, 0, 1}, {0, 5, 1});
   Eigen::Matrix4d b = Eigen::Matrix4d::Identity();
   b.block<3, 3>(0, 0) = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()) * a.block<3, 3>(0, 0);
   b.block<3, 1>(0, 3) = a.block<3, 1>(0, 3);
-  EXPECT_NEAR(camera_azimuth(a), 0, 1e-12);
-  EXPECT_NEAR(camera_azimuth(b), kPi / 2, 1e-12);
-  // Tilting the camera down does not change its azimuth.
-  EXPECT_NEAR(camera_azimuth(look_at({0, 0, 1}, {-5, 0, 0})), kPi / 2, 1e-12);
+  EXPECT_NEAR(camera_azimuth(a), kPi / 2, 1e-12);
+  EXPECT_NEAR(std::abs(camera_azimuth(b)), kPi, 1e-12);
+  EXPECT_NEAR(camera_azimuth(look_at({0, 0, 1}, {-5, 0, 0})), kPi, 1e-12);
+  EXPECT_NEAR(camera_azimuth(camera_pose(0.7, -0.5, 0.3, {1, 2, 1.5})), 0.7, 1e-12);
+  // Looking straight down there is no heading: atan2(0, 0) = 0, as released.
+  Eigen::Matrix4d down = Eigen::Matrix4d::Identity();
+  down.block<3, 3>(0, 0) << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  EXPECT_EQ(camera_azimuth(down), 0.0);
+}
 
-  const detector::Detection det = detection({0, 0, 2}, {1, 1, 1}, 0.2);
-  EXPECT_NEAR(to_world(det, a, 0).yaw_wo, 0.2, 1e-12);
-  EXPECT_NEAR(to_world(det, b, 0).yaw_wo, 0.2 + kPi / 2, 1e-12);
-  // yaw_co = yaw_wo - azimuth is the angle the camera sees: in its image plane's x-z for level
-  // cameras, in the gravity-aligned frame for tilted ones.
-  for (double yaw_wo : {0.0, 0.3, 2.0, -1.2}) {
-    for (const Eigen::Matrix4d& t : {a, b})
-      EXPECT_NEAR(wrap(yaw_wo - camera_azimuth(t) - level_camera_yaw(t, yaw_wo)), 0, 1e-12);
-    const Eigen::Matrix4d tilted = look_at({1, 2, 2}, {-3, 0, 0});
-    EXPECT_NEAR(wrap(yaw_wo - camera_azimuth(tilted) - camera_yaw(tilted, yaw_wo)), 0, 1e-12);
+// A released-convention detection (camera-frame centre and yaw of an elongated box) goes to the
+// world as released: t_wo = R_wc t_co + t_wc, yaw_wo = yaw_co + atan2(f_y, f_x); and an object
+// seen from many poses comes back to one world box, its length and width not swapped.
+TEST(ReleasedConvention, DetectionToWorldUnderHeadingsPitchesAndRoll) {
+  const std::array<double, 3> t_wo{1.5, -0.4, 0.45}, dims{0.9, 2.1, 0.8};
+  const double yaw_wo = 0.35;
+  int checked = 0;
+  for (double heading : {0.0, 1.1, 2.6, -2.0, -0.6})
+    for (double pitch : {0.0, -0.45, 0.2})
+      for (double roll : {0.0, 0.25, -0.5}) {
+        const Eigen::Vector3d centre(t_wo[0], t_wo[1], t_wo[2]);
+        const Eigen::Vector3d eye =
+            centre - 3.0 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0) + Eigen::Vector3d(0, 0, 0.8);
+        const Eigen::Matrix4d t_wc = camera_pose(heading, pitch, roll, eye);
+        const Eigen::Matrix3d r_wc = t_wc.block<3, 3>(0, 0);
+        const Eigen::Vector3d t_co = r_wc.transpose() * (centre - eye);
+        const double forward_heading = std::atan2(r_wc(1, 2), r_wc(0, 2));
+        detector::Detection det = detection({t_co.x(), t_co.y(), t_co.z()}, dims, yaw_wo - forward_heading);
+        const WorldObservation o = to_world(det, t_wc, 0);
+        const Eigen::Vector3d want_t = r_wc * t_co + eye;
+        for (int a = 0; a < 3; ++a) EXPECT_NEAR(o.t_wo[a], want_t[a], 1e-12);
+        EXPECT_NEAR(wrap(o.yaw_wo - (det.yaw + forward_heading)), 0, 1e-12);
+        EXPECT_NEAR(wrap(o.yaw_wo - yaw_wo), 0, 1e-12);
+        EXPECT_EQ(o.dims, dims);
+        // And back: the row the released _preprocess_tracks builds holds yaw_wo - azimuth.
+        EXPECT_NEAR(wrap(released_yaw_co(t_wc, o.yaw_wo) - det.yaw), 0, 1e-12);
+        ++checked;
+      }
+  EXPECT_EQ(checked, 45);
+}
+
+// The released _prepare_tracks estimate, by hand: means of the rows as they are, the yaws
+// averaged as numbers (np.mean), the dims clipped at 0.05 m after averaging.
+TEST(ReleasedConvention, TrackEstimateIsThePlainMean) {
+  MapTrack track{0, {}};
+  const double yaws[] = {0.1, 3.0, -0.2};
+  const std::array<double, 3> dims[] = {{1.0, 0.02, 0.5}, {1.3, 0.04, 0.6}, {0.7, 0.06, 0.7}};
+  for (int i = 0; i < 3; ++i) {
+    WorldObservation o;
+    o.t_wo = {double(i), 2.0 * i, 1.0};
+    o.dims = dims[i];
+    o.yaw_wo = yaws[i];
+    track.observations.push_back(o);
   }
+  const TrackEstimate e = released_estimate(track);
+  EXPECT_NEAR(e.t_wo[0], 1.0, 1e-12);
+  EXPECT_NEAR(e.t_wo[1], 2.0, 1e-12);
+  EXPECT_NEAR(e.t_wo[2], 1.0, 1e-12);
+  EXPECT_NEAR(e.dims[0], 1.0, 1e-12);
+  EXPECT_NEAR(e.dims[1], 0.05, 1e-12);  // mean 0.04, clipped
+  EXPECT_NEAR(e.dims[2], 0.6, 1e-12);
+  EXPECT_NEAR(e.yaw_wo, 2.9 / 3, 1e-12);
+  EXPECT_EQ(e.epsilon, (std::array<double, 2>{0.9, 0.9}));
 }
 
 TEST(Reexpress, HeadOnBoxProjection) {

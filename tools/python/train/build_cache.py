@@ -46,6 +46,7 @@ def build(seqs, width, height, yaw_mode, box_mode):
     t["meta"] = meta
     t["k_norm"] = torch.tensor(np.stack(k_norm), dtype=torch.float64)
     t["yaw"] = yaw_mode
+    t["azimuth"] = "forward"  # labels.camera_azimuth: the released one
     t["box_mode"] = box_mode
     return t
 

@@ -1,8 +1,8 @@
 """Per-frame detector labels from a sequence in odam's layout (docs/files.md): gt/objects.json (amodal world
 boxes), gt/instances/<i>.png (16-bit instance ids) and pose/<i>.txt (camera-to-world).
 
-The conventions are host/mapping/tracks.h's: t_co = R_wc^T (t_wo - t_wc), depth = t_co.z, yaw_co = yaw_wo -
-camera_azimuth(T_wc), the 30 angle bins cover yaw modulo pi (bin k means k * 6 degrees). The 2D box is the modal
+The conventions are the released code's (host/mapping/tracks.h): t_co = R_wc^T (t_wo - t_wc), depth = t_co.z,
+yaw_co = yaw_wo - camera_azimuth(T_wc) with the azimuth of the camera's forward axis, the 30 angle bins cover yaw modulo pi (bin k means k * 6 degrees). The 2D box is the modal
 box of the instance mask or, with box_mode "amodal", the projection of the ground-truth 3D box clipped to the image
 (a mirror of host/io/amodal_box.cpp); the offset is the projected 3D centre minus the box centre, both normalised by
 W, H.
@@ -21,24 +21,20 @@ NEAR_PLANE = 0.05   # host/io/amodal_box.h kAmodalNearPlane
 
 
 def camera_azimuth(t_wc):
-    """World yaw of the camera's right axis (host/mapping/tracks.cpp camera_azimuth)."""
-    right = t_wc[:3, 0]
-    if math.hypot(right[0], right[1]) > 1e-9:
-        return math.atan2(right[1], right[0])
-    fwd = t_wc[:3, 2]
-    return math.atan2(fwd[1], fwd[0]) - math.pi / 2
+    """World heading of the camera's forward (optical) axis, the released get_cam_azi (host/mapping/tracks.h)."""
+    return math.atan2(t_wc[1, 2], t_wc[0, 2])
 
 
 def ray_angle(t_co):
-    """Angle of the viewing ray to a camera-frame point, measured like yaw_co (from the right axis towards forward).
+    """Angle of the viewing ray to a camera-frame point, measured like yaw_co (from forward towards left, -x).
 
-    Shared with the C++ post-processing (host/detector/postprocess.cpp), which takes it from the detection's centre."""
-    return math.atan2(t_co[2], t_co[0])
+    The C++ post-processing (host/detector/postprocess.cpp) turns it back from the detection's centre."""
+    return math.atan2(-t_co[0], t_co[2])
 
 
 def allocentric(yaw_co, t_co):
     """Yaw relative to the viewing ray: equal to yaw_co for an object straight ahead."""
-    return yaw_co - ray_angle(t_co) + math.pi / 2
+    return yaw_co - ray_angle(t_co)
 
 
 def yaw_bin(yaw):

@@ -71,8 +71,12 @@ def run(rank, a):
     np.random.seed(a.seed)
     train = torch.load(a.train)
     val = torch.load(a.val) if lead else None
+    for path, cache in ((a.train, train), (a.val, val)):
+        if cache is not None and cache.get("azimuth") != "forward":
+            raise SystemExit(f"{path}: a cache from before the released camera azimuth (its yaw bins are a quarter "
+                             "turn off): build it again with build_cache.py")
     meta = {"short_side": train["images"].shape[1], "max_size": train["images"].shape[2], "yaw": train["yaw"],
-            "boxes": train.get("box_mode", "modal")}
+            "boxes": train.get("box_mode", "modal"), "azimuth": "forward"}
     model = M.build(dataclasses.replace(M.DEFAULT, dilation=a.dilation))
     opt = torch.optim.AdamW(model.parameters(), lr=a.lr, weight_decay=1e-4)
     n = len(train["meta"])
