@@ -5,6 +5,7 @@
 // change the accuracy, since either instance gives the track the same number of right
 // detections. An instance split over several tracks is not penalised; tracks that merge
 // instances are.
+#include <cstdint>
 #include <map>
 #include <span>
 
@@ -17,6 +18,7 @@ struct AssignedDetection {
   // Negative (kNoInstance) for a detection of nothing, a spurious one: it has no right track,
   // so it is left out of the majorities and of the ratio.
   int instance = kNoInstance;
+  uint32_t frame = 0;  // orders the identity scores (host/eval/identity.h); the accuracy ignores it
 };
 
 struct AssociationScore {

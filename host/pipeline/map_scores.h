@@ -1,7 +1,7 @@
 #pragma once
 // How good a map is: the Scan2CAD detection scores of its boxes against the sequence's ground
-// truth (host/eval/), and the association accuracy of the detections whose ground-truth
-// instance is known.
+// truth (host/eval/), and the association accuracy and identity scores of the detections whose
+// ground-truth instance is known.
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -10,6 +10,7 @@
 
 #include "host/backend/mapped_object.h"
 #include "host/eval/association.h"
+#include "host/eval/identity.h"
 #include "host/eval/protocol.h"
 #include "host/pipeline/sequence_mapper.h"
 
@@ -24,7 +25,11 @@ std::vector<eval::Prediction> predictions(std::span<const backend::MappedObject>
 std::vector<eval::Evaluation> score_boxes(std::span<const eval::Prediction> pred, std::span<const eval::GroundTruth> gt,
                                           eval::Protocol protocol = eval::Protocol::Released);
 
+// Every detection of the sequence, with its frame, track and instance.
+std::vector<eval::AssignedDetection> assigned_detections(std::span<const FrameAssignment> assignments);
+
 // Empty when no detection has a known instance.
 std::optional<eval::AssociationScore> score_association(std::span<const FrameAssignment> assignments);
+std::optional<eval::IdentityScore> score_identity(std::span<const FrameAssignment> assignments);
 
 }  // namespace odam::pipeline

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "host/eval/assignments_file.h"
 #include "host/eval/files.h"
 #include "host/eval/table.h"
 #include "host/io/atomic_file.h"
@@ -87,19 +88,36 @@ struct Pooled {
   std::vector<eval::Prediction> pred;
   std::vector<eval::GroundTruth> gt;
   int correct = 0, counted = 0;
+  eval::IdentityScore identity;  // summed over the sequences
 };
 
 // One table row from the variant's scores at kThresholds.
 std::string row(const std::string& name, std::span<const eval::Evaluation> e, const Pooled& p) {
-  char accuracy[16] = "-";
-  if (p.counted) std::snprintf(accuracy, sizeof accuracy, "%.3f", double(p.correct) / p.counted);
+  // "-" where no detection has a known instance.
+  char accuracy[16] = "-", idf1[16] = "-", switches[16] = "-", frags[16] = "-";
+  if (p.counted) {
+    std::snprintf(accuracy, sizeof accuracy, "%.3f", double(p.correct) / p.counted);
+    std::snprintf(idf1, sizeof idf1, "%.3f", p.identity.idf1());
+    std::snprintf(switches, sizeof switches, "%d", p.identity.switches);
+    std::snprintf(frags, sizeof frags, "%d", p.identity.fragmentations);
+  }
   const auto& a = e[0].average;
   const auto& b = e[1].average;
   char line[256];
-  std::snprintf(line, sizeof line, "| %-44s | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %s |\n", name.c_str(),
-                100 * a.precision(), 100 * a.recall(), 100 * a.f1(), 100 * b.precision(), 100 * b.recall(),
-                100 * b.f1(), accuracy);
+  std::snprintf(line, sizeof line, "| %-44s | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %s | %s | %s | %s |\n",
+                name.c_str(), 100 * a.precision(), 100 * a.recall(), 100 * a.f1(), 100 * b.precision(),
+                100 * b.recall(), 100 * b.f1(), accuracy, idf1, switches, frags);
   return line;
+}
+
+// The pooled identity counts (the per-object rows are in each row's assignments.json).
+nlohmann::ordered_json identity_json(const eval::IdentityScore& s) {
+  return {{"idf1", s.idf1()},
+          {"idtp", s.idtp},
+          {"object_frames", s.object_frames},
+          {"track_frames", s.track_frames},
+          {"switches", s.switches},
+          {"fragmentations", s.fragmentations}};
 }
 
 }  // namespace
@@ -119,9 +137,10 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "by their ground-truth instances, and exact oracle detections instead of the detector (amodal boxes\n"
         "when the detector's odam_meta says it learned those).\n"
         "The detector runs once per sequence; its detections get the ground-truth instance of the oracle box\n"
-        "they overlap most (2D IoU >= 0.5) so the association accuracy is measured for them too. Scores are\n"
-        "pooled over the sequences (released protocol). Writes DIR/ablation.md, DIR/ablation.json,\n"
-        "DIR/<sequence>/detections.json and each row's map, DIR/<sequence>/<row key>/map.json and objects.ply.\n"
+        "they overlap most (2D IoU >= 0.5) so the association accuracy, IDF1, ID switches and fragmentations\n"
+        "are measured for them too (docs/evaluation.md). Scores are pooled over the sequences (released\n"
+        "protocol). Writes DIR/ablation.md, DIR/ablation.json, DIR/<sequence>/detections.json and each row's\n"
+        "map, DIR/<sequence>/<row key>/map.json, objects.ply and assignments.json (for odam eval --assignments).\n"
         "  --rows KEY,...        only these rows (default: all), of\n"
         "                        %s\n%s%s",
         row_keys().c_str(), kSequenceOptionsHelp, kModelOptionsHelp);
@@ -193,13 +212,18 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         pooled[v].correct += s->correct;
         pooled[v].counted += s->counted;
       }
+      if (const auto s = pipeline::score_identity(run.map.assignments)) pooled[v].identity.add(*s);
+      eval::write_assignments(out / sequence.name() / var.key / "assignments.json",
+                              pipeline::assigned_detections(run.map.assignments),
+                              {{"sequence", sequence.name()}, {"row", variant_name(var, gnn)}});
       std::fprintf(stderr, "  %-44s %zu objects\n", variant_name(var, gnn).c_str(), run.map.objects.size());
     }
   }
 
   std::string table =
-      "| variant | P@0.25 | R@0.25 | F1@0.25 | P@0.5 | R@0.5 | F1@0.5 | association accuracy |\n"
-      "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+      "| variant | P@0.25 | R@0.25 | F1@0.25 | P@0.5 | R@0.5 | F1@0.5 | association accuracy | IDF1 | ID switches "
+      "| fragmentations |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   nlohmann::ordered_json j = {{"sequences", a.positional}, {"variants", nlohmann::ordered_json::array()}};
   std::vector<std::vector<eval::Evaluation>> scores;
   for (size_t v = 0; v < rows.size(); ++v) {
@@ -208,7 +232,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
     j["variants"].push_back({{"name", variant_name(rows[v], gnn)},
                              {"scores", eval::results_json(e)},
                              {"association_correct", pooled[v].correct},
-                             {"association_counted", pooled[v].counted}});
+                             {"association_counted", pooled[v].counted},
+                             {"identity", identity_json(pooled[v].identity)}});
   }
   // The first row (the full system unless --rows leaves it out) per class, as the paper's Table 1.
   std::string per_class;
