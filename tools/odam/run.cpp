@@ -13,6 +13,7 @@
 #include "host/io/atomic_file.h"
 #include "host/io/detections_file.h"
 #include "host/pipeline/map_scores.h"
+#include "host/pipeline/output_folder.h"
 #include "host/pipeline/run_outputs.h"
 #include "host/pipeline/run_sequence.h"
 #include "tools/odam/run_models.h"
@@ -63,12 +64,15 @@ int cmd_run(const std::vector<std::string>& argv) {
   if (overlays < 0) throw std::invalid_argument("--overlays expects 0 or a positive integer");
   const std::filesystem::path out = a.get("out");
 
+  // Every input, and the output folder, before the first frame: a run fails before it starts.
   const io::Sequence sequence(a.positional[0], sequence_options(a));
-  std::fprintf(stderr, "%s\n", describe(sequence).c_str());
   std::vector<eval::GroundTruth> gt;
   if (sequence.has_gt_objects()) gt = eval::read_ground_truth(sequence.gt_objects_path());
   std::optional<io::DetectionsFile> external;
   if (a.has("detections")) external = io::read_detections(a.get("detections"));
+  pipeline::OutputFolder folder(out);  // written in full, then swapped in (commit below)
+  const std::filesystem::path staged = folder.staging();
+  std::fprintf(stderr, "%s\n", describe(sequence).c_str());
 
   RunModels models(a);
   pipeline::RunProfile profile;
@@ -96,7 +100,8 @@ int cmd_run(const std::vector<std::string>& argv) {
   const pipeline::SequenceRun run = pipeline::run_sequence(sequence, source, mapper, &progress);
   const double fps = progress.frames_per_second();
 
-  nlohmann::ordered_json meta = {{"sequence", sequence.name()},
+  nlohmann::ordered_json meta = {{"run", folder.run_id()},
+                                 {"sequence", sequence.name()},
                                  {"frames", sequence.size()},
                                  {"detections", external ? a.get("detections") : "detector"},
                                  {"association", models.gnn ? "gnn" : "iou"},
@@ -110,19 +115,21 @@ int cmd_run(const std::vector<std::string>& argv) {
                                  {"tracks", run.map.tracks}};
   {
     pipeline::RunProfile::Scope s(profile, "outputs");
-    pipeline::write_map_files(out, run.map.objects, meta);
-    io::write_detections(out / "detections.json", run.detections, {{"source", "odam run"}, {"sequence", sequence.name()}});
-    eval::write_assignments(out / "assignments.json", pipeline::assigned_detections(run.map.assignments),
+    pipeline::write_map_files(staged, run.map.objects, meta);
+    io::write_detections(staged / "detections.json", run.detections,
+                         {{"source", "odam run"}, {"sequence", sequence.name()}});
+    eval::write_assignments(staged / "assignments.json", pipeline::assigned_detections(run.map.assignments),
                             {{"source", "odam run"}, {"sequence", sequence.name()}});
-    pipeline::write_pictures(out, sequence, run.map.objects, gt, {size_t(overlays)});
+    pipeline::write_pictures(staged, sequence, run.map.objects, gt, {size_t(overlays)});
   }
   std::printf("%s: %zu frames at %.1f frames/s, %zu tracks, %zu objects -> %s\n", sequence.name().c_str(),
               sequence.size(), fps, run.map.tracks, run.map.objects.size(), (out / "map.json").c_str());
-  if (!gt.empty()) report_scores(run, gt, out / "eval.json");
+  if (!gt.empty()) report_scores(run, gt, staged / "eval.json");
   if (prof) {
     std::printf("\n%s", profile.table().c_str());
-    io::write_file_atomically(out / "profile.json", profile.to_json().dump(1) + "\n");
+    io::write_file_atomically(staged / "profile.json", profile.to_json().dump(1) + "\n");
   }
+  folder.commit();
   return validation_status(*models.device, "run");
 }
 
