@@ -2,12 +2,12 @@
 detections of the current frame.
 
 Module names reproduce the state-dict names of the released associator.pth (127 tensors at the defaults; see
-/work/shared/ODAM-REFERENCE.md, "Associator: attentional GNN with Sinkhorn"):
+docs/released-code.md, "Associator: attentional GNN with Sinkhorn"):
   bin_score, encoder.{0,2}, fuser.layers.N.*, gnn.layers.N.attn.{merge,proj.0..2}, gnn.layers.N.mlp.{0,2},
   final_proj.
 
   model = Associator(load_config(yaml_path)); model.eval()
-  log_assignment = model(window_tracks(tracks), torch.tensor(detections))   # (m+1) x (n+1)
+  log_assignment = model(window_tracks(tracks), torch.tensor(detections))   # (m+1) x (n+1), n at most 30
   matches = decide(log_assignment, model.config["match_threshold"])          # track index or -1 per detection
 """
 import copy
@@ -20,6 +20,7 @@ OBS_DIM = 79   # [frame_id, class, box(4), dim(3), t_co(3), sin, cos, score, cod
 WINDOW = 100   # observations of a track the fuser sees
 PAD = -1.0     # value of every entry of a padding row, frame id included
 HEADS = 4      # SuperGlue's MultiHeadedAttention is always built with 4 heads
+MAX_DETECTIONS = 30  # the released _collater's detection columns
 
 DEFAULTS = {
     "descriptor_dim": 256,
@@ -63,6 +64,15 @@ def window_tracks(tracks):
     return out
 
 
+def collate_detections(detections):
+    """[n, 79] detections -> ([79, MAX_DETECTIONS], kept) as the released _collater builds them: the first
+    MAX_DETECTIONS detections as columns, then columns of PAD (frame id included) up to MAX_DETECTIONS."""
+    dets = torch.as_tensor(detections).reshape(-1, OBS_DIM)[:MAX_DETECTIONS]
+    columns = torch.full((OBS_DIM, MAX_DETECTIONS), PAD, dtype=dets.dtype)
+    columns[:, :len(dets)] = dets.t()
+    return columns, len(dets)
+
+
 def MLP(channels):
     """Conv1d (kernel 1) layers with ReLU between them; no batch norm (keys .0, .2, ...)."""
     layers = []
@@ -75,7 +85,7 @@ def MLP(channels):
 
 def frame_encoding(frame_ids, dim):
     """[..., L] frame ids -> [..., dim, L]: sin on even channels, cos on odd, div_term = exp(-ln(10000) 2i / dim)."""
-    div_term = torch.exp(torch.arange(0, dim, 2, dtype=torch.float32) * (-math.log(10000.0) / dim))
+    div_term = torch.exp(torch.arange(0, dim, 2, dtype=frame_ids.dtype) * (-math.log(10000.0) / dim))
     angle = frame_ids[..., None] * div_term
     pe = torch.stack([torch.sin(angle), torch.cos(angle)], dim=-1).flatten(-2)
     return pe.transpose(-1, -2)
@@ -184,17 +194,21 @@ class Associator(nn.Module):
         return self.encoder(obs[..., 1:].transpose(1, 2)) + frame_encoding(obs[..., 0], d)
 
     def scores(self, tracks, detections):
-        """tracks [m, WINDOW, 79] (window_tracks), detections [n, 79] -> the [1, m, n] scores before Sinkhorn."""
+        """tracks [m, WINDOW, 79] (window_tracks), detections [n, 79] -> the [1, m, min(n, 30)] scores before
+        Sinkhorn. As released, the detections are collated to 30 columns and the padding columns take part, unmasked,
+        in every layer; only the real columns' scores are kept."""
         d = self.config["descriptor_dim"]
+        columns, n = collate_detections(detections)
         desc0 = self.fuser.self_only(self.embed(tracks)).mean(dim=2)  # [m, d]
         desc0 = desc0.t()[None]                                         # [1, d, m]
-        desc1 = self.embed(detections[None])                            # [1, d, n]
+        desc1 = self.embed(columns.t()[None])                           # [1, d, 30]
         desc0, desc1 = self.gnn(desc0, desc1)
         mdesc0, mdesc1 = self.final_proj(desc0), self.final_proj(desc1)
-        return torch.einsum("bdn,bdm->bnm", mdesc0, mdesc1) / d ** .5
+        return torch.einsum("bdn,bdm->bnm", mdesc0, mdesc1)[:, :, :n] / d ** .5
 
     def forward(self, tracks, detections):
-        """tracks [m, WINDOW, 79] (window_tracks), detections [n, 79] -> log assignment [(m+1), (n+1)]."""
+        """tracks [m, WINDOW, 79] (window_tracks), detections [n, 79] -> log assignment [(m+1), (min(n, 30)+1)]:
+        detections past the 30th are not seen."""
         scores = self.scores(tracks, detections)
         return log_optimal_transport(scores, self.bin_score, self.config["sinkhorn_iterations"])[0]
 
