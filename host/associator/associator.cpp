@@ -1,6 +1,7 @@
 #include "host/associator/associator.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -177,13 +178,14 @@ struct Recorder {
 
 }  // namespace
 
-// Everything one (m, n) needs; the stream is declared last, so it is destroyed first.
+// Everything one (m, n) needs; the stream is declared last, so it is destroyed first. The
+// detection side has kMaxDetections rows whatever n; final_proj and the scores read its first n.
 struct Associator::Recording {
   Recording(rt::Device& dev, uint32_t m_, uint32_t n_, const AssociatorConfig& c)
       : m(m_), n(n_),
         history(dev, m_ * kWindow, c.descriptor_dim, c, true, "history"),
         tracks(dev, m_, c.descriptor_dim, c, false, "tracks"),
-        detections(dev, n_, c.descriptor_dim, c, true, "detections"),
+        detections(dev, kMaxDetections, c.descriptor_dim, c, true, "detections"),
         proj0(dev, {m_, c.descriptor_dim}, rt::DType::F32, "tracks.final_proj"),
         proj1(dev, {n_, c.descriptor_dim}, rt::DType::F32, "detections.final_proj"),
         scores(dev, {m_, n_}, rt::DType::F32, "scores"),
@@ -257,19 +259,22 @@ void Associator::record(uint32_t m, uint32_t n) {
   rt::ops::mean_rows(*rec->stream, hist.x, t.x, m, kWindow, d, "history.average_pool");
   r.encode(det, "detections");
 
+  // Every detection row, padding included and unmasked, as released.
+  const uint32_t rows = det.rows;
   for (size_t l = 0; l < weights_->gnn.size(); ++l) {
     const PropagationLayer& layer = weights_->gnn[l];
     const bool cross = config_.gnn_layers[l] == "cross";
     const std::string p = "gnn." + std::to_string(l) + (cross ? ".cross" : ".self");
     r.linear(t.x, layer.qkv, t.qkv, m, nullptr, false, p + ".tracks.qkv");
-    r.linear(det.x, layer.qkv, det.qkv, n, nullptr, false, p + ".detections.qkv");
+    r.linear(det.x, layer.qkv, det.qkv, rows, nullptr, false, p + ".detections.qkv");
     // Both messages from the descriptors before this layer's updates.
-    r.attend(t, cross ? det : t, 1, m, cross ? n : m, p + ".tracks");
-    r.attend(det, cross ? t : det, 1, n, cross ? m : n, p + ".detections");
+    r.attend(t, cross ? det : t, 1, m, cross ? rows : m, p + ".tracks");
+    r.attend(det, cross ? t : det, 1, rows, cross ? m : rows, p + ".detections");
     r.update(layer, t, p + ".tracks");
     r.update(layer, det, p + ".detections");
   }
   r.linear(t.x, weights_->final_proj, rec->proj0, m, nullptr, false, "tracks.final_proj");
+  // Only the real detections are scored.
   r.linear(det.x, weights_->final_proj, rec->proj1, n, nullptr, false, "detections.final_proj");
   rt::ops::GemmShape g;
   g.M = m, g.N = n, g.K = d, g.b_layout = rt::ops::BLayout::NK;
@@ -299,11 +304,11 @@ LogAssignment Associator::run(std::span<const Track> tracks, std::span<const Obs
   if (tracks.empty() || detections.empty())
     throw rt::Error("associator: needs at least one track and one detection (got " + std::to_string(tracks.size()) +
                     " and " + std::to_string(detections.size()) + ")");
-  if (tracks.size() > rt::ops::kSinkhornMaxSide || detections.size() > rt::ops::kSinkhornMaxSide)
-    throw rt::Error("associator: at most " + std::to_string(rt::ops::kSinkhornMaxSide) + " tracks and detections");
+  if (tracks.size() > rt::ops::kSinkhornMaxSide)
+    throw rt::Error("associator: at most " + std::to_string(rt::ops::kSinkhornMaxSide) + " tracks");
   for (size_t i = 0; i < tracks.size(); ++i)
     if (tracks[i].empty()) throw rt::Error("associator: track " + std::to_string(i) + " has no observations");
-  const uint32_t m = uint32_t(tracks.size()), n = uint32_t(detections.size());
+  const uint32_t m = uint32_t(tracks.size()), n = uint32_t(std::min<size_t>(detections.size(), kMaxDetections));
   if (!rec_ || rec_->m != m || rec_->n != n) record(m, n);
 
   std::vector<float> ids, features;
@@ -311,7 +316,7 @@ LogAssignment Associator::run(std::span<const Track> tracks, std::span<const Obs
   split_observations(window, size_t(m) * kWindow, ids, features);
   rec_->history.frame_ids.upload(ids);
   rec_->history.features.upload(features);
-  split_observations({detections.front().data(), size_t(n) * kObsDim}, n, ids, features);
+  split_observations(collate_detections(detections), kMaxDetections, ids, features);
   rec_->detections.frame_ids.upload(ids);
   rec_->detections.features.upload(features);
   rec_->stream->run();

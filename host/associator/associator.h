@@ -4,6 +4,9 @@
 // Observation encoder + frame-id encoding, the fuser over every track's window (all tracks in
 // one batch), average pool, self/cross matcher layers, final_proj, scores and log-domain
 // Sinkhorn all run on the device in fp32; the decision rule (Hungarian) runs on the host.
+// As released, the detection side always has kMaxDetections rows (collate_detections): the
+// padding rows take part in the encoder, frame encoding and every matcher layer, and only the
+// real tracks x detections scores go into Sinkhorn.
 // Weights come from a released-format associator.pth, sizes and layer lists from the config.
 #include <cstdint>
 #include <memory>
@@ -48,8 +51,9 @@ class Associator {
 
   const AssociatorConfig& config() const { return config_; }
 
-  // Needs at least one track (each with at least one observation) and one detection.
-  // Re-records when the number of tracks or detections changes.
+  // Needs at least one track (each with at least one observation) and one detection. Only the
+  // first kMaxDetections detections are seen, as released: the result has n = min(detections,
+  // kMaxDetections) columns before the dustbin. Re-records when m or that n changes.
   LogAssignment run(std::span<const Track> tracks, std::span<const Observation> detections);
 
   // The stream of the last run; null before the first.

@@ -17,4 +17,11 @@ std::vector<float> window_tracks(std::span<const Track> tracks) {
   return out;
 }
 
+std::vector<float> collate_detections(std::span<const Observation> detections) {
+  std::vector<float> out(size_t(kMaxDetections) * kObsDim, kPad);
+  const size_t keep = std::min<size_t>(detections.size(), kMaxDetections);
+  for (size_t r = 0; r < keep; ++r) std::copy(detections[r].begin(), detections[r].end(), out.begin() + r * kObsDim);
+  return out;
+}
+
 }  // namespace odam::associator

@@ -10,7 +10,10 @@
 
 namespace odam::mapping {
 
-constexpr size_t kMaxDetections = 30;  // per frame, the highest scores
+// Per frame, the highest scores: as many as the associator sees (as released, where the rest
+// never reach it), so every kept detection has its column in the log-assignment and none past
+// the 30th is attached or starts a track.
+constexpr size_t kMaxDetections = associator::kMaxDetections;
 
 struct DecideOptions {
   double match = 0.1;      // a Hungarian pair with p above this is a match

@@ -21,7 +21,9 @@ int cmd_associate(const std::vector<std::string>& argv) {
         "  --config YAML   ODAM-style config (descriptor_dim, keypoint_encoder, GNN_layers, self_GNN_layers,\n"
         "                  sinkhorn_iterations, match_threshold; YAML or JSON); default: the released values\n"
         "  --input IN.json {\"tracks\": [[obs79, ...], ...], \"detections\": [obs79, ...]}\n"
-        "  --raw OUT.json  {\"log_assignment\": (m+1)x(n+1), \"matches\": [track index or -1 per detection]}\n");
+        "  --raw OUT.json  {\"log_assignment\": (m+1)x(n+1), \"matches\": [track index or -1 per detection]}\n"
+        "As released, only the first %u detections are seen (n is at most %u).\n",
+        associator::kMaxDetections, associator::kMaxDetections);
     return kExitOk;
   }
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
@@ -39,6 +41,9 @@ int cmd_associate(const std::vector<std::string>& argv) {
   associator::Associator net(dev, ckpt, config);
 
   const associator::LogAssignment z = net.run(problem.tracks, problem.detections);
+  if (z.n < problem.detections.size())
+    std::fprintf(stderr, "odam associate: note: %zu detections, the associator sees the first %u\n",
+                 problem.detections.size(), z.n);
   const std::vector<int> matches = associator::decide_matches(z, config.match_threshold);
   detector::write_json_file(a.get("raw"), associator::result_to_json(z, matches));
   size_t matched = 0;

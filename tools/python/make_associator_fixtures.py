@@ -8,9 +8,11 @@ For each configuration, OUT_DIR/<config>/ gets
   <name>.in.json     {"tracks": [[obs79, ...], ...], "detections": [obs79, ...]}  (`odam associate --input`)
   <name>.out.json    {"log_assignment": (m+1) x (n+1), "matches": [track or -1 per detection]}  (PyTorch, float32)
 
-Configurations: default (the released sizes: 127 tensors) and small (d 64, encoder [32, 64], layers
-[self, cross, cross], fuser [self], 50 Sinkhorn iterations). Problems: m=1, n=1, m>n, n>m, 1x1, 60 tracks x 30
-detections and 300 tracks x 10 detections, with histories of 1 to 250 observations (so some are windowed to the last 100, some padded).
+Configurations: default (the released sizes: 127 tensors), small (d 64, encoder [32, 64], layers
+[self, cross, cross], fuser [self], 50 Sinkhorn iterations) and bundled (assets/associator.pth with its
+associator.yaml, copied). Problems: m=1, n=1, m>n, n>m, 1x1, 7 detections, 60 tracks x 30 detections, 31 detections
+(the released inference sees the first 30) and 300 tracks x 10 detections, with histories of 1 to 250 observations
+(so some are windowed to the last 100, some padded).
 Detections are noisy re-observations of some tracks plus new objects; the weights are scaled so that the
 assignment mixes confident matches, weak ones and dustbins. Seeded and deterministic.
 
@@ -20,6 +22,7 @@ import argparse
 import json
 import math
 import os
+import shutil
 import sys
 
 import torch
@@ -27,10 +30,12 @@ import torch
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import odam_associator as oa  # noqa: E402
 
+ASSETS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets")
 CONFIGS = {
     "default": {},
     "small": {"descriptor_dim": 64, "keypoint_encoder": [32, 64], "GNN_layers": ["self", "cross", "cross"],
               "self_GNN_layers": ["self"], "sinkhorn_iterations": 50},
+    "bundled": None,  # the trained weights of assets/
 }
 # name: (tracks, detections, history lengths cycled over the tracks)
 PROBLEMS = {
@@ -39,12 +44,14 @@ PROBLEMS = {
     "m1n1": (1, 1, [1]),
     "m_gt_n": (12, 5, [1, 37, 100, 150, 250, 8]),
     "n_gt_m": (4, 9, [99, 2, 180, 45]),
+    "n7": (5, 7, [1, 100, 250, 30]),
     "t60x30": (60, 30, [100, 1, 250, 64, 130, 12]),
+    "n31": (8, 31, [100, 4, 180, 60]),
     # Past 262 tracks: where Sinkhorn once crossed llvmpipe's loop cap (docs/kernels.md).
     "t300x10": (300, 10, [1, 3, 2]),
 }
-SMALL_PROBLEMS = ("m1", "n1", "m_gt_n", "n_gt_m")
-SEEDS = {"default": 3, "small": 4}
+PROBLEMS_OF = {"small": ("m1", "n1", "m_gt_n", "n_gt_m"), "bundled": ("n1", "n7", "t60x30", "n31")}
+SEEDS = {"default": 3, "small": 4, "bundled": 5}
 
 
 def random_object(g):
@@ -117,21 +124,31 @@ def write_config_yaml(path, config):
         f.write("\n".join(lines) + "\n")
 
 
+def bundled_model():
+    model = oa.Associator(oa.load_config(os.path.join(ASSETS, "associator.yaml"))).eval()
+    model.load_state_dict(torch.load(os.path.join(ASSETS, "associator.pth"), map_location="cpu")["model"])
+    return model
+
+
 def write_config(out_dir, name):
     os.makedirs(out_dir, exist_ok=True)
-    config = {**oa.DEFAULTS, **CONFIGS[name]}
     g = torch.Generator().manual_seed(SEEDS[name])
     torch.manual_seed(SEEDS[name])
-    model = oa.Associator(config).eval()
-    scale_weights(model, g)
-    torch.save({"model": model.state_dict(), "epoch": 30,
-                "args": argparse.Namespace(config="config.yaml", batch_size=8, lr=1e-4)},
-               os.path.join(out_dir, "associator.pth"))
+    if CONFIGS[name] is None:
+        model = bundled_model()
+        shutil.copyfile(os.path.join(ASSETS, "associator.pth"), os.path.join(out_dir, "associator.pth"))
+    else:
+        model = oa.Associator({**oa.DEFAULTS, **CONFIGS[name]}).eval()
+        scale_weights(model, g)
+        torch.save({"model": model.state_dict(), "epoch": 30,
+                    "args": argparse.Namespace(config="config.yaml", batch_size=8, lr=1e-4)},
+                   os.path.join(out_dir, "associator.pth"))
+    config = model.config
     write_config_yaml(os.path.join(out_dir, "config.yaml"), config)
     if oa.load_config(os.path.join(out_dir, "config.yaml")) != config:
         raise SystemExit("config.yaml does not read back as the configuration")
 
-    names = [p for p in PROBLEMS if name == "default" or p in SMALL_PROBLEMS]
+    names = PROBLEMS_OF.get(name, list(PROBLEMS))
     for problem in names:
         m, n, lengths = PROBLEMS[problem]
         tracks, dets = make_problem(m, n, lengths, g)

@@ -1,7 +1,10 @@
 // The associator on the device against PyTorch on every fixture problem: the finite entries of
-// the log assignment within 1e-3 and the same matches. The released sizes (default) run all
-// problems in the cpu tier and the smaller ones in the portable tier; the small configuration
-// (its sizes and layer lists from config.yaml) runs in both tiers and with specialised shapes.
+// the log assignment within 1e-3 and the same matches. PyTorch pads the detections to 30
+// columns of -1 as the released _collater does (tools/python/check_odam_associator.py checks
+// that against the released formulas). The released sizes (default) run all problems in the
+// cpu tier and the smaller ones in the portable tier; the small configuration (its sizes and
+// layer lists from config.yaml) runs in both tiers and with specialised shapes; the bundled
+// weights (assets/associator.pth) run 1, 7, 30 and 31 detections in the cpu tier.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -53,6 +56,7 @@ TEST(AssociatorParity, SmallPortableTier) { check("small", rt::Tier::Portable); 
 TEST(AssociatorParity, SmallSpecializedShapes) {
   check("small", rt::Tier::CpuDriver, {}, {false, rt::ShapeMode::Specialize});
 }
+TEST(AssociatorParity, BundledCpuTier) { check("bundled", rt::Tier::CpuDriver); }
 
 TEST(AssociatorParity, DefaultConfigIsTheReleasedOne) {
   const auto dir = test::associator_fixture("default");
@@ -111,6 +115,27 @@ TEST(Associator, RejectsEmptyProblems) {
   EXPECT_THROW(net.run({}, dets), rt::Error);
   EXPECT_THROW(net.run(one, {}), rt::Error);
   EXPECT_THROW(net.run(with_empty, dets), rt::Error);
+}
+
+TEST(AssociatorCollate, KeepsTheFirst30AndPadsWithMinusOne) {
+  auto obs = [](float frame, float value) {
+    Observation o;
+    o.fill(value);
+    o[0] = frame;
+    return o;
+  };
+  const std::vector<Observation> seven{obs(7, 0.5f), obs(7, 0.25f), obs(7, 0.5f), obs(7, 0.25f),
+                                       obs(7, 0.5f), obs(7, 0.25f), obs(7, 0.75f)};
+  const std::vector<float> c = collate_detections(seven);
+  ASSERT_EQ(c.size(), 30u * 79u);
+  for (uint32_t r = 0; r < 7; ++r)
+    for (uint32_t i = 0; i < 79; ++i) ASSERT_EQ(c[r * 79 + i], seven[r][i]) << "row " << r << " value " << i;
+  for (uint32_t i = 7 * 79; i < 30 * 79; ++i) ASSERT_EQ(c[i], -1.0f) << "value " << i;
+  std::vector<Observation> many;
+  for (int d = 0; d < 31; ++d) many.push_back(obs(float(d), 0.1f));
+  const std::vector<float> cut = collate_detections(many);
+  ASSERT_EQ(cut.size(), 30u * 79u);
+  for (uint32_t r = 0; r < 30; ++r) EXPECT_EQ(cut[r * 79], float(r)) << "row " << r;
 }
 
 TEST(AssociatorWindow, KeepsTheLast100AndPadsWithMinusOne) {
