@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "host/eval/association.h"
 
@@ -20,20 +21,27 @@ backend::FitOptions without_optimisation(backend::FitOptions o) {
 SequenceMapper::SequenceMapper(const mapping::CameraModel& camera, const backend::ScalePrior* prior,
                                MapperOptions options, RunProfile* profile)
     : camera_(camera), prior_(prior), options_(options), profile_(profile) {
+  const PipelineSettings& s = options_.settings;
   if (options_.by_instance) {
     tracker_ = std::make_unique<mapping::Tracker>(mapping::ByInstance{});
-  } else if (options_.gnn) {
+  } else if (s.association == Association::Gnn) {
     associator::Associator* gnn = options_.gnn;
+    if (!gnn) throw std::invalid_argument("SequenceMapper: GNN association without an associator");
     tracker_ = std::make_unique<mapping::Tracker>(
         [gnn](std::span<const associator::Track> t, std::span<const associator::Observation> d) { return gnn->run(t, d); });
   } else {
     tracker_ = std::make_unique<mapping::Tracker>();
   }
-  if (options_.optimise) {
+  if (s.optimise && s.online_refits) {
     backend::OnlineOptions online;
-    online.fit = options_.fit;  // the final fit's objective, with the online refits' few iterations
+    online.fit = s.fit;  // the final fit's objective, with the online refits' few iterations
     online.fit.iterations = backend::OnlineOptions::few_iterations().iterations;
     online_ = std::make_unique<backend::OnlineFitter>(tracker_->store(), camera_, prior_, online);
+  }
+  const mapping::TrackStore& store = tracker_->store();
+  if (s.track_box == TrackBox::Mean) {
+    tracker_->set_estimates([&store](size_t track) { return mapping::released_estimate(store.tracks()[track]); });
+  } else if (online_) {
     const backend::OnlineFitter* fitter = online_.get();
     tracker_->set_estimates([fitter](size_t track) { return fitter->estimate(track); });
   }
@@ -49,9 +57,9 @@ void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
   {
     std::optional<RunProfile::Scope> scope;
     if (profile_)
-      scope.emplace(*profile_, options_.by_instance ? "association: ground truth"
-                               : options_.gnn       ? "association: GNN"
-                                                    : "association: 3D IoU");
+      scope.emplace(*profile_, options_.by_instance                                ? "association: ground truth"
+                             : options_.settings.association == Association::Gnn ? "association: GNN"
+                                                                                 : "association: 3D IoU");
     a.tracks = tracker_->step({frame, detections, t_wc, camera_, instances});
   }
   a.instances.assign(instances.begin(), instances.end());
@@ -70,9 +78,10 @@ MapResult SequenceMapper::finish() {
   std::optional<RunProfile::Scope> scope;
   if (profile_) scope.emplace(*profile_, "back-end: final, merge, refit");
   backend::SequenceOptions end;
-  end.fit = options_.optimise ? options_.fit : without_optimisation(options_.fit);
-  end.min_frames = options_.min_frames;
-  end.floor = options_.floor;
+  const PipelineSettings& s = options_.settings;
+  end.fit = s.optimise ? s.fit : without_optimisation(s.fit);
+  end.min_frames = s.min_frames;
+  end.floor = s.floor;
   MapResult r;
   r.tracks = tracker_->store().size();
   r.objects = backend::finish_sequence(tracker_->store(), online_ ? online_->poses() : poses_, camera_, prior_, end,

@@ -16,23 +16,22 @@
 #include "host/backend/sequence_end.h"
 #include "host/detector/postprocess.h"
 #include "host/mapping/tracker.h"
+#include "host/pipeline/preset.h"
 #include "host/pipeline/run_profile.h"
 
 namespace odam::pipeline {
 
 struct MapperOptions {
-  // Null: the 3D-IoU baseline association. Must outlive the mapper.
+  // The association GNN, used when settings.association is Gnn (required then). Must outlive
+  // the mapper.
   associator::Associator* gnn = nullptr;
-  // Instead of either: detections join the track of their ground-truth instance (the ablation
-  // that separates association errors from detection errors; add_frame then needs instances).
+  // Instead of either association: detections join the track of their ground-truth instance (the
+  // ablation that separates association errors from detection errors; add_frame then needs
+  // instances).
   bool by_instance = false;
-  // Representation, prior and loss of every fit; `iterations` is the final solve's.
-  backend::FitOptions fit;
-  // False: no optimisation at all; every object keeps its detector average (the ablation).
-  bool optimise = true;
-  // Objects seen in fewer frames are left out of the map (backend::SequenceOptions::min_frames).
-  size_t min_frames = 1;
-  backend::FloorOptions floor;  // backend::SequenceOptions::floor
+  // Association, track box, back-end and output filter (host/pipeline/preset.h); odam's preset
+  // unless told.
+  PipelineSettings settings = preset_settings(Preset::Odam);
 };
 
 // For the association accuracy: the track each detection of a frame joined or started (-1:

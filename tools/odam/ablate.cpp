@@ -35,6 +35,9 @@ struct Variant {
   bool by_instance = false;  // detections join their ground-truth instance's track
   bool free_fit = false;     // --anchor none: the paper's fit, whatever the run's anchor
   bool no_floor = false;     // --floor none, whatever the run's floor
+  // Every setting from this preset instead of the run's (host/pipeline/preset.h); the fields
+  // above are then ignored.
+  std::optional<pipeline::Preset> preset;
 };
 
 using R = backend::Representation;
@@ -51,6 +54,8 @@ const Variant kVariants[] = {
     {.key = "gt-assoc", .name = "ground-truth association", .by_instance = true},
     {"oracle", "oracle detections", true},
     {"oracle-other", "oracle detections, other association", true, true},
+    {.key = "released", .name = "released pipeline (--preset released)", .preset = pipeline::Preset::Released},
+    {.key = "paper", .name = "paper pipeline (--preset paper)", .preset = pipeline::Preset::Paper},
 };
 
 // "other association" rows say which one they use.
@@ -58,7 +63,7 @@ std::string variant_name(const Variant& v, bool gnn) {
   const std::string assoc = gnn ? "GNN" : "3D IoU";
   const std::string other = gnn ? "3D IoU" : "GNN";
   std::string name = v.name;
-  if (v.by_instance) return name;
+  if (v.by_instance || v.preset) return name;
   if (const auto at = name.find("other association"); at != std::string::npos)
     return name.replace(at, std::string("other association").size(), other + " association");
   return name + " (" + assoc + ")";
@@ -155,9 +160,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
 
   RunModels models(a);
   models.load_detector(a);
-  const bool gnn = models.gnn;  // --association: the rows' association, "other" rows swap it
-  models.gnn = true;
-  models.load_associator(a);
+  const bool gnn = models.settings.association == pipeline::Association::Gnn;  // "other" rows swap it
+  models.load_associator(a, true);
   std::vector<Pooled> pooled(rows.size());
   for (const std::string& dir : a.positional) {
     const io::Sequence sequence(dir, sequence_options(a));
@@ -187,25 +191,26 @@ int cmd_ablate(const std::vector<std::string>& argv) {
     const mapping::CameraModel camera{sequence.k(), sequence.width(), sequence.height()};
     for (size_t v = 0; v < rows.size(); ++v) {
       const Variant& var = rows[v];
-      pipeline::MapperOptions mo;
-      mo.gnn = (gnn != var.swap_association) ? models.associator.get() : nullptr;
+      pipeline::MapperOptions mo = models.mapper_options();
+      pipeline::PipelineSettings& s = mo.settings;
       mo.by_instance = var.by_instance;
-      mo.fit = models.fit;
-      mo.fit.representation = var.representation.value_or(models.fit.representation);
-      mo.fit.prior = var.prior;
-      if (var.free_fit) mo.fit.anchor = backend::Anchor::None;
-      mo.optimise = var.optimise;
-      mo.min_frames = models.min_frames;
-      mo.floor = models.floor;
-      if (var.no_floor) mo.floor.prior = backend::FloorPrior::None;
-      pipeline::SequenceMapper mapper(camera, var.prior == P::None ? nullptr : &models.prior, mo);
+      if (var.preset) {
+        s = pipeline::preset_settings(*var.preset);
+      } else {
+        if (var.swap_association) s.association = gnn ? pipeline::Association::Iou : pipeline::Association::Gnn;
+        s.fit.representation = var.representation.value_or(s.fit.representation);
+        s.fit.prior = var.prior;
+        if (var.free_fit) s.fit.anchor = backend::Anchor::None;
+        s.optimise = var.optimise;
+        if (var.no_floor) s.floor.prior = backend::FloorPrior::None;
+      }
+      pipeline::SequenceMapper mapper(camera, s.fit.prior == P::None ? nullptr : &models.prior, mo);
       const io::DetectionsFile& dets = var.oracle ? oracle : detected;
       const auto run = pipeline::run_sequence(sequence, pipeline::file_source(sequence, dets, sequence.name()), mapper, nullptr);
-      pipeline::write_map_files(out / sequence.name() / var.key, run.map.objects,
-                                {{"sequence", sequence.name()},
-                                 {"row", variant_name(var, gnn)},
-                                 {"min_frames", models.min_frames},
-                                 {"tracks", run.map.tracks}});
+      nlohmann::ordered_json meta = {{"sequence", sequence.name()}, {"row", variant_name(var, gnn)}};
+      meta.update(pipeline::settings_json(s));
+      meta["tracks"] = run.map.tracks;
+      pipeline::write_map_files(out / sequence.name() / var.key, run.map.objects, meta);
       for (auto& p : pipeline::predictions(run.map.objects, sequence.name())) pooled[v].pred.push_back(p);
       pooled[v].gt.insert(pooled[v].gt.end(), gt.begin(), gt.end());
       if (const auto s = pipeline::score_association(run.map.assignments)) {

@@ -46,16 +46,19 @@ int cmd_run(const std::vector<std::string>& argv) {
   if (a.has("help")) {
     std::printf(
         "usage: odam run SEQ --out DIR [options]\n"
-        "Turns a posed RGB sequence (ScanNet export layout: color/, pose/, intrinsic/; docs/files.md) into an\n"
-        "object map: detector, association GNN, super-quadric back-end with track merging. Writes DIR/map.json,\n"
-        "DIR/objects.ply, DIR/overlays/<frame>.jpg, DIR/topdown.png and DIR/detections.json; with SEQ/gt/objects.json\n"
-        "it prints the evaluation table (and writes DIR/eval.json).\n"
+        "Turns a posed RGB sequence (ScanNet export layout: color/, pose/, intrinsic/; or a ScanNet .sens file;\n"
+        "docs/files.md) into an object map: detector, association (3D IoU or the GNN), super-quadric back-end\n"
+        "with track merging, as --preset says (default odam). Writes DIR/map.json, DIR/objects.ply,\n"
+        "DIR/objects.glb, DIR/map.html (the map in 3D for a browser), DIR/overlays/<frame>.jpg, DIR/topdown.png\n"
+        "and DIR/detections.json; with SEQ/gt/objects.json it prints the evaluation table (and writes\n"
+        "DIR/eval.json).\n"
         "  --detections FILE     use these per-frame detections (odam oracle, or a previous run's detections.json)\n"
         "                        instead of the detector\n"
         "  --overlays N          an overlay for every N-th frame (default 1; 0: none)\n"
         "  --profile             per-stage and per-layer timing: printed, and DIR/profile.json\n"
-        "%s%s",
-        kSequenceOptionsHelp, kModelOptionsHelp);
+        "%s%s"
+        "The settings these options give (written to map.json's meta too):\n%s",
+        kSequenceOptionsHelp, kModelOptionsHelp, pipeline::describe(pipeline_settings(a)).c_str());
     return kExitOk;
   }
   if (a.positional.size() != 1) throw std::invalid_argument("expected one sequence folder (odam run SEQ --out DIR)");
@@ -89,13 +92,8 @@ int cmd_run(const std::vector<std::string>& argv) {
   }
   models.load_associator(a);
 
-  pipeline::MapperOptions mo;
-  mo.gnn = models.associator.get();
-  mo.fit = models.fit;
-  mo.optimise = models.optimise;
-  mo.min_frames = models.min_frames;
-  mo.floor = models.floor;
-  pipeline::SequenceMapper mapper({sequence.k(), sequence.width(), sequence.height()}, models.prior_or_null(), mo, prof);
+  pipeline::SequenceMapper mapper({sequence.k(), sequence.width(), sequence.height()}, models.prior_or_null(),
+                                  models.mapper_options(), prof);
   pipeline::Progress progress("odam run", sequence.size());
   const pipeline::SequenceRun run = pipeline::run_sequence(sequence, source, mapper, &progress);
   const double fps = progress.frames_per_second();
@@ -103,16 +101,9 @@ int cmd_run(const std::vector<std::string>& argv) {
   nlohmann::ordered_json meta = {{"run", folder.run_id()},
                                  {"sequence", sequence.name()},
                                  {"frames", sequence.size()},
-                                 {"detections", external ? a.get("detections") : "detector"},
-                                 {"association", models.gnn ? "gnn" : "iou"},
-                                 {"representation", backend::name(models.fit.representation)},
-                                 {"prior", backend::name(models.fit.prior)},
-                                 {"loss", backend::name(models.fit.loss)},
-                                 {"anchor", backend::name(models.fit.anchor)},
-                                 {"optimised", models.optimise},
-                                 {"floor", backend::name(models.floor.prior)},
-                                 {"min_frames", models.min_frames},
-                                 {"tracks", run.map.tracks}};
+                                 {"detections", external ? a.get("detections") : "detector"}};
+  meta.update(pipeline::settings_json(models.settings));
+  meta["tracks"] = run.map.tracks;
   {
     pipeline::RunProfile::Scope s(profile, "outputs");
     pipeline::write_map_files(staged, run.map.objects, meta);
@@ -122,8 +113,9 @@ int cmd_run(const std::vector<std::string>& argv) {
                             {{"source", "odam run"}, {"sequence", sequence.name()}});
     pipeline::write_pictures(staged, sequence, run.map.objects, gt, {size_t(overlays)});
   }
-  std::printf("%s: %zu frames at %.1f frames/s, %zu tracks, %zu objects -> %s\n", sequence.name().c_str(),
-              sequence.size(), fps, run.map.tracks, run.map.objects.size(), (out / "map.json").c_str());
+  std::printf("%s: %zu frames at %.1f frames/s, preset %s, %zu tracks, %zu objects -> %s\n", sequence.name().c_str(),
+              sequence.size(), fps, std::string(pipeline::name(models.settings.preset)).c_str(), run.map.tracks,
+              run.map.objects.size(), (out / "map.json").c_str());
   if (!gt.empty()) report_scores(run, gt, staged / "eval.json");
   if (prof) {
     std::printf("\n%s", profile.table().c_str());

@@ -13,50 +13,51 @@
 namespace odam::cli {
 
 const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights"};
-const std::vector<std::string> kModelValued = {"detector",  "associator",     "config", "association", "representation",
-                                               "prior",     "loss",       "short-side",     "max-size", "device",    "scale-prior",
-                                               "min-frames", "box-sigma", "anchor", "anchor-size-rel", "floor"};
+const std::vector<std::string> kModelValued = {"preset",     "detector",  "associator",     "config", "association",
+                                               "representation", "prior", "loss",   "short-side", "max-size",
+                                               "device",     "scale-prior", "min-frames", "box-sigma", "anchor",
+                                               "anchor-size-rel", "floor"};
 const char* const kModelOptionsHelp =
+    "  --preset P            released, paper or odam (default): every setting of the pipeline at once\n"
+    "                        (docs/pipeline.md, \"Presets\"); the options below override single settings\n"
     "  --detector W          detector checkpoint (.pth/.safetensors); default assets/detector.pth\n"
     "  --associator W        associator checkpoint; default assets/associator.pth\n"
     "  --config YAML         associator config (layer lists, widths); default assets/associator.yaml when the\n"
     "                        associator is the bundled one, else the released defaults\n"
-    "  --association gnn|iou the association GNN or the 3D-IoU rule (default: with the bundled models it maps\n"
-    "                        better, docs/pipeline.md; the paper's pipeline and released checkpoints use gnn)\n"
-    "  --representation R    cuboid (default: the detector's boxes are a cuboid's image bounds, docs/backend.md),\n"
-    "                        superquadric (the paper's) or ellipsoid\n"
-    "  --prior P             paper (default), released or none\n"
-    "  --loss L              box-side loss: robust (default, Cauchy; docs/backend.md), gaussian (the paper's)\n"
-    "                        or l1 (released)\n"
+    "  --association gnn|iou the association GNN (released, paper) or the 3D-IoU rule (odam: it maps better\n"
+    "                        with the bundled models, docs/pipeline.md)\n"
+    "  --representation R    superquadric (released, paper), cuboid (odam: the detector's boxes are a cuboid's\n"
+    "                        image bounds, docs/backend.md) or ellipsoid\n"
+    "  --prior P             released (released), paper (paper, odam) or none\n"
+    "  --loss L              box-side loss: l1 (released), gaussian (paper) or robust (odam: Cauchy;\n"
+    "                        docs/backend.md)\n"
     "  --box-sigma PX        the box sides' noise sigma in pixels, for the robust and gaussian losses (default\n"
     "                        4.47: the paper's sigma^2 = 20 px^2)\n"
-    "  --anchor detections|none  detections (default): the fit holds the detections' average yaw and keeps\n"
-    "                        each size within --anchor-size-rel (default 0.05) of their average, so the boxes\n"
-    "                        mostly move the centre; none: the paper's free fit (docs/backend.md)\n"
-    "  --floor estimate|none  estimate: the floor's height from the map, and the objects of floor-standing\n"
-    "                        classes that end near it refitted standing on it; none: the paper's fit\n"
-    "                        (default estimate; docs/backend.md, \"The floor\")\n"
+    "  --anchor detections|none  detections (odam): the fit holds the detections' average yaw and keeps each\n"
+    "                        size within --anchor-size-rel (default 0.05) of their average, so the boxes\n"
+    "                        mostly move the centre; none (released, paper): the free fit (docs/backend.md)\n"
+    "  --floor estimate|none  estimate (odam): the floor's height from the map, and the objects of\n"
+    "                        floor-standing classes that end near it refitted standing on it; none (released,\n"
+    "                        paper) (docs/backend.md, \"The floor\")\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
-    "  --min-frames N        leave objects seen in fewer than N frames out of the map (default 30; 1 keeps all,\n"
-    "                        as released)\n"
+    "  --min-frames N        leave objects seen in fewer than N frames out of the map (odam 30; released and\n"
+    "                        paper 1, every object kept)\n"
     "  --short-side S, --max-size M   detector input size; default: the checkpoint's, else 800 / 1333\n"
     "  --fp16-weights        store the detector's gemm/conv weights as fp16\n"
     "  --scale-prior FILE    class scale prior; default assets/scale_prior.json\n"
     "  --device NAME|INDEX   Vulkan device (odam devices lists them)\n";
 
-RunModels::RunModels(const Args& a) {
-  const std::string association = a.get("association", "iou");
-  if (association != "gnn" && association != "iou")
-    throw std::invalid_argument("--association expects gnn or iou, got '" + association + "'");
-  gnn = association == "gnn";
-  backend::FitOptions defaults;
-  // Both measured with the bundled detector (docs/backend.md, "The anchor" and "Super-quadric or cuboid").
-  defaults.anchor = backend::Anchor::Detections;
-  defaults.representation = backend::Representation::Cuboid;
-  fit = fit_options(a, defaults);
-  optimise = !a.has("no-optimization");
-  floor.prior = backend::parse_floor_prior(a.get("floor", std::string(backend::name(floor.prior))));
-  min_frames = a.get_positive("min-frames", uint32_t(min_frames));
+pipeline::PipelineSettings pipeline_settings(const Args& a) {
+  pipeline::PipelineSettings s = pipeline::preset_settings(pipeline::parse_preset(a.get("preset", "odam")));
+  if (a.has("association")) s.association = pipeline::parse_association(a.get("association"));
+  s.fit = fit_options(a, s.fit);
+  if (a.has("no-optimization")) s.optimise = false;
+  if (a.has("floor")) s.floor.prior = backend::parse_floor_prior(a.get("floor"));
+  s.min_frames = a.get_positive("min-frames", uint32_t(s.min_frames));
+  return s;
+}
+
+RunModels::RunModels(const Args& a) : settings(pipeline_settings(a)) {
   prior = backend::read_scale_prior(a.has("scale-prior") ? std::filesystem::path(a.get("scale-prior"))
                                                          : io::asset_path("scale_prior.json"));
   rt::DeviceOptions o;
@@ -79,8 +80,8 @@ void RunModels::load_detector(const Args& a) {
   detector_run.postprocess = detector::postprocess_options(detector_meta);
 }
 
-void RunModels::load_associator(const Args& a) {
-  if (!gnn) return;
+void RunModels::load_associator(const Args& a, bool always) {
+  if (!always && settings.association != pipeline::Association::Gnn) return;
   const bool bundled = !a.has("associator");
   const std::filesystem::path path = bundled ? io::asset_path("associator.pth") : std::filesystem::path(a.get("associator"));
   associator::AssociatorConfig config;
@@ -92,7 +93,14 @@ void RunModels::load_associator(const Args& a) {
 }
 
 const backend::ScalePrior* RunModels::prior_or_null() const {
-  return fit.prior == backend::PriorKind::None ? nullptr : &prior;
+  return settings.fit.prior == backend::PriorKind::None ? nullptr : &prior;
+}
+
+pipeline::MapperOptions RunModels::mapper_options() const {
+  pipeline::MapperOptions mo;
+  mo.gnn = associator.get();
+  mo.settings = settings;
+  return mo;
 }
 
 }  // namespace odam::cli

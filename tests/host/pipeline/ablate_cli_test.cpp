@@ -29,7 +29,7 @@ TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
             0)
       << err;
   const auto j = nlohmann::json::parse(std::ifstream(dir() / "abl" / "ablation.json"));
-  ASSERT_EQ(j["variants"].size(), 11u);
+  ASSERT_EQ(j["variants"].size(), 13u);
   const auto oracle = nlohmann::json::parse(std::ifstream(dir() / "oracle.json"));
   int n = 0;
   for (const auto& f : oracle["frames"]) n += int(f["detections"].size());
@@ -43,12 +43,17 @@ TEST_F(AblateCli, WritesEveryRowAndCountsTheOracleDetections) {
   std::ifstream md(dir() / "abl" / "ablation.md");
   int rows = 0;
   for (std::string line; std::getline(md, line);) rows += line.rfind("| ", 0) == 0;
-  EXPECT_EQ(rows, 2 + 11);  // the header, its rule and one row per variant
+  EXPECT_EQ(rows, 2 + 13);  // the header, its rule and one row per variant
   EXPECT_TRUE(std::filesystem::exists(dir() / "abl" / "synth8_0000" / "detections.json"));
   // Each row's map is written; scoring one again gives the row's scores.
   for (const char* key : {"full", "superquadric", "ellipsoid", "no-opt", "no-prior", "free-fit", "no-floor",
-                          "other-assoc", "gt-assoc", "oracle", "oracle-other"})
+                          "other-assoc", "gt-assoc", "oracle", "oracle-other", "released", "paper"})
     EXPECT_TRUE(std::filesystem::exists(dir() / "abl" / "synth8_0000" / key / "map.json")) << key;
+  // The preset rows take every setting from their preset, whatever the run's.
+  const auto released = nlohmann::json::parse(std::ifstream(dir() / "abl" / "synth8_0000" / "released" / "map.json"));
+  EXPECT_EQ(released["meta"]["preset"], "released");
+  EXPECT_EQ(released["meta"]["association"], "gnn");
+  EXPECT_EQ(released["meta"]["loss"], "l1");
   const auto rescored = dir() / "oracle_eval.json";
   ASSERT_EQ(odam("eval --pred " + (dir() / "abl" / "synth8_0000" / "oracle" / "map.json").string() + " --gt " +
                  (seq / "gt" / "objects.json").string() + " --json " + rescored.string()),

@@ -76,10 +76,40 @@ TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
   EXPECT_NE(out.find("IoU > 0.25"), std::string::npos) << out;
   // odam run's defaults with the bundled models (docs/pipeline.md, docs/backend.md).
   const auto meta = json(out_dir / "map.json")["meta"];
+  EXPECT_EQ(meta["preset"], "odam");
   EXPECT_EQ(meta["association"], "iou");
   EXPECT_EQ(meta["representation"], "cuboid");
   EXPECT_EQ(meta["min_frames"], 30);
   EXPECT_EQ(meta["floor"], "estimate");
+}
+
+TEST_F(RunCli, ReleasedPresetRunsTheBundledSampleWithTheReleasedSettings) {
+  // The released code's pipeline, setting for setting (host/pipeline/preset.h), on the sample's
+  // first frames; --help lists the same settings, and a flag overrides one of them.
+  const std::string sample = std::string(ODAM_SOURCE_DIR) + "/assets/sample/synth1000_0000";
+  ASSERT_EQ(odam("run " + sample + " --preset released --max-frames 8 --overlays 0 --out " + (dir() / "rel").string()),
+            0)
+      << err;
+  EXPECT_NE(out.find("preset released"), std::string::npos) << out;
+  const auto meta = json(dir() / "rel" / "map.json")["meta"];
+  EXPECT_EQ(meta["preset"], "released");
+  EXPECT_EQ(meta["association"], "gnn");
+  EXPECT_EQ(meta["track_box"], "released mean");
+  EXPECT_EQ(meta["online_refits"], false);
+  EXPECT_EQ(meta["representation"], "superquadric");
+  EXPECT_EQ(meta["loss"], "l1");
+  EXPECT_EQ(meta["prior"], "released");
+  EXPECT_EQ(meta["anchor"], "none");
+  EXPECT_EQ(meta["min_views"], 10);
+  EXPECT_EQ(meta["floor"], "none");
+  EXPECT_EQ(meta["min_frames"], 1);
+  ASSERT_EQ(odam("run --preset released --help"), 0) << err;
+  for (const char* line : {"  preset: released\n", "  association: gnn\n", "  loss: l1\n", "  min_frames: 1\n"})
+    EXPECT_NE(out.find(line), std::string::npos) << line << out;
+  ASSERT_EQ(odam("run --preset released --association iou --help"), 0) << err;
+  EXPECT_NE(out.find("  association: iou\n"), std::string::npos) << out;
+  EXPECT_EQ(odam("run " + sample + " --preset authors --out " + (dir() / "x").string()), 2);
+  EXPECT_NE(err.find("--preset expects released, paper or odam, got 'authors'"), std::string::npos) << err;
 }
 
 TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
