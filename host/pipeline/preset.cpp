@@ -5,51 +5,35 @@
 namespace odam::pipeline {
 
 PipelineSettings preset_settings(Preset p) {
+  // src/processor.py and the back-end as released: the GNN, the mean super-quadric projected for
+  // the tracks, one fit per object after the sequence (L1 box sides, the released prior, epsilon
+  // starting at 0.9, objects of fewer than 10 views not optimised), merging, every object kept.
   PipelineSettings s;
   s.preset = p;
-  switch (p) {
-    case Preset::Released:
-      // src/processor.py and the back-end as released: the GNN, the mean super-quadric projected
-      // for the tracks, one fit per object after the sequence (L1 box sides, the released
-      // prior, epsilon starting at 0.9, objects of fewer than 10 views not optimised), merging,
-      // and every object kept.
-      s.association = Association::Gnn;
-      s.track_box = TrackBox::Mean;
-      s.online_refits = false;
-      s.fit.representation = backend::Representation::SuperQuadric;
-      s.fit.loss = backend::LossKind::L1;
-      s.fit.prior = backend::PriorKind::Released;
-      s.fit.anchor = backend::Anchor::None;
-      s.min_frames = 1;
-      s.floor.prior = backend::FloorPrior::None;
-      break;
-    case Preset::Paper:
-      // Where the paper says otherwise: the Gaussian box term (sigma^2 = 20 px^2), the prior as
-      // N(dims | mu0, Sigma0), and 20-iteration refits every 50 observations that the
-      // association then projects.
-      s.association = Association::Gnn;
-      s.track_box = TrackBox::Fit;
-      s.online_refits = true;
-      s.fit.representation = backend::Representation::SuperQuadric;
-      s.fit.loss = backend::LossKind::Gaussian;
-      s.fit.prior = backend::PriorKind::Paper;
-      s.fit.anchor = backend::Anchor::None;
-      s.min_frames = 1;
-      s.floor.prior = backend::FloorPrior::None;
-      break;
-    case Preset::Odam:
-      // Each choice measured on tuning rooms with the bundled models (docs/pipeline.md, "Presets").
-      s.association = Association::Iou;
-      s.track_box = TrackBox::Fit;
-      s.online_refits = true;
-      s.fit.representation = backend::Representation::Cuboid;
-      s.fit.loss = backend::LossKind::Robust;
-      s.fit.prior = backend::PriorKind::Paper;
-      s.fit.anchor = backend::Anchor::Detections;
-      s.min_frames = 30;
-      s.floor.prior = backend::FloorPrior::Estimate;
-      break;
-  }
+  s.association = Association::Gnn;
+  s.track_box = TrackBox::Mean;
+  s.online_refits = false;
+  s.fit.representation = backend::Representation::SuperQuadric;
+  s.fit.loss = backend::LossKind::L1;
+  s.fit.prior = backend::PriorKind::Released;
+  s.fit.anchor = backend::Anchor::None;
+  s.min_frames = 1;
+  s.floor.prior = backend::FloorPrior::None;
+  if (p == Preset::Released) return s;
+  // Where the paper says otherwise: the Gaussian box term (sigma^2 = 20 px^2), the prior as
+  // N(dims | mu0, Sigma0), and refits every 50 observations that the association then projects.
+  s.track_box = TrackBox::Fit;
+  s.online_refits = true;
+  s.fit.loss = backend::LossKind::Gaussian;
+  s.fit.prior = backend::PriorKind::Paper;
+  if (p == Preset::Paper) return s;
+  // odam's: each choice measured with the bundled models (docs/pipeline.md, "Presets").
+  s.association = Association::Iou;
+  s.fit.representation = backend::Representation::Cuboid;
+  s.fit.loss = backend::LossKind::Robust;
+  s.fit.anchor = backend::Anchor::Detections;
+  s.min_frames = 30;
+  s.floor.prior = backend::FloorPrior::Estimate;
   return s;
 }
 
