@@ -112,9 +112,14 @@ TEST_F(ReleasedConventionCli, DetectionsOfElongatedObjectsMapToTheirTrueBoxes) {
     EXPECT_NEAR(c.z(), o.centre.z(), 0.01) << o.cls;
     EXPECT_NEAR(s.z(), o.size.z(), 0.02) << o.cls;
   }
-  // odam's own score agrees: both at IoU 0.5.
-  const auto scores = nlohmann::json::parse(std::ifstream(dir() / "out" / "eval.json"))["thresholds"]["0.5"]["average"];
-  EXPECT_EQ(scores["tp"], 2);
+  // The bar, with odam's oriented IoU (itself tested against analytic overlaps): both
+  // objects above 3D IoU 0.99.
+  ASSERT_EQ(odam("eval --pred " + (dir() / "out" / "map.json").string() + " --gt " +
+                 (seq.dir() / "gt" / "objects.json").string() + " --iou 0.99 --json " + (dir() / "e.json").string()),
+            0)
+      << err;
+  const auto scores = nlohmann::json::parse(std::ifstream(dir() / "e.json"))["thresholds"]["0.99"]["average"];
+  EXPECT_EQ(scores["tp"], 2) << out;
 }
 
 }  // namespace
