@@ -32,17 +32,11 @@ detector::Detection detection(std::array<double, 3> center, std::array<double, 3
 // heading atan2(f_y, f_x) of the camera's forward axis f, the third column of R_wc.
 double released_yaw_co(const Eigen::Matrix4d& t_wc, double yaw_wo) { return yaw_wo - std::atan2(t_wc(1, 2), t_wc(0, 2)); }
 
-// R_wc of a camera looking along `heading` in the world xy plane, tilted up by `pitch` and
-// rolled by `roll` about its forward axis (x right, y down, z forward), at `eye`.
+// A camera at `eye` looking along `heading` in the world xy plane, tilted up by `pitch` and
+// rolled by `roll` about its forward axis.
 Eigen::Matrix4d camera_pose(double heading, double pitch, double roll, const Eigen::Vector3d& eye) {
   const Eigen::Vector3d fwd(std::cos(heading) * std::cos(pitch), std::sin(heading) * std::cos(pitch), std::sin(pitch));
-  const Eigen::Vector3d right0 = fwd.cross(Eigen::Vector3d::UnitZ()).normalized(), down0 = fwd.cross(right0);
-  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
-  t.block<3, 1>(0, 0) = std::cos(roll) * right0 + std::sin(roll) * down0;
-  t.block<3, 1>(0, 1) = -std::sin(roll) * right0 + std::cos(roll) * down0;
-  t.block<3, 1>(0, 2) = fwd;
-  t.block<3, 1>(0, 3) = eye;
-  return t;
+  return ref::rolled(look_at(eye, eye + fwd), roll);
 }
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }

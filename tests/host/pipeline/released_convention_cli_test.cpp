@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "reference/scenes/look_at.h"
 #include "tests/host/io/tiny_sequence.h"
 #include "tests/support/cli_test.h"
 
@@ -63,14 +64,7 @@ TEST_F(ReleasedConventionCli, DetectionsOfElongatedObjectsMapToTheirTrueBoxes) {
     // Cameras on a circle of 4 m about the room's centre, looking at it, tilted down and some rolled.
     const double heading = 2 * M_PI * f / kFrames;
     const Eigen::Vector3d eye(4 * std::cos(heading), 4 * std::sin(heading), 1.4);
-    const Eigen::Vector3d fwd = (Eigen::Vector3d(0, 0, 0.5) - eye).normalized();
-    const Eigen::Vector3d right0 = fwd.cross(Eigen::Vector3d::UnitZ()).normalized(), down0 = fwd.cross(right0);
-    const double roll = (f % 3 == 0) ? 0.2 : 0.0;
-    Eigen::Matrix4d t_wc = Eigen::Matrix4d::Identity();
-    t_wc.block<3, 1>(0, 0) = std::cos(roll) * right0 + std::sin(roll) * down0;
-    t_wc.block<3, 1>(0, 1) = -std::sin(roll) * right0 + std::cos(roll) * down0;
-    t_wc.block<3, 1>(0, 2) = fwd;
-    t_wc.block<3, 1>(0, 3) = eye;
+    const Eigen::Matrix4d t_wc = ref::rolled(ref::look_at(eye, {0, 0, 0.5}), (f % 3 == 0) ? 0.2 : 0.0);
     const std::string stem = std::to_string(f);
     seq.pose(stem, t_wc);
     seq.color(stem + ".jpg", 64, 48);
