@@ -15,6 +15,12 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wn
 if(ODAM_WERROR)
   add_compile_options(-Werror)
 endif()
+# -DODAM_SANITIZE=address,undefined: the sanitizer build of the reliability checks (docs/limits.md).
+set(ODAM_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (address, undefined), empty for none")
+if(ODAM_SANITIZE)
+  add_compile_options(-fsanitize=${ODAM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${ODAM_SANITIZE})
+endif()
 
 find_package(Vulkan REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
