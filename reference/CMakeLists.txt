@@ -7,4 +7,4 @@ target_include_directories(odam_reference PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(odam_reference PUBLIC Eigen3::Eigen)
 # Simulated scans with their exact 2D boxes (scenes/, header-only), in the back-end's types.
 add_library(odam_reference_scenes INTERFACE)
-target_link_libraries(odam_reference_scenes INTERFACE odam_host)
+target_link_libraries(odam_reference_scenes INTERFACE odam_backend)

@@ -5,6 +5,16 @@ include(OdamTesting)
 odam_discover_tests(odam_runtime_tests)
 add_subdirectory(host)
 
+# The layer check (cmake/OdamLayers.cmake) stops at an include against the order: io/ including
+# eval/ is refused, naming the file and the header; io/ including core/ passes.
+set(layers_scratch ${CMAKE_CURRENT_BINARY_DIR}/layers_scratch)
+add_test(NAME layers.upward_include_is_refused COMMAND sh -c
+  "rm -rf '${layers_scratch}' && mkdir -p '${layers_scratch}/io' && printf '#include \"host/core/box3d.h\"\\n#include \"host/eval/protocol.h\"\\n' > '${layers_scratch}/io/bad.cpp' && ${CMAKE_COMMAND} -DROOT=${layers_scratch} -DFOLDER=io -DALLOWED=core -P ${PROJECT_SOURCE_DIR}/cmake/OdamLayers.cmake")
+set_tests_properties(layers.upward_include_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "layers: io/bad.cpp includes host/eval/protocol.h, but io/ may include only")
+add_test(NAME layers.allowed_include_passes COMMAND sh -c
+  "rm -rf '${layers_scratch}_ok' && mkdir -p '${layers_scratch}_ok/io' && printf '#include \"host/core/box3d.h\"\\n' > '${layers_scratch}_ok/io/good.cpp' && ${CMAKE_COMMAND} -DROOT=${layers_scratch}_ok -DFOLDER=io -DALLOWED=core -P ${PROJECT_SOURCE_DIR}/cmake/OdamLayers.cmake")
+
 # Command-line behaviour on bad input: exit code 2 and one clear line on stderr.
 set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
 function(odam_cli_error_test name code regex)

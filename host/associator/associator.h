@@ -3,7 +3,7 @@
 // tracks (map objects, each a history of observations) to the current frame's detections.
 // Observation encoder + frame-id encoding, the fuser over every track's window (all tracks in
 // one batch), average pool, self/cross matcher layers, final_proj, scores and log-domain
-// Sinkhorn all run on the device in fp32; the decision rule (Hungarian) runs on the host.
+// Sinkhorn all run on the device in fp32; the decision rule (host/mapping/decide.h) runs on the host.
 // As released, the detection side always has kMaxDetections rows (collate_detections): the
 // padding rows take part in the encoder, frame encoding and every matcher layer, and only the
 // real tracks x detections scores go into Sinkhorn.
@@ -21,6 +21,9 @@
 
 namespace odam::associator {
 
+struct Weights;    // host/associator/weights.h
+struct Recording;  // host/associator/record.h
+
 // (m + 1) x (n + 1) row-major: rows are tracks then the dustbin, columns detections then the
 // dustbin; log probabilities times (m + n).
 struct LogAssignment {
@@ -28,10 +31,6 @@ struct LogAssignment {
   std::vector<float> values;
   float at(uint32_t i, uint32_t j) const { return values[size_t(i) * (n + 1) + j]; }
 };
-
-// The released rule: Hungarian on p = exp of the inner m x n block with cost 1 - p; a pair is a
-// match when p > threshold. Returns the matched track (or -1) of each detection.
-std::vector<int> decide_matches(const LogAssignment& z, float threshold);
 
 struct AssociatorOptions {
   bool profile = false;  // per-dispatch GPU times in stream()->timings()
@@ -59,11 +58,8 @@ class Associator {
   // The stream of the last run; null before the first.
   const rt::Stream* stream() const;
 
-  struct Weights;
-  struct Recording;
 
  private:
-  void record(uint32_t m, uint32_t n);
 
   rt::Device& device_;
   AssociatorConfig config_;

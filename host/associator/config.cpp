@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "host/io/json_fields.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::associator {
 
@@ -61,12 +61,12 @@ RawValue yaml_value(const std::string& text, const std::string& where) {
     v.items.push_back(unquote(text));
     return v;
   }
-  if (text.back() != ']') throw rt::Error(where + ": unterminated flow list '" + text + "'");
+  if (text.back() != ']') throw Error(where + ": unterminated flow list '" + text + "'");
   v.list = true;
   std::stringstream inner(text.substr(1, text.size() - 2));
   for (std::string item; std::getline(inner, item, ',');) {
     item = trim(item);
-    if (item.empty()) throw rt::Error(where + ": empty item in list '" + text + "'");
+    if (item.empty()) throw Error(where + ": empty item in list '" + text + "'");
     v.items.push_back(unquote(item));
   }
   return v;
@@ -99,7 +99,7 @@ std::map<std::string, RawValue> scan_yaml(std::string_view text, const std::stri
       if (next[0] != '-' || lines[i + 1].find_first_not_of(" \t") < indent) break;
       v.items.push_back(unquote(trim(next.substr(1))));
     }
-    if (v.items.empty()) throw rt::Error(where + ": has no value");
+    if (v.items.empty()) throw Error(where + ": has no value");
     found[key] = v;
   }
   return found;
@@ -128,13 +128,13 @@ double number(const std::string& s, const std::string& where) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != s.size() || !std::isfinite(v)) throw rt::Error(where + ": expected a number, got '" + s + "'");
+  if (used != s.size() || !std::isfinite(v)) throw Error(where + ": expected a number, got '" + s + "'");
   return v;
 }
 
 uint32_t positive(const std::string& s, const std::string& where) {
   const double v = number(s, where);
-  if (v < 1 || v != std::floor(v) || v > 1e6) throw rt::Error(where + ": expected a positive integer, got '" + s + "'");
+  if (v < 1 || v != std::floor(v) || v > 1e6) throw Error(where + ": expected a positive integer, got '" + s + "'");
   return uint32_t(v);
 }
 
@@ -152,7 +152,7 @@ AssociatorConfig parse_config(std::string_view text, const std::string& origin) 
   for (const auto& [key, v] : found) {
     const std::string where = origin + ": " + key;
     const bool want_list = key == "keypoint_encoder" || key == "GNN_layers" || key == "self_GNN_layers";
-    if (v.list != want_list) throw rt::Error(where + (want_list ? ": expected a list" : ": expected a single value"));
+    if (v.list != want_list) throw Error(where + (want_list ? ": expected a list" : ": expected a single value"));
     if (key == "descriptor_dim") c.descriptor_dim = positive(v.items[0], where);
     if (key == "sinkhorn_iterations") c.sinkhorn_iterations = positive(v.items[0], where);
     if (key == "match_threshold") c.match_threshold = float(number(v.items[0], where));
@@ -165,19 +165,19 @@ AssociatorConfig parse_config(std::string_view text, const std::string& origin) 
       names = v.items;
       for (const auto& n : names) {
         const bool ok = n == "self" || (n == "cross" && key == "GNN_layers");
-        if (!ok) throw rt::Error(where + ": unknown layer '" + n + "' (expected self" + (key == "GNN_layers" ? " or cross)" : ")"));
+        if (!ok) throw Error(where + ": unknown layer '" + n + "' (expected self" + (key == "GNN_layers" ? " or cross)" : ")"));
       }
     }
   }
   if (c.descriptor_dim % 4 != 0 || c.descriptor_dim / 4 > 128)
-    throw rt::Error(origin + ": descriptor_dim " + std::to_string(c.descriptor_dim) +
+    throw Error(origin + ": descriptor_dim " + std::to_string(c.descriptor_dim) +
                     " must be a multiple of 4 heads, at most 512");
   return c;
 }
 
 AssociatorConfig read_config(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw rt::Error(path.string() + ": cannot open the associator config");
+  if (!in) throw Error(path.string() + ": cannot open the associator config");
   std::stringstream s;
   s << in.rdbuf();
   return parse_config(s.str(), path.string());

@@ -20,7 +20,7 @@ struct AssociatorConfig {
   float match_threshold = 0.1f;
 };
 
-// `origin` names the text in error messages (rt::Error, one line).
+// `origin` names the text in error messages (Error, one line).
 AssociatorConfig parse_config(std::string_view text, const std::string& origin);
 AssociatorConfig read_config(const std::filesystem::path& path);
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "host/io/json_fields.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::associator {
 
@@ -11,20 +11,20 @@ namespace {
 
 Observation observation(const nlohmann::json& j, const std::string& where) {
   if (!j.is_array() || j.size() != kObsDim)
-    throw rt::Error(where + ": expected an observation of " + std::to_string(kObsDim) + " numbers");
+    throw Error(where + ": expected an observation of " + std::to_string(kObsDim) + " numbers");
   Observation o;
   for (uint32_t i = 0; i < kObsDim; ++i) {
-    if (!j[i].is_number()) throw rt::Error(where + "[" + std::to_string(i) + "]: not a number");
+    if (!j[i].is_number()) throw Error(where + "[" + std::to_string(i) + "]: not a number");
     o[i] = j[i].get<float>();
-    if (!std::isfinite(o[i])) throw rt::Error(where + "[" + std::to_string(i) + "]: not finite");
+    if (!std::isfinite(o[i])) throw Error(where + "[" + std::to_string(i) + "]: not finite");
   }
   return o;
 }
 
 const nlohmann::json& nonempty_list(const nlohmann::json& j, const char* key, const std::string& origin) {
-  if (!j.is_object() || !j.contains(key)) throw rt::Error(origin + ": missing \"" + key + "\"");
+  if (!j.is_object() || !j.contains(key)) throw Error(origin + ": missing \"" + key + "\"");
   const nlohmann::json& v = j.at(key);
-  if (!v.is_array() || v.empty()) throw rt::Error(origin + ": \"" + key + "\" must be a non-empty list");
+  if (!v.is_array() || v.empty()) throw Error(origin + ": \"" + key + "\" must be a non-empty list");
   return v;
 }
 
@@ -36,7 +36,7 @@ Problem problem_from_json(const nlohmann::json& j, const std::string& origin) {
   const auto& dets = nonempty_list(j, "detections", origin);
   for (size_t t = 0; t < tracks.size(); ++t) {
     const std::string where = origin + ": tracks[" + std::to_string(t) + "]";
-    if (!tracks[t].is_array() || tracks[t].empty()) throw rt::Error(where + ": expected a non-empty list of observations");
+    if (!tracks[t].is_array() || tracks[t].empty()) throw Error(where + ": expected a non-empty list of observations");
     Track track;
     for (size_t r = 0; r < tracks[t].size(); ++r) track.push_back(observation(tracks[t][r], where + "[" + std::to_string(r) + "]"));
     p.tracks.push_back(std::move(track));

@@ -14,7 +14,7 @@ struct Problem {
   std::vector<Observation> detections;
 };
 
-// Throws rt::Error (one line, naming `origin` and the offending entry) unless every observation is
+// Throws Error (one line, naming `origin` and the offending entry) unless every observation is
 // 79 finite numbers, there is at least one track and one detection, and no track is empty.
 Problem problem_from_json(const nlohmann::json& j, const std::string& origin);
 Problem read_problem(const std::string& path);

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "host/backend/side_loss.h"
-#include "host/backend/superquadric.h"
+#include "host/core/superquadric.h"
 
 namespace odam::backend {
 

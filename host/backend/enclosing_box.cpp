@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "host/backend/mesh.h"
-#include "host/backend/sampling.h"
+#include "host/core/sampling.h"
 
 namespace odam::backend {
 namespace {
@@ -95,7 +95,7 @@ std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points) {
   return hull;
 }
 
-eval::Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hint) {
+Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hint) {
   std::vector<Eigen::Vector2d> xy;
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   for (const Eigen::Vector3d& p : points) {
@@ -111,14 +111,14 @@ eval::Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hi
   const double quarter = std::numbers::pi / 2;
   const double turns = std::round(std::remainder(yaw_hint - best.yaw, 2 * std::numbers::pi) / quarter);
   const bool swapped = std::abs(std::fmod(turns, 2.0)) == 1;
-  eval::Box3D b;
+  Box3D b;
   b.center = {best.center.x(), best.center.y(), (z_lo + z_hi) / 2};
   b.size = {swapped ? best.size.y() : best.size.x(), swapped ? best.size.x() : best.size.y(), z_hi - z_lo};
   b.yaw = std::remainder(best.yaw + turns * quarter, 2 * std::numbers::pi);
   return b;
 }
 
-eval::Box3D enclosing_box(const SuperQuadric& q) {
+Box3D enclosing_box(const SuperQuadric& q) {
   std::vector<Eigen::Vector3d> points;
   if (std::abs(q.rotation.x()) < 1e-12 && std::abs(q.rotation.y()) < 1e-12) {
     // Upright: every latitude's section is the equator's shrunk by |f(cos eta, e1)| <= 1, so the

@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "host/backend/superquadric.h"
-#include "host/eval/box3d.h"
+#include "host/core/superquadric.h"
+#include "host/core/box3d.h"
 
 namespace odam::backend {
 
@@ -17,10 +17,10 @@ std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);
 
 // The box of world points; `yaw_hint` picks among the four equivalent yaws and wins ties within
 // 1% of the area (so that a round footprint, or sampling noise in the hull, does not turn the box).
-eval::Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hint);
+Box3D enclosing_box(std::span<const Eigen::Vector3d> points, double yaw_hint);
 
 // The box of the super-quadric: of its equator's section (4096 equal-distance points) and axis
 // tips when it is upright, of a dense equal-distance grid and the tips when it is tilted.
-eval::Box3D enclosing_box(const SuperQuadric& q);
+Box3D enclosing_box(const SuperQuadric& q);
 
 }  // namespace odam::backend

@@ -9,7 +9,8 @@
 #include "host/backend/box_cost.h"
 #include "host/backend/enclosing_box.h"
 #include "host/backend/prior_cost.h"
-#include "host/backend/sampling.h"
+#include "host/core/camera.h"
+#include "host/core/sampling.h"
 
 namespace odam::backend {
 namespace {
@@ -45,11 +46,11 @@ ceres::CostFunction* box_cost(std::vector<SurfaceAngle> angles, std::vector<View
 
 }  // namespace
 
-std::array<bool, 4> kept_sides(const std::array<double, 4>& box, const mapping::CameraModel& cam, double border) {
+std::array<bool, 4> kept_sides(const std::array<double, 4>& box, const CameraModel& cam, double border) {
   return {box[0] > border, box[1] > border, box[2] < cam.width - border, box[3] < cam.height - border};
 }
 
-bool usable(const View& v, const mapping::CameraModel& cam, double border) {
+bool usable(const View& v, const CameraModel& cam, double border) {
   if (!v.t_wc.allFinite() || !finite(v.box) || !(v.box[2] > v.box[0]) || !(v.box[3] > v.box[1])) return false;
   const std::array<bool, 4> kept = kept_sides(v.box, cam, border);
   return kept[0] || kept[1] || kept[2] || kept[3];
@@ -62,7 +63,7 @@ SuperQuadric initial_shape(const mapping::TrackEstimate& average, Representation
 }
 
 FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, std::span<const View> views,
-                     const mapping::CameraModel& cam, const ScalePrior* prior, const FitOptions& o,
+                     const CameraModel& cam, const ScalePrior* prior, const FitOptions& o,
                      const SuperQuadric* start) {
   FitResult result;
   result.shape = start && finite(*start) ? *start : initial_shape(average, o.representation);

@@ -15,8 +15,9 @@
 
 #include "host/backend/fit_options.h"
 #include "host/backend/scale_prior.h"
-#include "host/backend/superquadric.h"
-#include "host/eval/box3d.h"
+#include "host/core/camera.h"
+#include "host/core/superquadric.h"
+#include "host/core/box3d.h"
 #include "host/mapping/tracks.h"
 
 namespace odam::backend {
@@ -30,17 +31,17 @@ struct View {
 
 struct FitResult {
   SuperQuadric shape;
-  eval::Box3D box;        // the minimum yaw-oriented box around the shape (enclosing_box.h)
+  Box3D box;        // the minimum yaw-oriented box around the shape (enclosing_box.h)
   int usable_views = 0;   // views that keep at least one box side
   bool optimised = false;  // false: the start shape kept (too few usable views)
   int iterations = 0;     // solver iterations run
 };
 
 // The sides of `box` that are object edges: not within `border` px of the image border.
-std::array<bool, 4> kept_sides(const std::array<double, 4>& box, const mapping::CameraModel& cam, double border);
+std::array<bool, 4> kept_sides(const std::array<double, 4>& box, const CameraModel& cam, double border);
 
 // A view the fit can use: finite pose and box, positive area and at least one kept side.
-bool usable(const View& v, const mapping::CameraModel& cam, double border);
+bool usable(const View& v, const CameraModel& cam, double border);
 
 // The shape a fit starts from: centre, yaw and semi-axes (size / 2) of the average, with the
 // representation's exponents (0.9, the released start, for the free super-quadric).
@@ -49,7 +50,7 @@ SuperQuadric initial_shape(const mapping::TrackEstimate& average, Representation
 // cam.k must be upper triangular with k(2, 2) == 1. `prior` may be null (or not cover the
 // class): then no prior term. Never throws on degenerate views: they are left out.
 FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, std::span<const View> views,
-                     const mapping::CameraModel& cam, const ScalePrior* prior, const FitOptions& options,
+                     const CameraModel& cam, const ScalePrior* prior, const FitOptions& options,
                      const SuperQuadric* start = nullptr);
 
 }  // namespace odam::backend

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 
 namespace odam::backend {
 
-bool stands_on_floor(uint32_t class_id) { return class_id > 0 && class_id < uint32_t(eval::kNumClasses); }
+bool stands_on_floor(uint32_t class_id) { return class_id > 0 && class_id < uint32_t(kNumClasses); }
 
 double bottom_of(const MappedObject& o) { return o.fit.box.center[2] - o.fit.box.size[2] / 2; }
 

@@ -9,8 +9,9 @@
 #include <vector>
 
 #include "host/backend/mesh.h"
+#include "host/core/classes.h"
 #include "host/detector/output_files.h"
-#include "host/eval/class_colors.h"
+#include "host/core/class_colors.h"
 #include "host/io/atomic_file.h"
 
 namespace odam::backend {
@@ -36,8 +37,8 @@ double linear(uint8_t srgb) {
 }
 
 nlohmann::ordered_json material(int64_t class_id) {
-  const eval::Rgb c = eval::class_color(class_id);
-  return {{"name", detector::class_name(uint32_t(class_id))},
+  const Rgb c = odam::class_color(class_id);
+  return {{"name", odam::class_name(uint32_t(class_id))},
           {"pbrMetallicRoughness",
            {{"baseColorFactor", {linear(c[0]), linear(c[1]), linear(c[2]), 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}};
 }
@@ -75,7 +76,7 @@ std::string glb_contents(std::span<const MappedObject> objects) {
       material_of_class[o.class_id] = materials.size();
       materials.push_back(material(o.class_id));
     }
-    const std::string cls = detector::class_name(o.class_id);
+    const std::string cls = odam::class_name(o.class_id);
     meshes.push_back({{"name", cls},
                       {"primitives",
                        {{{"attributes", {{"POSITION", accessors.size() - 2}}}, {"indices", accessors.size() - 1},

@@ -3,7 +3,7 @@
 // glTF viewer. Each object is a node named "<class> <id>" holding a mesh named by its class:
 // the super-quadric surface of objects.ply (host/backend/mesh.h), float32 positions in the map's
 // world frame and uint32 triangle indices, with one material per class in the class colour
-// (host/eval/class_colors.h, converted from sRGB to glTF's linear base colour). No normals: glTF
+// (host/core/class_colors.h, converted from sRGB to glTF's linear base colour). No normals: glTF
 // readers then shade flat. The nodes hang under one root node whose rotation takes odam's z-up
 // world to glTF's y-up (x, y, z) -> (x, z, -y). Node extras carry the map id, class and score.
 // Written to a temporary name and renamed.

@@ -1,5 +1,6 @@
 #include "host/backend/map_file.h"
 
+#include "host/core/classes.h"
 #include "host/detector/output_files.h"
 #include "host/io/atomic_file.h"
 
@@ -14,9 +15,9 @@ nlohmann::ordered_json map_json(std::span<const MappedObject> objects, const nlo
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const MappedObject& o : objects) {
     const SuperQuadric& q = o.fit.shape;
-    const eval::Box3D& b = o.fit.box;
+    const Box3D& b = o.fit.box;
     nlohmann::ordered_json j = {{"id", o.id},
-                                {"class", detector::class_name(o.class_id)},
+                                {"class", odam::class_name(o.class_id)},
                                 {"class_id", o.class_id},
                                 {"center", three(q.center)},
                                 {"yaw", q.yaw()},

@@ -21,8 +21,8 @@ uint32_t index_value(const json& v, const Where& w) {
   return uint32_t(i);
 }
 
-eval::Box3D box(const json& v, const Where& w) {
-  eval::Box3D b;
+Box3D box(const json& v, const Where& w) {
+  Box3D b;
   b.center = io::json_numbers<3>(io::json_member(v, "center", w), w / "center");
   b.size = io::json_numbers<3>(io::json_member(v, "size", w), w / "size");
   for (const double s : b.size)

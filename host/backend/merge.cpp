@@ -7,7 +7,7 @@
 namespace odam::backend {
 namespace {
 
-constexpr uint32_t kSofa = 4, kChair = 5;  // host/eval/classes.h
+constexpr uint32_t kSofa = 4, kChair = 5;  // host/core/classes.h
 
 }  // namespace
 
@@ -23,7 +23,7 @@ bool compatible_classes(uint32_t a, uint32_t b) {
   return group(a) == group(b);
 }
 
-std::vector<std::vector<size_t>> merge_groups(std::span<const mapping::MapTrack> tracks, std::span<const eval::Box3D> boxes,
+std::vector<std::vector<size_t>> merge_groups(std::span<const mapping::MapTrack> tracks, std::span<const Box3D> boxes,
                                               const MergeOptions& options) {
   const size_t n = tracks.size();
   // Incompatible pairs are infinitely far apart, so no cluster ever holds one.
@@ -33,7 +33,7 @@ std::vector<std::vector<size_t>> merge_groups(std::span<const mapping::MapTrack>
   std::vector<std::vector<double>> d(n, std::vector<double>(n, inf));
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
-      if (compatible_classes(classes[i], classes[j])) d[i][j] = d[j][i] = 1 - eval::iou(boxes[i], boxes[j]);
+      if (compatible_classes(classes[i], classes[j])) d[i][j] = d[j][i] = 1 - odam::iou(boxes[i], boxes[j]);
 
   std::vector<std::vector<size_t>> clusters;
   for (size_t i = 0; i < n; ++i) clusters.push_back({i});

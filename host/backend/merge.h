@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "host/eval/box3d.h"
+#include "host/core/box3d.h"
 #include "host/mapping/tracks.h"
 
 namespace odam::backend {
@@ -26,7 +26,7 @@ bool compatible_classes(uint32_t a, uint32_t b);
 
 // Groups of track indices (each ascending, groups ordered by their first member); every track is
 // in exactly one group. boxes[i] is track i's fitted box.
-std::vector<std::vector<size_t>> merge_groups(std::span<const mapping::MapTrack> tracks, std::span<const eval::Box3D> boxes,
+std::vector<std::vector<size_t>> merge_groups(std::span<const mapping::MapTrack> tracks, std::span<const Box3D> boxes,
                                               const MergeOptions& options = {});
 
 // One track of the group's observations: per frame the one of the longest member (the earliest

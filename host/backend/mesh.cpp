@@ -1,6 +1,6 @@
 #include "host/backend/mesh.h"
 
-#include "host/backend/sampling.h"
+#include "host/core/sampling.h"
 
 namespace odam::backend {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "host/backend/superquadric.h"
+#include "host/core/superquadric.h"
 
 namespace odam::backend {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "host/backend/json_matrix.h"
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 #include "host/io/json_fields.h"
 
 namespace odam::backend {
@@ -25,7 +25,7 @@ uint32_t object_class(const json& o, const JsonWhere& w) {
   }
   if (name) {
     const std::string n = io::json_text(*name, w / "class");
-    from_name = eval::class_id_of(n);
+    from_name = odam::class_id_of(n);
     if (from_name < 0 && n.rfind("class_", 0) == 0 && n.size() > 6 && n.find_first_not_of("0123456789", 6) == std::string::npos)
       from_name = std::stoll(n.substr(6));
     if (from_name < 0) (w / "class").fail("unknown class '" + n + "'");

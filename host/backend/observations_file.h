@@ -5,13 +5,14 @@
 //                 "init": {"center": [x, y, z], "yaw": r, "size": [sx, sy, sz]},
 //                 "observations": [{"T_wc": 4x4, "box": [x1, y1, x2, y2], "frame"?: id}, ...]}]}
 // "init" is the detector average (world frame, the box convention of docs/files.md). A missing
-// "frame" is the observation's index. Malformed input throws rt::Error naming the file and the
+// "frame" is the observation's index. Malformed input throws Error naming the file and the
 // key, e.g. "obs.json: objects[1].observations[4].box: expected 4 numbers".
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
 #include "host/backend/fit.h"
+#include "host/core/camera.h"
 #include "host/mapping/tracks.h"
 
 namespace odam::backend {
@@ -23,7 +24,7 @@ struct ObjectObservations {
 };
 
 struct FitInput {
-  mapping::CameraModel camera;
+  CameraModel camera;
   std::vector<ObjectObservations> objects;
 };
 

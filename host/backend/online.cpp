@@ -2,9 +2,11 @@
 
 #include <algorithm>
 
+#include "host/core/camera.h"
+
 namespace odam::backend {
 
-OnlineFitter::OnlineFitter(const mapping::TrackStore& store, const mapping::CameraModel& camera, const ScalePrior* prior,
+OnlineFitter::OnlineFitter(const mapping::TrackStore& store, const CameraModel& camera, const ScalePrior* prior,
                            OnlineOptions options)
     : store_(store), camera_(camera), prior_(prior), options_(options) {}
 

@@ -14,6 +14,7 @@
 
 #include "host/backend/fit.h"
 #include "host/backend/track_views.h"
+#include "host/core/camera.h"
 #include "host/mapping/tracks.h"
 
 namespace odam::backend {
@@ -32,7 +33,7 @@ struct OnlineOptions {
 class OnlineFitter {
  public:
   // `store` must outlive the fitter (the tracker's store: tracks are only ever added or grown).
-  OnlineFitter(const mapping::TrackStore& store, const mapping::CameraModel& camera, const ScalePrior* prior,
+  OnlineFitter(const mapping::TrackStore& store, const CameraModel& camera, const ScalePrior* prior,
                OnlineOptions options = {});
 
   // Records the frame's pose (call it for every frame, after the tracker's step for that frame)
@@ -48,7 +49,7 @@ class OnlineFitter {
 
  private:
   const mapping::TrackStore& store_;
-  mapping::CameraModel camera_;
+  CameraModel camera_;
   const ScalePrior* prior_;
   OnlineOptions options_;
   FramePoses poses_;

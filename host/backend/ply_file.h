@@ -1,23 +1,21 @@
 #pragma once
 // objects.ply: one super-quadric mesh (host/backend/mesh.h) per map object, its vertices
-// coloured by class, as one PLY file (binary little-endian or ASCII) with
-//   element vertex: float x, y, z; uchar red, green, blue; int object (the map id)
-//   element face: list uchar int vertex_indices
-// written to a temporary name and renamed.
-#include <array>
-#include <cstdint>
+// coloured by class and labelled with the object's map id (vertex property `object`), as one
+// PLY file (host/io/ply_file.h).
 #include <filesystem>
 #include <span>
 #include <string>
 
 #include "host/backend/mapped_object.h"
+#include "host/io/ply_file.h"
 
 namespace odam::backend {
 
-enum class PlyEncoding { Binary, Ascii };
+io::PlyMesh objects_mesh(std::span<const MappedObject> objects);
 
-std::string ply_contents(std::span<const MappedObject> objects, PlyEncoding encoding);
+std::string ply_contents(std::span<const MappedObject> objects, io::PlyEncoding encoding);
 
-void write_ply(const std::filesystem::path& path, std::span<const MappedObject> objects, PlyEncoding encoding = PlyEncoding::Binary);
+void write_ply(const std::filesystem::path& path, std::span<const MappedObject> objects,
+               io::PlyEncoding encoding = io::PlyEncoding::Binary);
 
 }  // namespace odam::backend

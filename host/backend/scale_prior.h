@@ -24,7 +24,7 @@ class ScalePrior {
   std::map<uint32_t, ClassPrior> classes_;
 };
 
-// Reads the file (the bundled one is io::asset_path("scale_prior.json")); rt::Error naming the
+// Reads the file (the bundled one is io::asset_path("scale_prior.json")); Error naming the
 // file and the key on anything malformed.
 ScalePrior read_scale_prior(const std::filesystem::path& path);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "host/core/camera.h"
 #include "host/mapping/tracker.h"
 
 namespace odam::backend {
@@ -16,11 +17,11 @@ double mean_score(const mapping::MapTrack& track) {
 }  // namespace
 
 std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, const FramePoses& poses,
-                                          const mapping::CameraModel& camera, const ScalePrior* prior,
+                                          const CameraModel& camera, const ScalePrior* prior,
                                           const SequenceOptions& options, const OnlineFitter* online) {
   const std::span<const mapping::MapTrack> tracks = store.tracks();
   std::vector<FitResult> fits;
-  std::vector<eval::Box3D> boxes;
+  std::vector<Box3D> boxes;
   for (size_t t = 0; t < tracks.size(); ++t) {
     const FitResult* warm = online ? online->fitted(t) : nullptr;
     fits.push_back(fit_object(mapping::track_class(tracks[t]), mapping::estimate(tracks[t]), track_views(tracks[t], poses),

@@ -10,6 +10,7 @@
 #include "host/backend/merge.h"
 #include "host/backend/online.h"
 #include "host/backend/track_views.h"
+#include "host/core/camera.h"
 
 namespace odam::backend {
 
@@ -27,7 +28,7 @@ struct SequenceOptions {
 // then refitted from their fits with the floor term.
 // `online` (optional) supplies warm starts; `poses` the pose of every frame the tracks saw.
 std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, const FramePoses& poses,
-                                          const mapping::CameraModel& camera, const ScalePrior* prior,
+                                          const CameraModel& camera, const ScalePrior* prior,
                                           const SequenceOptions& options = {}, const OnlineFitter* online = nullptr);
 
 }  // namespace odam::backend

@@ -1,6 +1,6 @@
 #include "host/detector/activation_pool.h"
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::detector {
 
@@ -20,7 +20,7 @@ void ActivationPool::release(const rt::Tensor& t) {
       e.busy = false;
       return;
     }
-  throw rt::Error("activation pool: tensor '" + t.name() + "' was not acquired from this pool");
+  throw Error("activation pool: tensor '" + t.name() + "' was not acquired from this pool");
 }
 
 size_t ActivationPool::bytes() const {

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::detector {
 
@@ -12,7 +12,7 @@ namespace {
 uint32_t leading_dim(const io::Checkpoint& ck, const std::string& key, size_t rank) {
   const auto& t = ck.tensor(key);
   if (t.shape().size() != rank || t.shape()[0] <= 0)
-    throw rt::Error(ck.path().string() + ": key '" + key + "' has shape " + io::shape_string(t.shape()) +
+    throw Error(ck.path().string() + ": key '" + key + "' has shape " + io::shape_string(t.shape()) +
                     ", expected " + std::to_string(rank) + " dimensions");
   return static_cast<uint32_t>(t.shape()[0]);
 }
@@ -76,7 +76,7 @@ void infer_transformer(const io::Checkpoint& ck, Architecture& a) {
   ck.expect("input_proj.weight", {d, a.backbone_channels, 1, 1});
   ck.expect("input_proj.bias", {d});
   if (ck.has("transformer.encoder.norm.weight"))
-    throw rt::Error(ck.path().string() +
+    throw Error(ck.path().string() +
                     ": key 'transformer.encoder.norm.weight' belongs to a pre-norm transformer; expected DETR's "
                     "post-norm layers");
   a.encoder_layers = count_indexed(ck, kEncoder, ".self_attn.in_proj_weight");
@@ -106,7 +106,7 @@ void infer_heads(const io::Checkpoint& ck, Architecture& a) {
   ck.expect("query_embed.weight", {a.queries, d});
   const uint32_t logits = leading_dim(ck, "class_embed.weight", 2);
   if (logits < 2)
-    throw rt::Error(ck.path().string() + ": key 'class_embed.weight' has " + std::to_string(logits) +
+    throw Error(ck.path().string() + ": key 'class_embed.weight' has " + std::to_string(logits) +
                     " rows, expected at least one class and the no-object row");
   a.classes = logits - 1;
   expect_linear(ck, "class_embed", logits, d);
@@ -135,16 +135,16 @@ void read_args(const io::Checkpoint& ck, Architecture& a) {
   if (const io::pickle::Value* nheads = find_arg(ck, "nheads")) {
     const int64_t h = nheads->as_int();
     if (h <= 0 || h > a.d_model)
-      throw rt::Error(ck.path().string() + ": args.nheads is " + std::to_string(h) + ", expected 1.." +
+      throw Error(ck.path().string() + ": args.nheads is " + std::to_string(h) + ", expected 1.." +
                       std::to_string(a.d_model));
     a.heads = static_cast<uint32_t>(h);
   }
   if (a.d_model % a.heads != 0 || a.head_dim() > 128)
-    throw rt::Error(ck.path().string() + ": d_model " + std::to_string(a.d_model) + " with " + std::to_string(a.heads) +
+    throw Error(ck.path().string() + ": d_model " + std::to_string(a.d_model) + " with " + std::to_string(a.heads) +
                     " heads; expected heads dividing d_model into head sizes of at most 128");
   if (const io::pickle::Value* dilation = find_arg(ck, "dilation")) {
     if (!dilation->get_if<bool>())
-      throw rt::Error(ck.path().string() + ": args.dilation is " + dilation->describe() + ", expected a bool");
+      throw Error(ck.path().string() + ": args.dilation is " + dilation->describe() + ", expected a bool");
     a.dilation = dilation->as_bool();
   }
 }

@@ -47,7 +47,7 @@ struct Architecture {
 };
 
 // Reads and validates every tensor the detector uses (each missing key or wrong shape is an
-// rt::Error naming the file and the key). Throws on a pre-norm transformer (encoder.norm).
+// Error naming the file and the key). Throws on a pre-norm transformer (encoder.norm).
 Architecture infer_architecture(const io::Checkpoint& ckpt);
 
 // Checkpoint key prefixes, shared by the loader.

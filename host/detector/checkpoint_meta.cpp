@@ -1,6 +1,6 @@
 #include "host/detector/checkpoint_meta.h"
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::detector {
 
@@ -11,7 +11,7 @@ uint32_t positive(const io::pickle::Value& meta, const char* key, uint32_t fallb
   if (!v) return fallback;
   const auto* i = v->get_if<int64_t>();
   if (!i || *i <= 0 || *i > 100000)
-    throw rt::Error(file + ": odam_meta." + key + " is " + (i ? std::to_string(*i) : std::string(v->describe())) +
+    throw Error(file + ": odam_meta." + key + " is " + (i ? std::to_string(*i) : std::string(v->describe())) +
                     ", expected a positive int");
   return uint32_t(*i);
 }
@@ -23,13 +23,13 @@ CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file)
   const io::pickle::Value* meta = root.get_if<io::pickle::Dict>() ? root.find("odam_meta") : nullptr;
   if (!meta) return m;
   if (!meta->get_if<io::pickle::Dict>())
-    throw rt::Error(file + ": odam_meta is " + meta->describe() + ", expected a dict");
+    throw Error(file + ": odam_meta is " + meta->describe() + ", expected a dict");
   // odam's checkpoints from before the released camera azimuth have bins a quarter turn off; read
   // as they are, every object would turn by 90 degrees, so they are refused.
   const io::pickle::Value* azimuth = meta->find("azimuth");
   const auto* forward = azimuth ? azimuth->get_if<io::pickle::String>() : nullptr;
   if (!forward || forward->text != "forward")
-    throw rt::Error(file + ": odam_meta.azimuth is " +
+    throw Error(file + ": odam_meta.azimuth is " +
                     (forward ? "'" + forward->text + "'" : azimuth ? std::string(azimuth->describe()) : "missing") +
                     ", expected 'forward' (a checkpoint trained with odam's old right-axis azimuth: convert it "
                     "with tools/python/convert_yaw_convention.py)");
@@ -38,7 +38,7 @@ CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file)
   if (const io::pickle::Value* t = meta->find("score_threshold")) {
     const auto* f = t->get_if<double>();
     if (!f || !(*f >= 0 && *f < 1))
-      throw rt::Error(file + ": odam_meta.score_threshold is " + (f ? std::to_string(*f) : std::string(t->describe())) +
+      throw Error(file + ": odam_meta.score_threshold is " + (f ? std::to_string(*f) : std::string(t->describe())) +
                       ", expected a float in [0, 1)");
     m.score_threshold = *f;
   }
@@ -49,13 +49,13 @@ CheckpointMeta read_meta(const io::pickle::Value& root, const std::string& file)
     else if (s && s->text == "allocentric")
       m.yaw = YawFrame::Allocentric;
     else
-      throw rt::Error(file + ": odam_meta.yaw is " + (s ? "'" + s->text + "'" : std::string(yaw->describe())) +
+      throw Error(file + ": odam_meta.yaw is " + (s ? "'" + s->text + "'" : std::string(yaw->describe())) +
                       ", expected 'camera' or 'allocentric'");
   }
   if (const io::pickle::Value* boxes = meta->find("boxes")) {
     const auto* s = boxes->get_if<io::pickle::String>();
     if (!s || (s->text != "modal" && s->text != "amodal"))
-      throw rt::Error(file + ": odam_meta.boxes is " + (s ? "'" + s->text + "'" : std::string(boxes->describe())) +
+      throw Error(file + ": odam_meta.boxes is " + (s ? "'" + s->text + "'" : std::string(boxes->describe())) +
                       ", expected 'modal' or 'amodal'");
     m.amodal_boxes = s->text == "amodal";
   }

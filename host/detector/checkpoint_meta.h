@@ -17,7 +17,7 @@ struct CheckpointMeta {
   YawFrame yaw = YawFrame::Camera;
   double score_threshold = 0.6;  // PostprocessOptions::score_threshold
   // The 2D boxes it was trained on: the projected 3D box (true) or the visible extent (false);
-  // `odam ablate` builds its oracle detections the same way (io::OracleOptions::amodal).
+  // `odam ablate` builds its oracle detections the same way (oracle::OracleOptions::amodal).
   bool amodal_boxes = false;
 };
 

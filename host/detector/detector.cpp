@@ -2,7 +2,7 @@
 
 #include "host/detector/activation_pool.h"
 #include "host/detector/recorder.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "runtime/ops/op_support.h"
 #include "runtime/ops/posenc.h"
 
@@ -54,7 +54,7 @@ void Detector::record(uint32_t height, uint32_t width) {
 
 RawOutputs Detector::run(std::span<const float> image, uint32_t height, uint32_t width) {
   if (image.size() != size_t(height) * width * 4)
-    throw rt::Error("detector: image of " + std::to_string(image.size()) + " values, expected " +
+    throw Error("detector: image of " + std::to_string(image.size()) + " values, expected " +
                     std::to_string(height) + "x" + std::to_string(width) + "x4");
   if (!rec_ || rec_->height != height || rec_->width != width) record(height, width);
   rec_->image.upload(image);

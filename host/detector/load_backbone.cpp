@@ -1,8 +1,8 @@
-#include "host/detector/weight_upload.h"
+#include "host/detector/load.h"
 
 namespace odam::detector {
 
-Backbone load_backbone(const WeightUploader& up, const Architecture& a) {
+Backbone load_backbone(const nn::WeightUploader& up, const Architecture& a) {
   Backbone bb;
   bb.stem = up.conv(kBody + "conv1", kBody + "bn1", 2, 3, 4);  // RGB padded to 4 channels
   const bool bottleneck = a.block == BlockKind::Bottleneck;

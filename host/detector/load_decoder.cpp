@@ -2,7 +2,7 @@
 #include <cmath>
 #include <span>
 
-#include "host/detector/weight_upload.h"
+#include "host/detector/load.h"
 
 namespace odam::detector {
 
@@ -46,13 +46,13 @@ struct InProj {
   }
 };
 
-InProj in_proj(const WeightUploader& up, const std::string& attn, uint32_t d) {
+InProj in_proj(const nn::WeightUploader& up, const std::string& attn, uint32_t d) {
   return {up.values(attn + ".in_proj_weight"), up.values(attn + ".in_proj_bias"), d};
 }
 
 }  // namespace
 
-Decoder load_decoder(const WeightUploader& up, const Architecture& a) {
+Decoder load_decoder(const nn::WeightUploader& up, const Architecture& a) {
   const uint32_t d = a.d_model, q = a.queries, L = a.decoder_layers;
   const Rows query_pos = to_rows(up.values("query_embed.weight"), q, d);
   Decoder dec;

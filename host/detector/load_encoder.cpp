@@ -1,10 +1,10 @@
 #include <span>
 
-#include "host/detector/weight_upload.h"
+#include "host/detector/load.h"
 
 namespace odam::detector {
 
-std::vector<EncoderLayer> load_encoder(const WeightUploader& up, const Architecture& a) {
+std::vector<EncoderLayer> load_encoder(const nn::WeightUploader& up, const Architecture& a) {
   const uint32_t d = a.d_model;
   std::vector<EncoderLayer> layers;
   for (uint32_t l = 0; l < a.encoder_layers; ++l) {

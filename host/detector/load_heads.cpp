@@ -1,10 +1,10 @@
 #include <algorithm>
 
-#include "host/detector/weight_upload.h"
+#include "host/detector/load.h"
 
 namespace odam::detector {
 
-Heads load_heads(const WeightUploader& up, const Architecture& a) {
+Heads load_heads(const nn::WeightUploader& up, const Architecture& a) {
   const uint32_t d = a.d_model, h = a.mlp_hidden, n = uint32_t(kMlpHeads.size());
   const auto widths = mlp_head_widths(a);
   Heads heads;

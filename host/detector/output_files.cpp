@@ -2,15 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 #include "host/io/atomic_file.h"
 
 namespace odam::detector {
-
-std::string class_name(uint32_t class_id) {
-  return class_id < eval::kClassNames.size() ? std::string(eval::kClassNames[class_id])
-                                             : "class_" + std::to_string(class_id);
-}
 
 nlohmann::json detections_to_json(const std::vector<Detection>& detections, uint32_t width, uint32_t height,
                                   const Eigen::Matrix3d& k) {
@@ -28,10 +23,6 @@ nlohmann::json detections_to_json(const std::vector<Detection>& detections, uint
   nlohmann::json km = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) km.push_back({k(r, 0), k(r, 1), k(r, 2)});
   return {{"image", {{"width", width}, {"height", height}}}, {"K", km}, {"detections", list}};
-}
-
-void write_json_file(const std::filesystem::path& path, const nlohmann::json& j) {
-  io::write_file_atomically(path, j.dump() + "\n");
 }
 
 }  // namespace odam::detector

@@ -12,16 +12,11 @@
 
 namespace odam::detector {
 
-// The evaluated classes' names (docs/released-code.md, "Classes"); "class_<id>" for the others.
-std::string class_name(uint32_t class_id);
-
 // {"image": {"width", "height"}, "K": 3x3, "detections": [{"query", "class_id", "class",
 // "score", "box": [x1, y1, x2, y2], "center": [x, y, z], "size": [3], "yaw", "depth"}]},
 // see docs/detector.md.
 nlohmann::json detections_to_json(const std::vector<Detection>& detections, uint32_t width, uint32_t height,
                                   const Eigen::Matrix3d& k);
 
-// Throws rt::Error naming the file when it cannot be written.
-void write_json_file(const std::filesystem::path& path, const nlohmann::json& j);
 
 }  // namespace odam::detector

@@ -5,21 +5,16 @@
 #include <cmath>
 #include <numbers>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::detector {
 
 namespace {
 
-double overlap(double a_lo, double a_hi, double b_lo, double b_hi) {
-  return std::max(0.0, std::min(a_hi, b_hi) - std::max(a_lo, b_lo));
-}
-
-double ratio(double inter, double uni) { return uni > 0 ? inter / uni : 0.0; }
 
 void expect_shape(const Matrix& m, const char* key, uint32_t rows, uint32_t cols) {
   if (m.rows != rows || (cols && m.cols != cols) || m.values.size() != size_t(m.rows) * m.cols)
-    throw rt::Error(std::string("postprocess: ") + key + " is " + std::to_string(m.rows) + "x" +
+    throw Error(std::string("postprocess: ") + key + " is " + std::to_string(m.rows) + "x" +
                     std::to_string(m.cols) + ", expected " + std::to_string(rows) + " rows" +
                     (cols ? " of " + std::to_string(cols) : std::string()));
 }
@@ -37,7 +32,7 @@ std::array<double, 3> unproject(const Eigen::Matrix3d& k, double u, double v, do
 }
 
 double yaw_from_bins(std::span<const float> logits) {
-  if (logits.empty()) throw rt::Error("yaw_from_bins: no angle bins");
+  if (logits.empty()) throw Error("yaw_from_bins: no angle bins");
   const auto best = std::max_element(logits.begin(), logits.end()) - logits.begin();
   return double(best) * (std::numbers::pi / double(logits.size()));
 }
@@ -48,28 +43,10 @@ double camera_yaw(double bin_yaw, const std::array<double, 3>& center, YawFrame 
   return yaw < 0 ? yaw + std::numbers::pi : yaw;
 }
 
-double iou_2d(const std::array<double, 4>& a, const std::array<double, 4>& b) {
-  const double inter = overlap(a[0], a[2], b[0], b[2]) * overlap(a[1], a[3], b[1], b[3]);
-  const double area_a = std::max(0.0, a[2] - a[0]) * std::max(0.0, a[3] - a[1]);
-  const double area_b = std::max(0.0, b[2] - b[0]) * std::max(0.0, b[3] - b[1]);
-  return ratio(inter, area_a + area_b - inter);
-}
-
-double iou_3d(const std::array<double, 3>& ca, const std::array<double, 3>& sa, const std::array<double, 3>& cb,
-              const std::array<double, 3>& sb) {
-  double inter = 1, vol_a = 1, vol_b = 1;
-  for (int i = 0; i < 3; ++i) {
-    const double ea = std::max(0.0, sa[i]) / 2, eb = std::max(0.0, sb[i]) / 2;
-    inter *= overlap(ca[i] - ea, ca[i] + ea, cb[i] - eb, cb[i] + eb);
-    vol_a *= 2 * ea, vol_b *= 2 * eb;
-  }
-  return ratio(inter, vol_a + vol_b - inter);
-}
-
 std::vector<Detection> decode(const RawOutputs& raw, uint32_t width, uint32_t height, const Eigen::Matrix3d& k,
                               const PostprocessOptions& options) {
   const uint32_t q = raw.logits.rows;
-  if (raw.logits.cols < 2) throw rt::Error("postprocess: pred_logits needs a class and the no-object column");
+  if (raw.logits.cols < 2) throw Error("postprocess: pred_logits needs a class and the no-object column");
   expect_shape(raw.logits, "pred_logits", q, 0);
   expect_shape(raw.boxes, "pred_boxes", q, 4);
   expect_shape(raw.angle, "pred_angle", q, 0);

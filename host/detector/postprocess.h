@@ -10,20 +10,12 @@
 #include <span>
 #include <vector>
 
+#include "host/core/box_iou.h"
+#include "host/core/detection.h"
 #include "host/detector/raw_outputs.h"
 
 namespace odam::detector {
 
-struct Detection {
-  uint32_t query = 0;
-  uint32_t class_id = 0;
-  double score = 0;                 // the class's softmax probability
-  std::array<double, 4> box{};      // x1, y1, x2, y2 in pixels of the original image
-  std::array<double, 3> center{};   // camera frame (x right, y down, z forward), metres
-  std::array<double, 3> size{};     // pred_size as it is, metres
-  double yaw = 0;                   // radians in [0, pi): camera frame (host/mapping/tracks.h)
-  double depth = 0;                 // metres
-};
 
 // What the angle bins measure: the camera-frame yaw (released checkpoints), or the yaw relative to
 // the viewing ray to the object's centre (yaw_co - ray, equal for an object straight ahead).
@@ -47,12 +39,6 @@ double yaw_from_bins(std::span<const float> logits);
 // bin_yaw + atan2(center.z, center.x) - pi/2, modulo pi: plus the viewing ray's angle measured as
 // yaw_co is (from forward towards left, atan2(-x, z), which is that).
 double camera_yaw(double bin_yaw, const std::array<double, 3>& center, YawFrame frame);
-// IoU of two xyxy boxes; 0 when their union is empty.
-double iou_2d(const std::array<double, 4>& a, const std::array<double, 4>& b);
-// IoU of two axis-aligned boxes of the given sizes centred at the given points (a negative
-// extent counts as empty); 0 when their union is empty.
-double iou_3d(const std::array<double, 3>& center_a, const std::array<double, 3>& size_a,
-              const std::array<double, 3>& center_b, const std::array<double, 3>& size_b);
 
 // Every query above the threshold, decoded, in descending score order (ties by query).
 std::vector<Detection> decode(const RawOutputs& raw, uint32_t width, uint32_t height, const Eigen::Matrix3d& k,

@@ -2,28 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
+#include "host/io/image.h"
 
 namespace odam::detector {
 
-RgbImage load_rgb(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw rt::Error(path.string() + ": no such image file");
-  const cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
-  if (bgr.empty()) throw rt::Error(path.string() + ": not an image OpenCV can decode");
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  RgbImage out;
-  out.height = uint32_t(rgb.rows), out.width = uint32_t(rgb.cols);
-  out.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);  // cvtColor's output is continuous
-  return out;
-}
-
 InputSize resized_size(uint32_t height, uint32_t width, uint32_t short_side, uint32_t max_size) {
   if (height == 0 || width == 0 || short_side == 0)
-    throw rt::Error("resize: image " + std::to_string(width) + "x" + std::to_string(height) + " and short side " +
+    throw Error("resize: image " + std::to_string(width) + "x" + std::to_string(height) + " and short side " +
                     std::to_string(short_side) + ", expected positive sizes");
   double size = short_side;
   const double lo = std::min(height, width), hi = std::max(height, width);
@@ -35,9 +23,9 @@ InputSize resized_size(uint32_t height, uint32_t width, uint32_t short_side, uin
   return {s, uint32_t(double(s) * width / height)};
 }
 
-NetworkInput preprocess(const RgbImage& image, uint32_t short_side, uint32_t max_size) {
+NetworkInput preprocess(const io::RgbImage& image, uint32_t short_side, uint32_t max_size) {
   if (image.rgb.size() != size_t(image.height) * image.width * 3 || image.rgb.empty())
-    throw rt::Error("preprocess: image buffer does not hold height x width x 3 bytes");
+    throw Error("preprocess: image buffer does not hold height x width x 3 bytes");
   const InputSize size = resized_size(image.height, image.width, short_side, max_size);
   cv::Mat src(int(image.height), int(image.width), CV_8UC3, const_cast<uint8_t*>(image.rgb.data()));
   cv::Mat resized = src;

@@ -8,16 +8,9 @@
 #include <filesystem>
 #include <vector>
 
+#include "host/io/image.h"
+
 namespace odam::detector {
-
-struct RgbImage {
-  uint32_t height = 0, width = 0;
-  std::vector<uint8_t> rgb;  // height x width x 3, R first
-};
-
-// Decodes any format OpenCV reads (PNG, JPEG, ...); throws rt::Error naming the file when it
-// cannot. OpenCV's BGR order is turned into RGB.
-RgbImage load_rgb(const std::filesystem::path& path);
 
 struct InputSize {
   uint32_t height = 0, width = 0;
@@ -30,7 +23,7 @@ struct NetworkInput {
   std::vector<float> nhwc;         // height x width x 4: normalised R, G, B and a zero channel
 };
 
-// Throws rt::Error on an empty image or a zero side.
-NetworkInput preprocess(const RgbImage& image, uint32_t short_side = 800, uint32_t max_size = 1333);
+// Throws Error on an empty image or a zero side.
+NetworkInput preprocess(const io::RgbImage& image, uint32_t short_side = 800, uint32_t max_size = 1333);
 
 }  // namespace odam::detector

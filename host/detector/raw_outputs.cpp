@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::detector {
 
@@ -45,10 +45,10 @@ nlohmann::json raw_to_json(const RawOutputs& raw) {
 }
 
 RawOutputs raw_from_json(const nlohmann::json& j, const std::string& file) {
-  if (!j.is_object()) throw rt::Error(file + ": expected a JSON object with the keys pred_logits, pred_boxes, ...");
+  if (!j.is_object()) throw Error(file + ": expected a JSON object with the keys pred_logits, pred_boxes, ...");
   RawOutputs raw;
   for (auto& [key, m] : raw.named()) {
-    const auto bad = [&, k = key](const std::string& what) { return rt::Error(file + ": key '" + k + "' " + what); };
+    const auto bad = [&, k = key](const std::string& what) { return Error(file + ": key '" + k + "' " + what); };
     if (!j.contains(key)) throw bad("is missing");
     const auto& rows = j.at(key);
     if (!rows.is_array() || rows.empty() || !rows[0].is_array()) throw bad("is not a non-empty list of lists");

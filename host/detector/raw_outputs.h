@@ -36,7 +36,7 @@ double json_number(float v);
 
 // {"pred_logits": [[...], ...], "pred_boxes": ..., ...} as nested lists.
 nlohmann::json raw_to_json(const RawOutputs& raw);
-// The six keys of a JSON object (other keys are ignored); throws rt::Error naming `file` and
+// The six keys of a JSON object (other keys are ignored); throws Error naming `file` and
 // the key on a missing key or a ragged or non-numeric list.
 RawOutputs raw_from_json(const nlohmann::json& j, const std::string& file);
 

@@ -24,7 +24,7 @@ rt::Tensor& Recorder::decoder(const Decoder& w, const rt::Tensor& memory, const 
   rt::Tensor& ff = pool.acquire({q, arch.ffn}, "dec.ffn");
   const rt::ops::AttentionShape self_shape{1, q, q, arch.heads, arch.head_dim()};
   const rt::ops::AttentionShape cross_shape{1, q, tokens, arch.heads, arch.head_dim()};
-  auto norm = [&](const Norm& n, rt::Tensor& x, const std::string& name) {
+  auto norm = [&](const nn::Norm& n, rt::Tensor& x, const std::string& name) {
     rt::ops::layernorm(stream, x, nullptr, n.gamma, n.beta, x, q, d, 1e-5f, name);
   };
   for (uint32_t l = 0; l < layers; ++l) {

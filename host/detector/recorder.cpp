@@ -1,11 +1,10 @@
 #include "host/detector/recorder.h"
 
 #include "runtime/ops/conv2d.h"
-#include "runtime/ops/gemm.h"
 
 namespace odam::detector {
 
-FeatureMap Recorder::conv(const Conv& c, const FeatureMap& in, bool relu, const std::string& name,
+FeatureMap Recorder::conv(const nn::Conv& c, const FeatureMap& in, bool relu, const std::string& name,
                           FeatureMap* accumulate) {
   const rt::ops::Conv2dShape shape{1,        in.height, in.width, in.channels, c.out,
                                     c.kernel, c.kernel,  c.stride, c.pad,       c.dilation};
@@ -16,11 +15,9 @@ FeatureMap Recorder::conv(const Conv& c, const FeatureMap& in, bool relu, const 
   return out;
 }
 
-void Recorder::linear(const rt::Tensor& x, const Linear& l, rt::Tensor& out, uint32_t rows,
+void Recorder::linear(const rt::Tensor& x, const nn::Linear& l, rt::Tensor& out, uint32_t rows,
                       const rt::Tensor* residual, bool relu, const std::string& name) {
-  rt::ops::GemmShape g;
-  g.M = rows, g.N = l.out, g.K = l.in, g.b_layout = layout;
-  rt::ops::gemm(stream, x, l.weight, out, g, {l.bias.empty() ? nullptr : &l.bias, residual, relu}, name);
+  nn::linear(stream, x, l, out, rows, layout, residual, relu, name);
 }
 
 }  // namespace odam::detector

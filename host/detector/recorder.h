@@ -29,10 +29,10 @@ struct Recorder {
 
   // out = relu?(conv(in) + bias (+ out when accumulate)); out is a new pool tensor unless
   // `accumulate` is given, which is then both the residual and the output.
-  FeatureMap conv(const Conv& c, const FeatureMap& in, bool relu, const std::string& name,
+  FeatureMap conv(const nn::Conv& c, const FeatureMap& in, bool relu, const std::string& name,
                   FeatureMap* accumulate = nullptr);
   // out[rows, l.out] = relu?(x l.weight^T + l.bias + residual); residual may be out itself.
-  void linear(const rt::Tensor& x, const Linear& l, rt::Tensor& out, uint32_t rows, const rt::Tensor* residual,
+  void linear(const rt::Tensor& x, const nn::Linear& l, rt::Tensor& out, uint32_t rows, const rt::Tensor* residual,
               bool relu, const std::string& name);
 
   // Each part's dispatches, in network order.

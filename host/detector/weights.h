@@ -11,59 +11,43 @@
 
 #include "host/detector/architecture.h"
 #include "host/io/checkpoint.h"
+#include "host/nn/layers.h"
 #include "runtime/device.h"
 #include "runtime/ops/matmul.h"
 #include "runtime/tensor.h"
 
 namespace odam::detector {
 
-// A convolution with its batch norm folded in: weight [out][kernel][kernel][in] (or packed).
-struct Conv {
-  rt::Tensor weight, bias;
-  uint32_t in = 0, out = 0, kernel = 1, stride = 1, pad = 0, dilation = 1;
-};
-
-// x W^T (+ bias): weight N x K as nn.Linear's (or packed); bias empty when the bias comes in
-// through a gemm residual instead.
-struct Linear {
-  rt::Tensor weight, bias;
-  uint32_t out = 0, in = 0;
-};
-
-struct Norm {
-  rt::Tensor gamma, beta;
-};
-
 struct ResidualBlock {
-  Conv conv1, conv2;
-  std::optional<Conv> conv3;       // Bottleneck only
-  std::optional<Conv> downsample;  // the first block of a layer that changes stride or width
+  nn::Conv conv1, conv2;
+  std::optional<nn::Conv> conv3;       // Bottleneck only
+  std::optional<nn::Conv> downsample;  // the first block of a layer that changes stride or width
 };
 
 struct Backbone {
-  Conv stem;
+  nn::Conv stem;
   std::vector<std::vector<ResidualBlock>> layers;
 };
 
 struct EncoderLayer {
-  Linear qk;  // [2d, d]: q and k rows of in_proj, applied to src + pos
-  Linear v;   // [d, d], applied to src
-  Linear out, linear1, linear2;
-  Norm norm1, norm2;
+  nn::Linear qk;  // [2d, d]: q and k rows of in_proj, applied to src + pos
+  nn::Linear v;   // [d, d], applied to src
+  nn::Linear out, linear1, linear2;
+  nn::Norm norm1, norm2;
 };
 
 struct DecoderLayer {
   // Self-attention q|k|v = tgt W_in^T + self_residual, with self_residual [Q, 3d] =
   // [query_pos W_q^T + b_q | query_pos W_k^T + b_k | b_v]. Empty in the first layer.
-  Linear self_qkv;
+  nn::Linear self_qkv;
   rt::Tensor self_residual;
-  Linear self_out;
+  nn::Linear self_out;
   // Cross-attention q = tgt W_q^T + cross_q_residual, with cross_q_residual [Q, d] =
   // query_pos W_q^T + b_q. Empty in the first layer.
-  Linear cross_q;
+  nn::Linear cross_q;
   rt::Tensor cross_q_residual;
-  Linear cross_out, linear1, linear2;
-  Norm norm1, norm2, norm3;
+  nn::Linear cross_out, linear1, linear2;
+  nn::Norm norm1, norm2, norm3;
 };
 
 struct Decoder {
@@ -74,17 +58,17 @@ struct Decoder {
   std::vector<DecoderLayer> layers;
   // The cross-attention K (of memory + pos) and V (of memory) projections of every layer as
   // one [layers * d, d] matrix each; layer l's columns are l*d .. (l+1)*d.
-  Linear memory_k, memory_v;
-  Norm norm;
+  nn::Linear memory_k, memory_v;
+  nn::Norm norm;
 };
 
 struct Heads {
-  Linear cls;                   // [classes + 1, d]
-  Linear hidden1;               // the five MLPs' first layers stacked: [5h, d], relu
+  nn::Linear cls;                   // [classes + 1, d]
+  nn::Linear hidden1;               // the five MLPs' first layers stacked: [5h, d], relu
   rt::Tensor hidden2_weight;    // their second layers, five [h, h] matrices (one batched gemm)
   rt::Tensor hidden2_residual;  // [Q, 5h]: their biases, in the layout of the gemm's output
-  Linear box;                   // bbox_embed's last layer [4, h], then sigmoid
-  Linear rest;  // offset/angle/size/depth last layers [2 + bins + 3 + 1, 5h], block-diagonal
+  nn::Linear box;                   // bbox_embed's last layer [4, h], then sigmoid
+  nn::Linear rest;  // offset/angle/size/depth last layers [2 + bins + 3 + 1, 5h], block-diagonal
                 // over the hidden columns (zero over bbox's)
   uint32_t rest_width = 0;
 };
@@ -92,7 +76,7 @@ struct Heads {
 struct Weights {
   rt::ops::BLayout layout = rt::ops::BLayout::NK;  // of every gemm and conv weight
   Backbone backbone;
-  Conv input_proj;
+  nn::Conv input_proj;
   std::vector<EncoderLayer> encoder;
   Decoder decoder;
   Heads heads;

@@ -1,7 +1,7 @@
 #pragma once
 // assignments.json (docs/files.md): the track each detection of a run joined, beside its
 // ground-truth instance, so that `odam eval --assignments` can score the association by
-// identity after the run. Malformed files throw rt::Error naming the file and the key, e.g.
+// identity after the run. Malformed files throw Error naming the file and the key, e.g.
 // "A.json: frames[2].instances: expected 3 integers in [0, 2147483647], as many as \"tracks\"".
 #include <filesystem>
 #include <span>

@@ -9,9 +9,9 @@
 #include <map>
 #include <span>
 
-namespace odam::eval {
+#include "host/core/detection.h"
 
-inline constexpr int kNoInstance = -1;
+namespace odam::eval {
 
 struct AssignedDetection {
   int track = -1;  // < 0: assigned to no track, which is always wrong

@@ -1,6 +1,6 @@
 #pragma once
 // The files of `odam eval` (docs/files.md): map.json predictions and GT.json ground truth in,
-// the result JSON out. Malformed input throws rt::Error naming the file and the key, e.g.
+// the result JSON out. Malformed input throws Error naming the file and the key, e.g.
 // "GT.json: objects[3].size: expected 3 numbers".
 #include <filesystem>
 #include <span>

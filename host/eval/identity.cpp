@@ -5,7 +5,7 @@
 #include <set>
 #include <utility>
 
-#include "host/mapping/hungarian.h"
+#include "host/core/hungarian.h"
 
 namespace odam::eval {
 namespace {
@@ -97,7 +97,7 @@ IdentityScore identity_scores(std::span<const AssignedDetection> detections) {
         cost[r * cols + c] = -it->second;
     ++r;
   }
-  const std::vector<int> match = cols == 0 ? std::vector<int>(rows, -1) : mapping::hungarian(cost, rows, cols);
+  const std::vector<int> match = cols == 0 ? std::vector<int>(rows, -1) : odam::hungarian(cost, rows, cols);
 
   r = 0;
   for (const auto& [instance, frames] : objects) {

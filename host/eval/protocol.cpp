@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::eval {
 namespace {
@@ -27,7 +27,7 @@ void adopt_scene(const std::vector<From>& named, std::vector<To>& unnamed, const
   if (unnamed.empty() || !names_no_scene(unnamed) || names_no_scene(named)) return;
   std::set<std::string> scenes;
   for (const auto& x : named) scenes.insert(x.scene);
-  if (scenes.size() > 1) throw rt::Error(std::to_string(scenes.size()) + too_many);
+  if (scenes.size() > 1) throw Error(std::to_string(scenes.size()) + too_many);
   for (auto& x : unnamed) x.scene = *scenes.begin();
 }
 

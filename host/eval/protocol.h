@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "host/eval/box3d.h"
-#include "host/eval/classes.h"
+#include "host/core/box3d.h"
+#include "host/core/classes.h"
 
 namespace odam::eval {
 
@@ -62,7 +62,7 @@ Evaluation evaluate(std::span<const Prediction> pred, std::span<const GroundTrut
 
 // Where one side names no scene at all (every scene is ""), it is put in the other side's only
 // scene, so a single-scene map and a single-scene GT.json match whichever of them names it.
-// Throws rt::Error when that side would have to be split among several scenes.
+// Throws Error when that side would have to be split among several scenes.
 void reconcile_scenes(std::vector<Prediction>& pred, std::vector<GroundTruth>& gt);
 
 }  // namespace odam::eval

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 
@@ -22,7 +22,7 @@ std::filesystem::path asset_path(const std::string& name) {
     if (std::filesystem::exists(d / name)) return d / name;
     searched += (searched.empty() ? "" : ", ") + d.string();
   }
-  throw rt::Error("asset '" + name + "' not found in " + searched + " (set ODAM_ASSETS to the folder holding it)");
+  throw Error("asset '" + name + "' not found in " + searched + " (set ODAM_ASSETS to the folder holding it)");
 }
 
 }  // namespace odam::io

@@ -7,7 +7,7 @@
 
 namespace odam::io {
 
-// Throws rt::Error naming the file and the folders searched when it is in none of them.
+// Throws Error naming the file and the folders searched when it is in none of them.
 std::filesystem::path asset_path(const std::string& name);
 
 }  // namespace odam::io

@@ -7,7 +7,7 @@
 #include <system_error>
 
 #include "host/io/interrupt_cleanup.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 
@@ -18,13 +18,13 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   const RemoveOnInterrupt cleanup(tmp);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw rt::Error(path.string() + ": cannot create " + tmp.string());
+    if (!f) throw Error(path.string() + ": cannot create " + tmp.string());
     f.write(contents.data(), std::streamsize(contents.size()));
     f.close();
     if (!f) {
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);
-      throw rt::Error(path.string() + ": write failed");
+      throw Error(path.string() + ": write failed");
     }
   }
   std::error_code ec;
@@ -32,7 +32,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   if (ec) {
     const std::string why = ec.message();
     std::filesystem::remove(tmp, ec);
-    throw rt::Error(path.string() + ": cannot rename " + tmp.string() + " to it: " + why);
+    throw Error(path.string() + ": cannot rename " + tmp.string() + " to it: " + why);
   }
 }
 

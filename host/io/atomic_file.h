@@ -6,7 +6,7 @@
 
 namespace odam::io {
 
-// Throws rt::Error naming `path` when the file cannot be written or moved into place.
+// Throws Error naming `path` when the file cannot be written or moved into place.
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
 
 }  // namespace odam::io

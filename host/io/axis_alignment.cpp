@@ -4,7 +4,7 @@
 #include <string>
 
 #include "host/io/matrix_text.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 namespace {
@@ -17,7 +17,7 @@ std::string trimmed(const std::string& s) {
 
 Eigen::Matrix4d checked_rigid(const Eigen::Matrix4d& a, const std::string& where) {
   if (!is_rigid(a))
-    throw rt::Error(where +
+    throw Error(where +
                     ": axisAlignment is not a rigid transform (expected a rotation and a translation, "
                     "last row 0 0 0 1)");
   return a;
@@ -28,7 +28,7 @@ Eigen::Matrix4d checked_rigid(const Eigen::Matrix4d& a, const std::string& where
 std::optional<Eigen::Matrix4d> read_axis_alignment(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::ifstream in(path);
-  if (!in) throw rt::Error(file + ": cannot open the axis alignment file");
+  if (!in) throw Error(file + ": cannot open the axis alignment file");
   bool meta = false;
   std::string text;
   for (size_t line = 1; std::getline(in, text); ++line) {
@@ -38,7 +38,7 @@ std::optional<Eigen::Matrix4d> read_axis_alignment(const std::filesystem::path& 
     if (trimmed(text.substr(0, eq)) != "axisAlignment") continue;
     const std::vector<double> v = parse_numbers(text.substr(eq + 1), file, line);
     if (v.size() != 16)
-      throw rt::Error(file + ": line " + std::to_string(line) + ": axisAlignment has " + std::to_string(v.size()) +
+      throw Error(file + ": line " + std::to_string(line) + ": axisAlignment has " + std::to_string(v.size()) +
                       " numbers, expected 16 (a 4x4 matrix, row-major)");
     Eigen::Matrix4d a;
     for (int r = 0; r < 4; ++r)

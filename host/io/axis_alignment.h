@@ -10,7 +10,7 @@
 namespace odam::io {
 
 // A meta file (any line starting with a key "name = ...") without an axisAlignment line gives
-// nullopt: ScanNet's test scenes have none. Throws rt::Error naming the file and line on
+// nullopt: ScanNet's test scenes have none. Throws Error naming the file and line on
 // malformed numbers, a count other than 16, or a matrix that is not rigid.
 std::optional<Eigen::Matrix4d> read_axis_alignment(const std::filesystem::path& path);
 

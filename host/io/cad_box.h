@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "host/eval/box3d.h"
+#include "host/core/box3d.h"
 
 namespace odam::io {
 
@@ -16,7 +16,7 @@ Eigen::Matrix4d trs_matrix(const std::array<double, 3>& translation, const std::
                            const std::array<double, 3>& scale);
 
 struct CadBox {
-  eval::Box3D box;
+  Box3D box;
   double tilt_deg = 0;  // angle between the model's up axis (its y) and world +z
 };
 

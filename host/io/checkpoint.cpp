@@ -10,7 +10,7 @@
 #include "host/io/file.h"
 #include "host/io/json_fields.h"
 #include "host/io/zip_archive.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "runtime/half.h"
 
 namespace odam::io {
@@ -146,17 +146,17 @@ class PthReader {
       const auto slash = e.name.find('/');
       if (slash != std::string::npos && slash > 0 && e.name.substr(slash) == "/data.pkl") {
         if (!pkl.empty())
-          throw rt::Error(file_ + ": the zip archive holds both " + in_quotes(pkl) + " and " + in_quotes(e.name) +
+          throw Error(file_ + ": the zip archive holds both " + in_quotes(pkl) + " and " + in_quotes(e.name) +
                           "; expected one <archive>/data.pkl");
         pkl = e.name;
       }
     }
-    if (pkl.empty()) throw rt::Error(file_ + ": no <archive>/data.pkl in the zip archive; not a torch.save checkpoint");
+    if (pkl.empty()) throw Error(file_ + ": no <archive>/data.pkl in the zip archive; not a torch.save checkpoint");
     prefix_ = pkl.substr(0, pkl.find('/') + 1);
     if (const ZipEntry* order = zip_.find(prefix_ + "byteorder")) {
       const auto b = zip_.read(*order);
       if (std::string_view(reinterpret_cast<const char*>(b.data()), b.size()) != "little")
-        throw rt::Error(file_ + ": " + order->name + " says the storages are not little-endian");
+        throw Error(file_ + ": " + order->name + " says the storages are not little-endian");
     }
     return pickle::load(zip_.read(pkl), file_ + ": " + pkl);
   }
@@ -165,9 +165,9 @@ class PthReader {
     const StorageData& s = storage(key, *v.storage);
     const std::string what = file_ + ": key " + in_quotes(key);
     const std::int64_t numel = checked_numel(v.size);
-    if (numel < 0) throw rt::Error(what + ": invalid size " + shape_string(v.size));
+    if (numel < 0) throw Error(what + ": invalid size " + shape_string(v.size));
     if (numel > s.numel)
-      throw rt::Error(what + " has " + std::to_string(numel) + " elements but its storage " +
+      throw Error(what + " has " + std::to_string(numel) + " elements but its storage " +
                       in_quotes(prefix_ + "data/" + v.storage->key) + " holds " + std::to_string(s.numel) +
                       " (overlapping or expanded views are not supported)");
     if (numel > 0) {
@@ -180,7 +180,7 @@ class PthReader {
              !__builtin_add_overflow(last, step, &last);
       }
       if (!ok || last >= s.numel)
-        throw rt::Error(what + ": view (offset " + std::to_string(v.offset) + ", size " + shape_string(v.size) +
+        throw Error(what + ": view (offset " + std::to_string(v.offset) + ", size " + shape_string(v.size) +
                         ", stride " + shape_string(v.stride) + ") reaches past its storage " +
                         in_quotes(prefix_ + "data/" + v.storage->key) + " of " + std::to_string(s.numel) +
                         " elements (truncated storage?)");
@@ -192,7 +192,7 @@ class PthReader {
   std::vector<std::uint8_t> check_not_legacy(std::vector<std::uint8_t> bytes) const {
     // Before 1.6, torch.save wrote a bare pickle that starts with PROTO 2 and a LONG1 magic number.
     if (bytes.size() >= 4 && bytes[0] == 0x80 && bytes[1] == 0x02 && bytes[2] == 0x8a)
-      throw rt::Error(file_ +
+      throw Error(file_ +
                       ": legacy (PyTorch < 1.6) torch.save format is not supported; re-save it with a newer PyTorch");
     return bytes;
   }
@@ -207,21 +207,21 @@ class PthReader {
     else if (s.type == "LongStorage")
       dtype = DType::int64;
     else
-      throw rt::Error(file_ + ": key " + in_quotes(key) + " has unsupported storage type torch." + s.type +
+      throw Error(file_ + ": key " + in_quotes(key) + " has unsupported storage type torch." + s.type +
                       "; expected FloatStorage, HalfStorage or LongStorage");
     if (const auto it = storages_.find(s.key); it != storages_.end()) {
       if (it->second.dtype != dtype || it->second.numel != s.numel)
-        throw rt::Error(file_ + ": key " + in_quotes(key) + " reads storage " + in_quotes(entry) + " as " +
+        throw Error(file_ + ": key " + in_quotes(key) + " reads storage " + in_quotes(entry) + " as " +
                         std::to_string(s.numel) + " " + dtype_name(dtype) + " elements, another key as " +
                         std::to_string(it->second.numel) + " " + dtype_name(it->second.dtype));
       return it->second;
     }
     const ZipEntry* e = zip_.find(entry);
-    if (!e) throw rt::Error(file_ + ": key " + in_quotes(key) + ": storage " + in_quotes(entry) + " is missing");
+    if (!e) throw Error(file_ + ": key " + in_quotes(key) + ": storage " + in_quotes(entry) + " is missing");
     const std::size_t item = dtype_size(dtype);
     if (static_cast<std::uint64_t>(s.numel) > std::numeric_limits<std::uint64_t>::max() / item ||
         e->size != static_cast<std::uint64_t>(s.numel) * item)
-      throw rt::Error(file_ + ": key " + in_quotes(key) + ": storage " + in_quotes(entry) + " holds " +
+      throw Error(file_ + ": key " + in_quotes(key) + ": storage " + in_quotes(entry) + " holds " +
                       std::to_string(e->size) + " bytes, expected " + std::to_string(s.numel) + " " +
                       dtype_name(dtype) + " elements (" + std::to_string(static_cast<std::uint64_t>(s.numel) * item) +
                       " bytes)");
@@ -240,26 +240,26 @@ DType safetensors_dtype(const std::string& file, const std::string& key, const s
   if (dtype == "F32") return DType::float32;
   if (dtype == "F16") return DType::float16;
   if (dtype == "I64") return DType::int64;
-  throw rt::Error(file + ": key " + in_quotes(key) + " has unsupported dtype " + dtype + "; expected F32, F16 or I64");
+  throw Error(file + ": key " + in_quotes(key) + " has unsupported dtype " + dtype + "; expected F32, F16 or I64");
 }
 
 std::vector<HostTensor> read_safetensors(const std::string& file, std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < 8) throw rt::Error(file + ": not a safetensors file (shorter than its 8-byte header length)");
+  if (bytes.size() < 8) throw Error(file + ": not a safetensors file (shorter than its 8-byte header length)");
   std::uint64_t header_len = 0;
   for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | bytes[static_cast<std::size_t>(i)];
   if (header_len > bytes.size() - 8)
-    throw rt::Error(file + ": safetensors header of " + std::to_string(header_len) +
+    throw Error(file + ": safetensors header of " + std::to_string(header_len) +
                     " bytes runs past the end of the file (" + std::to_string(bytes.size()) + " bytes)");
   const auto header = bytes.subspan(8, static_cast<std::size_t>(header_len));
   const auto data = bytes.subspan(8 + static_cast<std::size_t>(header_len));
   const nlohmann::ordered_json json =
       parse_ordered_json({reinterpret_cast<const char*>(header.data()), header.size()}, file + ": safetensors header");
-  if (!json.is_object()) throw rt::Error(file + ": safetensors header is not a JSON object");
+  if (!json.is_object()) throw Error(file + ": safetensors header is not a JSON object");
   std::vector<HostTensor> out;
   for (const auto& [key, entry] : json.items()) {
     if (key == "__metadata__") continue;
     const std::string what = file + ": key " + in_quotes(key);
-    const auto bad = [&](const std::string& why) { return rt::Error(what + ": " + why); };
+    const auto bad = [&](const std::string& why) { return Error(what + ": " + why); };
     if (!entry.is_object() || !entry.contains("dtype") || !entry["dtype"].is_string() || !entry.contains("shape") ||
         !entry["shape"].is_array() || !entry.contains("data_offsets") || !entry["data_offsets"].is_array() ||
         entry["data_offsets"].size() != 2)
@@ -302,14 +302,14 @@ HostTensor::HostTensor(std::string file, std::string name, std::vector<std::int6
   const std::size_t stored = std::visit([](const auto& v) { return v.size(); }, data_);
   const std::int64_t numel = checked_numel(shape_);
   if (numel < 0 || static_cast<std::uint64_t>(numel) != stored)
-    throw rt::Error(file_ + ": key " + in_quotes(name_) + ": shape " + shape_string(shape_) + " does not match its " +
+    throw Error(file_ + ": key " + in_quotes(name_) + ": shape " + shape_string(shape_) + " does not match its " +
                     std::to_string(stored) + " values");
 }
 
 std::int64_t HostTensor::numel() const { return checked_numel(shape_); }
 
 void HostTensor::wrong_dtype(const char* want) const {
-  throw rt::Error(file_ + ": key " + in_quotes(name_) + " is " + dtype_name(dtype()) + ", expected " + want);
+  throw Error(file_ + ": key " + in_quotes(name_) + " is " + dtype_name(dtype()) + ", expected " + want);
 }
 
 std::span<const float> HostTensor::f32() const {
@@ -339,7 +339,7 @@ std::vector<float> HostTensor::as_float() const {
 
 void Checkpoint::add(HostTensor t) {
   if (!index_.emplace(t.name(), tensors_.size()).second)
-    throw rt::Error(path_.string() + ": key " + in_quotes(t.name()) + " appears twice");
+    throw Error(path_.string() + ": key " + in_quotes(t.name()) + " appears twice");
   tensors_.push_back(std::move(t));
 }
 
@@ -355,20 +355,20 @@ std::vector<std::string> Checkpoint::names() const {
 const HostTensor& Checkpoint::tensor(std::string_view name) const {
   if (const auto it = index_.find(std::string(name)); it != index_.end()) return tensors_[it->second];
   std::string msg = path_.string() + ": no tensor " + in_quotes(name);
-  if (tensors_.empty()) throw rt::Error(msg + ": the checkpoint holds no tensors");
+  if (tensors_.empty()) throw Error(msg + ": the checkpoint holds no tensors");
   std::vector<std::pair<std::size_t, std::size_t>> nearest;  // (distance, index)
   for (std::size_t i = 0; i < tensors_.size(); ++i) nearest.emplace_back(edit_distance(name, tensors_[i].name()), i);
   const std::size_t shown = std::min<std::size_t>(3, nearest.size());
   std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(shown), nearest.end());
   msg += " among its " + std::to_string(tensors_.size()) + " tensors; nearest:";
   for (std::size_t i = 0; i < shown; ++i) msg += (i ? ", " : " ") + in_quotes(tensors_[nearest[i].second].name());
-  throw rt::Error(msg);
+  throw Error(msg);
 }
 
 const HostTensor& Checkpoint::expect(std::string_view name, const std::vector<std::int64_t>& shape) const {
   const HostTensor& t = tensor(name);
   if (t.shape() != shape)
-    throw rt::Error(path_.string() + ": key " + in_quotes(name) + " has shape " + shape_string(t.shape()) +
+    throw Error(path_.string() + ": key " + in_quotes(name) + " has shape " + shape_string(t.shape()) +
                     ", expected " + shape_string(shape));
   return t;
 }
@@ -387,10 +387,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   ck.root_ = pth.root();
   const pickle::Value* state = ck.root_.get();
   if (!state->get_if<pickle::Dict>())
-    throw rt::Error(file + ": the pickled object is " + std::string(state->describe()) + ", expected a dict");
+    throw Error(file + ": the pickled object is " + std::string(state->describe()) + ", expected a dict");
   if (const pickle::Value* model = state->find("model")) {
     if (!model->get_if<pickle::Dict>())
-      throw rt::Error(file + ": 'model' is " + std::string(model->describe()) + ", expected a dict of tensors");
+      throw Error(file + ": 'model' is " + std::string(model->describe()) + ", expected a dict of tensors");
     state = model;
   }
   // Entries that are not tensors (a nested optimizer state, say) stay reachable through root().
@@ -399,7 +399,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     if (!tensor) continue;
     const auto* name = key->get_if<pickle::String>();
     if (!name)
-      throw rt::Error(file + ": the state dict has a tensor under a key that is " + std::string(key->describe()) +
+      throw Error(file + ": the state dict has a tensor under a key that is " + std::string(key->describe()) +
                       ", expected a str");
     ck.add(pth.tensor(name->text, *tensor));
   }

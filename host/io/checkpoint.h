@@ -5,7 +5,7 @@
 //   when there is one, otherwise the top-level dict itself.
 // - .safetensors: an 8-byte little-endian header length, a JSON header, then the raw data.
 // Tensors are materialised contiguous (row-major) in file order; strided views of a shared
-// storage are copied out. Every error is an rt::Error naming the file and the key.
+// storage are copied out. Every error is an Error naming the file and the key.
 #include <cstdint>
 #include <filesystem>
 #include <span>

@@ -6,12 +6,12 @@
 #include <optional>
 #include <string>
 
-#include "host/detector/output_files.h"
-#include "host/eval/association.h"
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
+#include "host/core/detection.h"
+#include "host/core/classes.h"
 #include "host/io/atomic_file.h"
 #include "host/io/json_fields.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 namespace {
@@ -26,15 +26,15 @@ std::int64_t integer_in(const json& v, std::int64_t lo, std::int64_t hi, const J
   return n;
 }
 
-// An evaluation class name, or "class_<id>" as detector::class_name spells the others.
+// An evaluation class name, or "class_<id>" as odam::class_name spells the others.
 int64_t class_of_name(const std::string& name, const JsonWhere& w) {
-  if (const int id = eval::class_id_of(name); id >= 0) return id;
+  if (const int id = odam::class_id_of(name); id >= 0) return id;
   const std::string prefix = "class_";
   if (name.rfind(prefix, 0) == 0 && name.size() > prefix.size() && name.size() < prefix.size() + 10 &&
       std::all_of(name.begin() + ptrdiff_t(prefix.size()), name.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return std::stoll(name.substr(prefix.size()));
   std::string known;
-  for (const auto& n : eval::kClassNames) known += std::string(n) + ", ";
+  for (const auto& n : kClassNames) known += std::string(n) + ", ";
   w.fail("unknown class '" + name + "' (expected one of " + known + "or class_<id>)");
 }
 
@@ -62,9 +62,9 @@ struct Reading {
   std::optional<bool> has_3d, has_instances;
 };
 
-detector::Detection read_detection(const json& d, uint32_t query, const JsonWhere& w, Reading& r, int& instance) {
+Detection read_detection(const json& d, uint32_t query, const JsonWhere& w, Reading& r, int& instance) {
   json_object(d, w);
-  detector::Detection det;
+  Detection det;
   det.query = query;
   det.class_id = class_of(d, w);
   det.score = json_number(json_member(d, "score", w), w / "score");
@@ -89,7 +89,7 @@ detector::Detection read_detection(const json& d, uint32_t query, const JsonWher
 
   const json* id = json_optional(d, "instance");
   same_as_before(r.has_instances, id != nullptr, "\"instance\"", w);
-  instance = eval::kNoInstance;
+  instance = kNoInstance;
   if (id)
     if (const auto v = integer_in(*id, 0, kMaxId, w / "instance"); v > 0) instance = int(v);
   return det;
@@ -137,7 +137,7 @@ DetectionsFile read_detections(const std::filesystem::path& path) {
         integer_in(json_member(frames[f], "frame", wf), 0, std::numeric_limits<uint32_t>::max(), wf / "frame"));
     const json& list = json_array(json_member(frames[f], "detections", wf), wf / "detections");
     for (size_t i = 0; i < list.size(); ++i) {
-      int instance = eval::kNoInstance;
+      int instance = kNoInstance;
       fd.detections.push_back(read_detection(list[i], uint32_t(i), (wf / "detections")[i], reading, instance));
       fd.instances.push_back(instance);
     }
@@ -168,14 +168,14 @@ void write_detections(const std::filesystem::path& path, const DetectionsFile& f
   for (size_t n = 0; n < file.frames.size(); ++n) {
     const FrameDetections& f = file.frames[n];
     if (file.has_instances && f.instances.size() != f.detections.size())
-      throw rt::Error(path.string() + ": frame " + std::to_string(f.frame) + " has " +
+      throw Error(path.string() + ": frame " + std::to_string(f.frame) + " has " +
                       std::to_string(f.detections.size()) + " detections but " + std::to_string(f.instances.size()) +
                       " instance ids");
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (size_t i = 0; i < f.detections.size(); ++i) {
-      const detector::Detection& d = f.detections[i];
+      const Detection& d = f.detections[i];
       nlohmann::ordered_json j = {
-          {"class", detector::class_name(d.class_id)}, {"class_id", d.class_id}, {"score", d.score}, {"box", d.box}};
+          {"class", odam::class_name(d.class_id)}, {"class_id", d.class_id}, {"score", d.score}, {"box", d.box}};
       if (file.has_3d) {
         j["center"] = d.center;
         j["size"] = d.size;

@@ -1,13 +1,13 @@
 #pragma once
 // The detections file (docs/files.md): external per-frame detections for `odam run
-// --detections`, written by `odam oracle`. Malformed files throw rt::Error naming the file and
+// --detections`, written by `odam oracle`. Malformed files throw Error naming the file and
 // the key, e.g. "dets.json: frames[3].detections[0].box: expected 4 numbers".
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "host/detector/postprocess.h"
+#include "host/core/detection.h"
 
 namespace odam::io {
 
@@ -19,8 +19,8 @@ struct FrameDetections {
   uint32_t frame = 0;
   // In file order. query is the index in the frame; without 3D attributes center, size and yaw
   // are 0; depth is center z.
-  std::vector<detector::Detection> detections;
-  // Per detection: the ground-truth instance id (>= 1), or eval::kNoInstance for a detection of
+  std::vector<Detection> detections;
+  // Per detection: the ground-truth instance id (>= 1), or kNoInstance for a detection of
   // no object ("instance": 0 in the file) or when the file gives no ids.
   std::vector<int> instances;
 };
@@ -41,7 +41,7 @@ struct DetectionsFile {
 DetectionsFile read_detections(const std::filesystem::path& path);
 
 // Written to a temporary name and renamed. `meta`, when not null, is stored as "meta" (e.g.
-// what made the file); readers ignore it. Throws rt::Error when the instances of a frame do not
+// what made the file); readers ignore it. Throws Error when the instances of a frame do not
 // line up with its detections.
 void write_detections(const std::filesystem::path& path, const DetectionsFile& file,
                       const nlohmann::json& meta = nullptr);

@@ -2,20 +2,20 @@
 
 #include <fstream>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 
 std::vector<std::uint8_t> read_file(const std::filesystem::path& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw rt::Error(path.string() + ": is a directory, expected a file");
+  if (std::filesystem::is_directory(path, ec)) throw Error(path.string() + ": is a directory, expected a file");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw rt::Error(path.string() + ": cannot open file");
+  if (!in) throw Error(path.string() + ": cannot open file");
   const std::streamoff size = in.tellg();
-  if (size < 0) throw rt::Error(path.string() + ": cannot determine the file size");
+  if (size < 0) throw Error(path.string() + ": cannot determine the file size");
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
   in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) throw rt::Error(path.string() + ": read failed");
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) throw Error(path.string() + ": read failed");
   return bytes;
 }
 

@@ -6,7 +6,7 @@
 
 namespace odam::io {
 
-// The bytes of `path`; throws rt::Error naming the file if it cannot be read.
+// The bytes of `path`; throws Error naming the file if it cannot be read.
 std::vector<std::uint8_t> read_file(const std::filesystem::path& path);
 
 }  // namespace odam::io

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <string>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 namespace {
@@ -12,7 +12,7 @@ class HeaderReader {
  public:
   explicit HeaderReader(const std::filesystem::path& path) : path_(path), in_(path, std::ios::binary) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec) || !in_) throw rt::Error(path.string() + ": no such image file");
+    if (!std::filesystem::is_regular_file(path, ec) || !in_) throw Error(path.string() + ": no such image file");
   }
   std::uint32_t byte() {
     const int c = in_.get();
@@ -28,7 +28,7 @@ class HeaderReader {
     in_.seekg(n, std::ios::cur);
     if (!in_) fail("the file ends inside its header (truncated image?)");
   }
-  [[noreturn]] void fail(const std::string& why) const { throw rt::Error(path_.string() + ": " + why); }
+  [[noreturn]] void fail(const std::string& why) const { throw Error(path_.string() + ": " + why); }
 
  private:
   std::filesystem::path path_;

@@ -15,7 +15,7 @@ struct ImageSize {
   std::uint32_t width = 0, height = 0;
 };
 
-// The size in the header of a PNG (IHDR) or JPEG (its SOF marker). Throws rt::Error naming the
+// The size in the header of a PNG (IHDR) or JPEG (its SOF marker). Throws Error naming the
 // file when it is missing, neither a PNG nor a JPEG, cut short before the size, declares a zero
 // size, or declares more than kMaxImagePixels.
 ImageSize read_image_header(const std::filesystem::path& path);

@@ -11,7 +11,7 @@
 #include <cstring>
 #include <mutex>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 namespace {
@@ -87,7 +87,7 @@ void install_handler() {
 
 RemoveOnInterrupt::RemoveOnInterrupt(const std::filesystem::path& path) : slot_(-1) {
   const std::string p = std::filesystem::absolute(path).string();
-  if (p.size() >= kPathMax) throw rt::Error(p + ": path too long to remove on interrupt");
+  if (p.size() >= kPathMax) throw Error(p + ": path too long to remove on interrupt");
   install_handler();
   for (int i = 0; i < kSlots && slot_ < 0; ++i) {
     bool expected = false;

@@ -9,7 +9,7 @@ namespace odam::io {
 
 // Registers `path` (a file, or a folder at most three levels deep) for
 // removal on SIGINT/SIGTERM while the guard lives. A path longer than 1023 bytes throws
-// rt::Error; beyond 64 paths registered at once (64 writer threads), a path is not registered.
+// Error; beyond 64 paths registered at once (64 writer threads), a path is not registered.
 class RemoveOnInterrupt {
  public:
   explicit RemoveOnInterrupt(const std::filesystem::path& path);

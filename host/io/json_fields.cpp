@@ -1,7 +1,7 @@
 #include "host/io/json_fields.h"
 
 #include "host/io/file.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 
@@ -35,14 +35,14 @@ bool nests_too_deep(std::string_view text) {
 template <class Json>
 Json parse_checked(std::string_view text, const std::string& what) {
   if (nests_too_deep(text))
-    throw rt::Error(what + ": JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    throw Error(what + ": JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   try {
     return Json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     // Drop nlohmann's "[json.exception.parse_error.101] " prefix.
     const std::string why = e.what();
     const auto cut = why.find("] ");
-    throw rt::Error(what + ": not valid JSON: " + (cut == std::string::npos ? why : why.substr(cut + 2)));
+    throw Error(what + ": not valid JSON: " + (cut == std::string::npos ? why : why.substr(cut + 2)));
   }
 }
 
@@ -66,7 +66,7 @@ JsonWhere JsonWhere::operator/(const std::string& member) const {
 JsonWhere JsonWhere::operator[](size_t index) const { return {file, key + "[" + std::to_string(index) + "]"}; }
 
 void JsonWhere::fail(const std::string& what) const {
-  throw rt::Error(file + ": " + (key.empty() ? "" : key + ": ") + what);
+  throw Error(file + ": " + (key.empty() ? "" : key + ": ") + what);
 }
 
 const json& json_object(const json& v, const JsonWhere& w) {

@@ -1,6 +1,6 @@
 #pragma once
 // Typed access to the members of a parsed JSON file, for the readers under io/. Every failure
-// throws rt::Error as one line naming the file and the key path, e.g.
+// throws Error as one line naming the file and the key path, e.g.
 // "dets.json: frames[3].detections[0].box: expected 4 numbers".
 #include <array>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <charconv>
 #include <fstream>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 
@@ -22,7 +22,7 @@ std::vector<double> parse_numbers(std::string_view text, const std::string& file
     double v = 0;
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
     if (ec != std::errc() || ptr != digits.data() + digits.size() || digits.empty())
-      throw rt::Error(file + ": line " + std::to_string(line) + ": '" + std::string(word) + "' is not a number");
+      throw Error(file + ": line " + std::to_string(line) + ": '" + std::string(word) + "' is not a number");
     out.push_back(v);
     i = end;
   }
@@ -31,7 +31,7 @@ std::vector<double> parse_numbers(std::string_view text, const std::string& file
 Eigen::Matrix4d read_matrix_rows(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::ifstream in(path);
-  if (!in) throw rt::Error(file + ": cannot open (expected a 4x4 matrix, 4 lines of 4 numbers)");
+  if (!in) throw Error(file + ": cannot open (expected a 4x4 matrix, 4 lines of 4 numbers)");
   Eigen::Matrix4d m;
   int rows = 0;
   std::string text;
@@ -39,14 +39,14 @@ Eigen::Matrix4d read_matrix_rows(const std::filesystem::path& path) {
     const std::vector<double> v = parse_numbers(text, file, line);
     if (v.empty()) continue;
     if (rows == 4)
-      throw rt::Error(file + ": line " + std::to_string(line) + ": more than 4 rows (expected a 4x4 matrix)");
+      throw Error(file + ": line " + std::to_string(line) + ": more than 4 rows (expected a 4x4 matrix)");
     if (v.size() != 4)
-      throw rt::Error(file + ": line " + std::to_string(line) + ": " + std::to_string(v.size()) +
+      throw Error(file + ": line " + std::to_string(line) + ": " + std::to_string(v.size()) +
                       " numbers, expected 4 (a row of a 4x4 matrix)");
     for (int c = 0; c < 4; ++c) m(rows, c) = v[size_t(c)];
     ++rows;
   }
-  if (rows != 4) throw rt::Error(file + ": " + std::to_string(rows) + " rows, expected 4 (a 4x4 matrix)");
+  if (rows != 4) throw Error(file + ": " + std::to_string(rows) + " rows, expected 4 (a 4x4 matrix)");
   return m;
 }
 

@@ -10,7 +10,7 @@
 namespace odam::io {
 
 // The numbers of one line; "inf", "-inf" and "nan" read as such (ScanNet writes lost poses as
-// -inf). Throws rt::Error "<file>: line <n>: 'x' is not a number".
+// -inf). Throws Error "<file>: line <n>: 'x' is not a number".
 std::vector<double> parse_numbers(std::string_view text, const std::string& file, size_t line);
 
 // Four non-blank lines of four numbers each; blank lines are ignored. Non-finite entries are

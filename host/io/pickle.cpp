@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <iterator>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io::pickle {
 namespace {
@@ -96,7 +96,7 @@ const char* Value::describe() const {
 namespace {
 template <class T>
 const T& expect_kind(const Value& v, const T* p, const char* want) {
-  if (!p) throw rt::Error(std::string("pickled value is ") + v.describe() + ", expected " + want);
+  if (!p) throw Error(std::string("pickled value is ") + v.describe() + ", expected " + want);
   return *p;
 }
 }  // namespace
@@ -133,13 +133,13 @@ class Unpickler {
       if (op_ == '.') return stop();
       step();
     }
-    throw rt::Error(label_ + ": pickle ends at offset " + std::to_string(bytes_.size()) + " without STOP");
+    throw Error(label_ + ": pickle ends at offset " + std::to_string(bytes_.size()) + " without STOP");
   }
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
     const char* name = opcode_name(op_);
-    throw rt::Error(label_ + ": " + (name ? name : "opcode") + " at offset " + std::to_string(op_at_) + ": " + what);
+    throw Error(label_ + ": " + (name ? name : "opcode") + " at offset " + std::to_string(op_at_) + ": " + what);
   }
 
   std::span<const std::uint8_t> take(std::uint64_t n) {
@@ -511,7 +511,7 @@ class Unpickler {
         std::snprintf(buf, sizeof buf, "unsupported pickle opcode 0x%02x", op_);
         std::string what = buf;
         if (op_ >= 0x20 && op_ < 0x7f) what += " ('" + std::string(1, static_cast<char>(op_)) + "')";
-        throw rt::Error(label_ + ": " + what + " at offset " + std::to_string(op_at_));
+        throw Error(label_ + ": " + what + " at offset " + std::to_string(op_at_));
       }
     }
   }

@@ -82,7 +82,7 @@ class Value {
   // "a dict", "a global", "an object", "a storage" or "a tensor".
   const char* describe() const;
 
-  // Typed access; each throws rt::Error naming both kinds when the value is something else.
+  // Typed access; each throws Error naming both kinds when the value is something else.
   bool as_bool() const;
   std::int64_t as_int() const;
   double as_float() const;  // an int is accepted too, as Python would

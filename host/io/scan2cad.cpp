@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <array>
 
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 #include "host/io/cad_box.h"
 #include "host/io/json_fields.h"
 #include "runtime/error.h"
@@ -15,7 +15,7 @@ namespace {
 using nlohmann::json;
 
 // docs/released-code.md, "Classes": the synsets of class ids 0..7.
-constexpr std::array<std::string_view, eval::kNumClasses> kSynsets = {"03211117", "04379243", "02808440", "02747177",
+constexpr std::array<std::string_view, kNumClasses> kSynsets = {"03211117", "04379243", "02808440", "02747177",
                                                                       "04256520", "03001627", "02933112", "02871439"};
 
 struct Trs {

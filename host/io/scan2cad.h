@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "host/eval/box3d.h"
+#include "host/core/box3d.h"
 
 namespace odam::io {
 
@@ -19,7 +19,7 @@ int class_of_synset(std::string_view synset);
 
 struct Scan2CadBox {
   int class_id = -1;
-  eval::Box3D box;      // world frame, the box convention of docs/files.md
+  Box3D box;      // world frame, the box convention of docs/files.md
   double tilt_deg = 0;  // the model's up axis against world +z
   std::string cad_id;   // id_cad, for messages
 };
@@ -38,7 +38,7 @@ struct Scan2CadOptions {
   bool model_center = false;
 };
 
-// The entry with "id_scan" == scene. Throws rt::Error naming the file and the key (e.g.
+// The entry with "id_scan" == scene. Throws Error naming the file and the key (e.g.
 // "full_annotations.json: [4].aligned_models[2].trs.rotation: expected 4 numbers") on malformed
 // entries, and when no entry has that scene.
 Scan2CadScene read_scan2cad(const std::filesystem::path& annotations, const std::string& scene,

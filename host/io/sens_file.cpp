@@ -3,7 +3,7 @@
 #include <bit>
 #include <fstream>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 namespace {
@@ -30,7 +30,7 @@ class Reader {
   }
   void bytes(void* to, size_t n, const std::string& what) {
     if (!in_.read(static_cast<char*>(to), std::streamsize(n)))
-      throw rt::Error(path_.string() + ": the file ends inside " + what + " (truncated?)");
+      throw Error(path_.string() + ": the file ends inside " + what + " (truncated?)");
   }
 
  private:
@@ -42,13 +42,13 @@ class Reader {
 
 SensFile::SensFile(const std::filesystem::path& path) : path_(path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw rt::Error(path.string() + ": cannot open the .sens file");
+  if (!in) throw Error(path.string() + ": cannot open the .sens file");
   const uint64_t file_size = std::filesystem::file_size(path);
   Reader r(in, path);
   const uint32_t version = r.value<uint32_t>("the version");
-  if (version != 4) throw rt::Error(path.string() + ": .sens version " + std::to_string(version) + ", expected 4");
+  if (version != 4) throw Error(path.string() + ": .sens version " + std::to_string(version) + ", expected 4");
   const uint64_t name_size = r.value<uint64_t>("the sensor name");
-  if (name_size > 4096) throw rt::Error(path.string() + ": a sensor name of " + std::to_string(name_size) + " bytes, expected at most 4096");
+  if (name_size > 4096) throw Error(path.string() + ": a sensor name of " + std::to_string(name_size) + " bytes, expected at most 4096");
   header_.sensor.resize(name_size);
   r.bytes(header_.sensor.data(), name_size, "the sensor name");
   header_.intrinsic_color = r.matrix("the colour intrinsics");
@@ -63,11 +63,11 @@ SensFile::SensFile(const std::filesystem::path& path) : path_(path) {
   header_.depth_height = r.value<uint32_t>("the depth height");
   header_.depth_shift = r.value<float>("the depth shift");
   if (header_.color_compression != 1 && header_.color_compression != 2)
-    throw rt::Error(path.string() + ": colour compression " + std::to_string(header_.color_compression) +
+    throw Error(path.string() + ": colour compression " + std::to_string(header_.color_compression) +
                     ", expected 1 (PNG) or 2 (JPEG)");
   const uint64_t count = r.value<uint64_t>("the frame count");
   // Each frame takes at least its 96-byte header: a larger count is a broken file.
-  if (count > file_size / 96) throw rt::Error(path.string() + ": " + std::to_string(count) + " frames do not fit in " + std::to_string(file_size) + " bytes");
+  if (count > file_size / 96) throw Error(path.string() + ": " + std::to_string(count) + " frames do not fit in " + std::to_string(file_size) + " bytes");
   frames_.reserve(count);
   for (uint64_t k = 0; k < count; ++k) {
     const std::string what = "frame " + std::to_string(k);
@@ -80,7 +80,7 @@ SensFile::SensFile(const std::filesystem::path& path) : path_(path) {
     f.color_offset = uint64_t(in.tellg());
     f.depth_offset = f.color_offset + f.color_size;
     if (f.color_size > file_size || f.depth_size > file_size || f.depth_offset + f.depth_size > file_size)
-      throw rt::Error(path.string() + ": the file ends inside " + what + "'s images (truncated?)");
+      throw Error(path.string() + ": the file ends inside " + what + "'s images (truncated?)");
     in.seekg(std::streamoff(f.depth_offset + f.depth_size));
     frames_.push_back(f);
   }
@@ -91,7 +91,7 @@ std::vector<uint8_t> SensFile::color_bytes(size_t k) const {
   std::ifstream in(path_, std::ios::binary);
   std::vector<uint8_t> out(f.color_size);
   if (!in.seekg(std::streamoff(f.color_offset)) || !in.read(reinterpret_cast<char*>(out.data()), std::streamsize(out.size())))
-    throw rt::Error(path_.string() + ": cannot read frame " + std::to_string(k) + "'s colour image");
+    throw Error(path_.string() + ": cannot read frame " + std::to_string(k) + "'s colour image");
   return out;
 }
 

@@ -37,7 +37,7 @@ struct SensFrame {
 
 class SensFile {
  public:
-  // Throws rt::Error naming the file on another version, a colour compression other than JPEG
+  // Throws Error naming the file on another version, a colour compression other than JPEG
   // or PNG, or a file that ends inside the header or a frame.
   explicit SensFile(const std::filesystem::path& path);
 

@@ -9,12 +9,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "host/detector/intrinsics.h"
+#include "host/io/image.h"
+#include "host/io/intrinsics.h"
 #include "host/io/axis_alignment.h"
 #include "host/io/image_header.h"
 #include "host/io/matrix_text.h"
 #include "host/io/sens_file.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 namespace fs = std::filesystem;
@@ -37,7 +38,7 @@ bool is_colour_file(const fs::path& p) {
 std::map<uint32_t, fs::path> colour_frames(const fs::path& dir) {
   const fs::path color = dir / "color";
   if (!fs::is_directory(color))
-    throw rt::Error(color.string() + ": no such directory (expected the colour frames color/<i>.jpg|png)");
+    throw Error(color.string() + ": no such directory (expected the colour frames color/<i>.jpg|png)");
   std::map<uint32_t, fs::path> frames;
   for (const auto& entry : fs::directory_iterator(color)) {
     uint32_t id = 0;
@@ -45,10 +46,10 @@ std::map<uint32_t, fs::path> colour_frames(const fs::path& dir) {
       continue;
     const auto [it, fresh] = frames.emplace(id, entry.path());
     if (!fresh)
-      throw rt::Error(color.string() + ": frame " + std::to_string(id) + " twice (" + it->second.filename().string() +
+      throw Error(color.string() + ": frame " + std::to_string(id) + " twice (" + it->second.filename().string() +
                       " and " + entry.path().filename().string() + ")");
   }
-  if (frames.empty()) throw rt::Error(color.string() + ": no frames (expected files named <i>.jpg or <i>.png)");
+  if (frames.empty()) throw Error(color.string() + ": no frames (expected files named <i>.jpg or <i>.png)");
   return frames;
 }
 
@@ -65,17 +66,17 @@ fs::path alignment_file(const fs::path& dir, const std::string& scene, Eigen::Ma
 }
 
 cv::Mat decode(const fs::path& path, int flags, const char* what) {
-  if (!fs::is_regular_file(path)) throw rt::Error(path.string() + ": no such " + std::string(what));
+  if (!fs::is_regular_file(path)) throw Error(path.string() + ": no such " + std::string(what));
   read_image_header(path);  // refuses a huge declared size before OpenCV allocates it
   cv::Mat m = cv::imread(path.string(), flags);
-  if (m.empty()) throw rt::Error(path.string() + ": not an image OpenCV can decode");
+  if (m.empty()) throw Error(path.string() + ": not an image OpenCV can decode");
   return m;
 }
 
 // A pinhole K that can project: finite, with focal lengths and a principal point of sane
 // magnitude in pixels (NaN or 1e-300 gave an empty map and null centres).
 void check_intrinsics(const Eigen::Matrix3d& k, const fs::path& file) {
-  const auto fail = [&](const std::string& why) { throw rt::Error(file.string() + ": " + why); };
+  const auto fail = [&](const std::string& why) { throw Error(file.string() + ": " + why); };
   const auto text = [](double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);
@@ -96,19 +97,19 @@ fs::path sens_file_of(const fs::path& p) {
   fs::path found;
   for (const auto& entry : fs::directory_iterator(p)) {
     if (!entry.is_regular_file() || entry.path().extension() != ".sens") continue;
-    if (!found.empty()) throw rt::Error(p.string() + ": two .sens files (" + found.filename().string() + " and " + entry.path().filename().string() + "), expected one");
+    if (!found.empty()) throw Error(p.string() + ": two .sens files (" + found.filename().string() + " and " + entry.path().filename().string() + "), expected one");
     found = entry.path();
   }
   return found;
 }
 
-detector::RgbImage decode_sens_frame(const SensFile& sens, uint32_t index) {
+io::RgbImage decode_sens_frame(const SensFile& sens, uint32_t index) {
   const cv::Mat bgr = cv::imdecode(sens.color_bytes(index), cv::IMREAD_COLOR);
   if (bgr.empty())
-    throw rt::Error(sens.path().string() + ": frame " + std::to_string(index) + "'s colour image is not one OpenCV can decode");
+    throw Error(sens.path().string() + ": frame " + std::to_string(index) + "'s colour image is not one OpenCV can decode");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  detector::RgbImage out;
+  io::RgbImage out;
   out.height = uint32_t(rgb.rows), out.width = uint32_t(rgb.cols);
   out.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);  // cvtColor's output is continuous
   return out;
@@ -117,16 +118,16 @@ detector::RgbImage decode_sens_frame(const SensFile& sens, uint32_t index) {
 }  // namespace
 
 Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(dir) {
-  if (options.stride == 0) throw rt::Error("sequence: stride must be at least 1");
+  if (options.stride == 0) throw Error("sequence: stride must be at least 1");
   if (const fs::path sens = sens_file_of(dir); !sens.empty()) {
     read_sens(sens, options);
     return;
   }
-  if (!fs::is_directory(dir)) throw rt::Error(dir.string() + ": no such sequence directory");
+  if (!fs::is_directory(dir)) throw Error(dir.string() + ": no such sequence directory");
   const std::map<uint32_t, fs::path> colour = colour_frames(dir);
   total_ = colour.size();
   axis_alignment_file_ = alignment_file(dir, name(), axis_alignment_);
-  k_ = detector::read_intrinsics(dir / "intrinsic" / "intrinsic_color.txt");
+  k_ = io::read_intrinsics(dir / "intrinsic" / "intrinsic_color.txt");
   check_intrinsics(k_, dir / "intrinsic" / "intrinsic_color.txt");
 
   size_t valid = 0;
@@ -134,14 +135,14 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
     const std::string stem = path.stem().string();
     const fs::path pose_file = dir / "pose" / (stem + ".txt");
     if (!fs::is_regular_file(pose_file))
-      throw rt::Error(pose_file.string() + ": no such pose file (every color/<i> needs pose/<i>.txt)");
+      throw Error(pose_file.string() + ": no such pose file (every color/<i> needs pose/<i>.txt)");
     const Eigen::Matrix4d pose = read_matrix_rows(pose_file);
     if (!pose.allFinite()) {
       ++skipped_;
       continue;
     }
     if (!is_rigid(pose))
-      throw rt::Error(pose_file.string() +
+      throw Error(pose_file.string() +
                       ": not a rigid transform (expected a rotation, a translation and a "
                       "last row 0 0 0 1, or inf/NaN for a lost pose)");
     const bool kept = valid++ % options.stride == 0;
@@ -149,7 +150,7 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
     frames_.push_back({id, axis_alignment_ * pose, path, stem});
   }
   if (frames_.empty())
-    throw rt::Error(dir.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
+    throw Error(dir.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
                     std::to_string(total_) + " poses hold inf or NaN)");
   first_declared_ = read_image_header(frames_.front().color);
   const cv::Mat first = decode(frames_.front().color, cv::IMREAD_COLOR, "colour image");
@@ -161,8 +162,8 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
 }
 
 namespace {
-rt::Error wrong_size(const fs::path& path, uint32_t w, uint32_t h, uint32_t want_w, uint32_t want_h) {
-  return rt::Error(path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) + ", expected " +
+Error wrong_size(const fs::path& path, uint32_t w, uint32_t h, uint32_t want_w, uint32_t want_h) {
+  return Error(path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) + ", expected " +
                    std::to_string(want_w) + "x" + std::to_string(want_h) + " like the first frame");
 }
 }  // namespace
@@ -178,18 +179,18 @@ std::string Sequence::name() const {
   return (p.has_filename() ? p.filename() : p.parent_path().filename()).string();
 }
 
-detector::RgbImage Sequence::load_rgb(size_t k) const {
+io::RgbImage Sequence::load_rgb(size_t k) const {
   if (sens_) {
-    detector::RgbImage image = decode_sens_frame(*sens_, frames_.at(k).id);
+    io::RgbImage image = decode_sens_frame(*sens_, frames_.at(k).id);
     if (image.width != width_ || image.height != height_)
-      throw rt::Error(sens_->path().string() + ": frame " + std::to_string(frames_.at(k).id) + " is " + std::to_string(image.width) +
+      throw Error(sens_->path().string() + ": frame " + std::to_string(frames_.at(k).id) + " is " + std::to_string(image.width) +
                       "x" + std::to_string(image.height) + ", expected " + std::to_string(width_) + "x" + std::to_string(height_) +
                       " as the header says");
     return image;
   }
   const fs::path& path = frames_.at(k).color;
   check_header(path);  // again: the file may have changed since, and must not be decoded if huge
-  detector::RgbImage image = detector::load_rgb(path);
+  io::RgbImage image = io::load_rgb(path);
   // The decoded size can differ from the header's, as OpenCV applies a JPEG's EXIF rotation.
   if (image.width != width_ || image.height != height_)
     throw wrong_size(path, image.width, image.height, width_, height_);
@@ -206,9 +207,9 @@ InstanceImage Sequence::load_instances(size_t k) const {
   const fs::path path = instance_path(k);
   const cv::Mat m = decode(path, cv::IMREAD_UNCHANGED, "instance image");
   if (m.channels() != 1 || (m.depth() != CV_16U && m.depth() != CV_8U))
-    throw rt::Error(path.string() + ": expected a single-channel 16-bit (or 8-bit) image of instance ids");
+    throw Error(path.string() + ": expected a single-channel 16-bit (or 8-bit) image of instance ids");
   if (uint32_t(m.cols) != width_ || uint32_t(m.rows) != height_)
-    throw rt::Error(path.string() + ": " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", expected " +
+    throw Error(path.string() + ": " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", expected " +
                     std::to_string(width_) + "x" + std::to_string(height_) + " like the colour frames");
   cv::Mat ids;
   m.convertTo(ids, CV_16U);
@@ -237,13 +238,13 @@ void Sequence::read_sens(const fs::path& file, const SequenceOptions& options) {
       continue;
     }
     if (!is_rigid(pose))
-      throw rt::Error(file.string() + ": frame " + std::to_string(i) + "'s camera_to_world is not a rigid transform");
+      throw Error(file.string() + ": frame " + std::to_string(i) + "'s camera_to_world is not a rigid transform");
     const bool kept = valid++ % options.stride == 0;
     if (!kept || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
     frames_.push_back({uint32_t(i), axis_alignment_ * pose, file, std::to_string(i)});
   }
   if (frames_.empty())
-    throw rt::Error(file.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
+    throw Error(file.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
                     std::to_string(total_) + " poses hold inf or NaN)");
   width_ = h.color_width;
   height_ = h.color_height;

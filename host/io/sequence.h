@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "host/detector/preprocess.h"
+#include "host/io/image.h"
 #include "host/io/image_header.h"
 
 namespace odam::io {
@@ -43,7 +43,7 @@ class Sequence {
  public:
   // Reads the layout, every pose and the intrinsics, decodes the first selected colour image
   // for the image size, and reads every selected frame's header (io/image_header.h). Throws
-  // rt::Error naming the file (and line) on anything missing or malformed (non-finite or absurd
+  // Error naming the file (and line) on anything missing or malformed (non-finite or absurd
   // intrinsics, a frame that is not a PNG or JPEG, or whose header gives another size than the
   // first frame's), or when no frame is left.
   // `dir` may also be a ScanNet .sens file, or a folder holding one and no color/: its frames,
@@ -65,16 +65,16 @@ class Sequence {
   size_t total_frames() const { return total_; }       // colour frames found
   size_t skipped_invalid() const { return skipped_; }  // of those, with an inf/NaN pose
 
-  // Frame k's colour image in RGB order, as detector::preprocess takes it. Throws rt::Error
+  // Frame k's colour image in RGB order, as detector::preprocess takes it. Throws Error
   // when it cannot be decoded or its size differs from the first frame's (checked in the
   // header before decoding).
-  detector::RgbImage load_rgb(size_t k) const;
+  io::RgbImage load_rgb(size_t k) const;
 
   bool has_gt_objects() const;  // gt/objects.json exists
   std::filesystem::path gt_objects_path() const { return dir_ / "gt" / "objects.json"; }
   bool has_instances() const;  // gt/instances/ exists
   std::filesystem::path instance_path(size_t k) const;
-  // Frame k's gt/instances/<i>.png; throws rt::Error when it is missing, not a single-channel
+  // Frame k's gt/instances/<i>.png; throws Error when it is missing, not a single-channel
   // 8- or 16-bit image, or not of the sequence's size.
   InstanceImage load_instances(size_t k) const;
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "host/io/file.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::io {
 namespace {
@@ -48,7 +48,7 @@ class Reader {
 
   void need(std::uint64_t offset, std::uint64_t length, const char* what) const {
     if (offset > bytes_.size() || length > bytes_.size() - offset)
-      throw rt::Error(label_ + ": truncated zip archive: " + what + " at offset " + std::to_string(offset) + " (" +
+      throw Error(label_ + ": truncated zip archive: " + what + " at offset " + std::to_string(offset) + " (" +
                       std::to_string(length) + " bytes) runs past the end of the file (" +
                       std::to_string(bytes_.size()) + " bytes)");
   }
@@ -99,7 +99,7 @@ Directory find_directory(const Reader& r, std::size_t size, const std::string& l
     }
   }
   if (eocd == SIZE_MAX)
-    throw rt::Error(label + (local_first ? ": truncated zip archive (no end-of-central-directory record)"
+    throw Error(label + (local_first ? ": truncated zip archive (no end-of-central-directory record)"
                                          : ": not a zip archive (no end-of-central-directory record)"));
   Directory d;
   std::uint32_t disk = r.u16(eocd + 4, "end of central directory");
@@ -113,12 +113,12 @@ Directory find_directory(const Reader& r, std::size_t size, const std::string& l
     const std::size_t loc = eocd - kZip64LocatorSize;
     const std::uint64_t record = r.u64(loc + 8, "zip64 locator");
     if (r.u32(loc + 4, "zip64 locator") != 0 || r.u32(loc + 16, "zip64 locator") != 1)
-      throw rt::Error(label + ": multi-disk zip archives are not supported");
+      throw Error(label + ": multi-disk zip archives are not supported");
     if (record > loc || loc - record < kZip64EndOfDirectorySize)
-      throw rt::Error(label + ": corrupt zip archive: zip64 end of central directory at offset " +
+      throw Error(label + ": corrupt zip archive: zip64 end of central directory at offset " +
                       std::to_string(record) + " does not precede its locator at " + std::to_string(loc));
     if (r.u32(record, "zip64 end of central directory") != kZip64EndOfDirectory)
-      throw rt::Error(label + ": corrupt zip archive: no zip64 end-of-central-directory record at offset " +
+      throw Error(label + ": corrupt zip archive: no zip64 end-of-central-directory record at offset " +
                       std::to_string(record));
     disk = r.u32(record + 16, "zip64 end of central directory");
     directory_disk = r.u32(record + 20, "zip64 end of central directory");
@@ -129,9 +129,9 @@ Directory find_directory(const Reader& r, std::size_t size, const std::string& l
     d.end_limit = record;
   }
   if (disk != 0 || directory_disk != 0 || entries_here != d.entries)
-    throw rt::Error(label + ": multi-disk zip archives are not supported");
+    throw Error(label + ": multi-disk zip archives are not supported");
   if (d.offset > d.end_limit || d.size > d.end_limit - d.offset)
-    throw rt::Error(label + ": corrupt zip archive: central directory (offset " + std::to_string(d.offset) + ", " +
+    throw Error(label + ": corrupt zip archive: central directory (offset " + std::to_string(d.offset) + ", " +
                     std::to_string(d.size) + " bytes) overlaps the end-of-directory record at " +
                     std::to_string(d.end_limit));
   return d;
@@ -147,18 +147,18 @@ void apply_zip64_extra(const Reader& r, std::uint64_t extra, std::uint64_t extra
   bool found = false;
   while (pos < end) {
     if (end - pos < 4)
-      throw rt::Error(label + ": corrupt zip archive: entry '" + e.name + "' has a malformed extra field");
+      throw Error(label + ": corrupt zip archive: entry '" + e.name + "' has a malformed extra field");
     const std::uint16_t id = r.u16(pos, "extra field");
     const std::uint16_t len = r.u16(pos + 2, "extra field");
     if (len > end - pos - 4)
-      throw rt::Error(label + ": corrupt zip archive: entry '" + e.name +
+      throw Error(label + ": corrupt zip archive: entry '" + e.name +
                       "' has an extra field longer than its extra area");
     if (id == kZip64ExtraId) {
       std::uint64_t at = pos + 4;
       const std::uint64_t stop = at + len;
       auto next = [&](std::uint64_t& out) {
         if (stop - at < 8)
-          throw rt::Error(label + ": corrupt zip archive: entry '" + e.name + "' has a short zip64 extra field");
+          throw Error(label + ": corrupt zip archive: entry '" + e.name + "' has a short zip64 extra field");
         out = r.u64(at, "zip64 extra field");
         at += 8;
       };
@@ -170,7 +170,7 @@ void apply_zip64_extra(const Reader& r, std::uint64_t extra, std::uint64_t extra
     pos += 4 + len;
   }
   if (!found && (need_size || need_stored || need_offset))
-    throw rt::Error(label + ": corrupt zip archive: entry '" + e.name + "' needs a zip64 extra field and has none");
+    throw Error(label + ": corrupt zip archive: entry '" + e.name + "' needs a zip64 extra field and has none");
 }
 
 }  // namespace
@@ -212,7 +212,7 @@ ZipArchive::ZipArchive(std::vector<std::uint8_t> bytes, std::string label)
   std::uint64_t pos = dir.offset;
   for (std::uint64_t n = 0; n < dir.entries; ++n) {
     if (dir_end - pos < kCentralHeaderSize || r.u32(pos, "central directory") != kCentralHeader)
-      throw rt::Error(label_ + ": corrupt zip archive: central directory entry " + std::to_string(n) + " of " +
+      throw Error(label_ + ": corrupt zip archive: central directory entry " + std::to_string(n) + " of " +
                       std::to_string(dir.entries) + " at offset " + std::to_string(pos) + " is missing");
     ZipEntry e;
     e.flags = r.u16(pos + 8, "central directory");
@@ -227,37 +227,37 @@ ZipArchive::ZipArchive(std::vector<std::uint8_t> bytes, std::string label)
     std::uint64_t local = r.u32(pos + 42, "central directory");
     const std::uint64_t header_len = kCentralHeaderSize + name_len + extra_len + comment_len;
     if (dir_end - pos < header_len)
-      throw rt::Error(label_ + ": corrupt zip archive: central directory entry " + std::to_string(n) +
+      throw Error(label_ + ": corrupt zip archive: central directory entry " + std::to_string(n) +
                       " runs past the end of the central directory");
     e.name = r.text(pos + kCentralHeaderSize, name_len, "entry name");
-    if (disk != 0) throw rt::Error(label_ + ": multi-disk zip archives are not supported");
+    if (disk != 0) throw Error(label_ + ": multi-disk zip archives are not supported");
     apply_zip64_extra(r, pos + kCentralHeaderSize + name_len, extra_len, e, local, e.size == 0xffffffffu,
                       e.stored_size == 0xffffffffu, local == 0xffffffffu, label_);
     pos += header_len;
 
     // The local header repeats the name; its own extra field decides where the data starts.
     if (r.u32(local, "local header") != kLocalHeader)
-      throw rt::Error(label_ + ": corrupt zip archive: entry '" + e.name + "' has no local header at offset " +
+      throw Error(label_ + ": corrupt zip archive: entry '" + e.name + "' has no local header at offset " +
                       std::to_string(local));
     const std::uint64_t local_name_len = r.u16(local + 26, "local header");
     const std::uint64_t local_extra_len = r.u16(local + 28, "local header");
     if (r.text(local + kLocalHeaderSize, local_name_len, "local header name") != e.name)
-      throw rt::Error(label_ + ": corrupt zip archive: entry '" + e.name +
+      throw Error(label_ + ": corrupt zip archive: entry '" + e.name +
                       "' has a different name in its local header");
     e.data_offset = local + kLocalHeaderSize + local_name_len + local_extra_len;
     if (e.data_offset > dir.offset || e.stored_size > dir.offset - e.data_offset)
-      throw rt::Error(label_ + ": corrupt zip archive: entry '" + e.name + "' (" + std::to_string(e.stored_size) +
+      throw Error(label_ + ": corrupt zip archive: entry '" + e.name + "' (" + std::to_string(e.stored_size) +
                       " bytes at offset " + std::to_string(e.data_offset) + ") runs into the central directory at " +
                       std::to_string(dir.offset));
     if (e.method == 0 && e.stored_size != e.size)
-      throw rt::Error(label_ + ": corrupt zip archive: stored entry '" + e.name + "' has size " +
+      throw Error(label_ + ": corrupt zip archive: stored entry '" + e.name + "' has size " +
                       std::to_string(e.size) + " but occupies " + std::to_string(e.stored_size) + " bytes");
     if (!index_.emplace(e.name, entries_.size()).second)
-      throw rt::Error(label_ + ": corrupt zip archive: entry '" + e.name + "' appears twice");
+      throw Error(label_ + ": corrupt zip archive: entry '" + e.name + "' appears twice");
     entries_.push_back(std::move(e));
   }
   if (pos != dir_end)
-    throw rt::Error(label_ + ": corrupt zip archive: the central directory is " + std::to_string(dir.size) +
+    throw Error(label_ + ": corrupt zip archive: the central directory is " + std::to_string(dir.size) +
                     " bytes but its " + std::to_string(dir.entries) + " entries take " +
                     std::to_string(pos - dir.offset));
 }
@@ -268,24 +268,24 @@ const ZipEntry* ZipArchive::find(std::string_view name) const {
 }
 
 std::span<const std::uint8_t> ZipArchive::read(const ZipEntry& e) const {
-  if (e.flags & 1u) throw rt::Error(label_ + ": entry '" + e.name + "' is encrypted, which is not supported");
+  if (e.flags & 1u) throw Error(label_ + ": entry '" + e.name + "' is encrypted, which is not supported");
   if (e.method != 0)
-    throw rt::Error(label_ + ": entry '" + e.name + "' is compressed with method " + std::to_string(e.method) + " (" +
+    throw Error(label_ + ": entry '" + e.name + "' is compressed with method " + std::to_string(e.method) + " (" +
                     method_name(e.method) + "); only stored (uncompressed) entries are supported");
   if (e.data_offset > bytes_.size() || e.size > bytes_.size() - e.data_offset)
-    throw rt::Error(label_ + ": entry '" + e.name + "' lies outside the archive");
+    throw Error(label_ + ": entry '" + e.name + "' lies outside the archive");
   const auto data = std::span<const std::uint8_t>(bytes_).subspan(static_cast<std::size_t>(e.data_offset),
                                                                   static_cast<std::size_t>(e.size));
   const std::uint32_t crc = crc32(data);
   if (crc != e.crc32)
-    throw rt::Error(label_ + ": entry '" + e.name + "' is corrupt: its CRC-32 is " + hex32(crc) +
+    throw Error(label_ + ": entry '" + e.name + "' is corrupt: its CRC-32 is " + hex32(crc) +
                     ", the archive records " + hex32(e.crc32));
   return data;
 }
 
 std::span<const std::uint8_t> ZipArchive::read(std::string_view name) const {
   const ZipEntry* e = find(name);
-  if (!e) throw rt::Error(label_ + ": no entry '" + std::string(name) + "' in the zip archive");
+  if (!e) throw Error(label_ + ": no entry '" + std::string(name) + "' in the zip archive");
   return read(*e);
 }
 

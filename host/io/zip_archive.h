@@ -25,7 +25,7 @@ struct ZipEntry {
 
 class ZipArchive {
  public:
-  // Reads the whole file; throws rt::Error naming it if it is not a well-formed zip archive.
+  // Reads the whole file; throws Error naming it if it is not a well-formed zip archive.
   static ZipArchive open(const std::filesystem::path& path);
   // Parses an archive already in memory; `label` names it in error messages.
   ZipArchive(std::vector<std::uint8_t> bytes, std::string label);

@@ -15,6 +15,10 @@ namespace odam::mapping {
 // the 30th is attached or starts a track.
 constexpr size_t kMaxDetections = associator::kMaxDetections;
 
+// The released rule: Hungarian on p = exp of the inner m x n block with cost 1 - p; a pair is a
+// match when p > threshold. Returns the matched track (or -1) of each detection.
+std::vector<int> decide_matches(const associator::LogAssignment& z, float threshold);
+
 struct DecideOptions {
   double match = 0.1;      // a Hungarian pair with p above this is a match
   double attach = 0.8;     // a match with p at least this attaches the detection to the track
@@ -33,6 +37,6 @@ struct Decision {
 std::vector<Decision> decide(const associator::LogAssignment& z, const DecideOptions& options = {});
 
 // Indices of the at most `limit` highest-scoring detections, in descending score (ties: index).
-std::vector<size_t> top_detections(std::span<const detector::Detection> dets, size_t limit = kMaxDetections);
+std::vector<size_t> top_detections(std::span<const Detection> dets, size_t limit = kMaxDetections);
 
 }  // namespace odam::mapping

@@ -1,6 +1,6 @@
 #include "host/mapping/iou_association.h"
 
-#include "host/mapping/hungarian.h"
+#include "host/core/hungarian.h"
 
 namespace odam::mapping {
 
@@ -12,10 +12,10 @@ std::vector<int> iou_associate(std::span<const MapTrack> tracks, std::span<const
   // Other classes get IoU 0: cost 1, never accepted, so the solver may pair them harmlessly.
   std::vector<double> iou(m * n, 0.0), cost(m * n);
   for (size_t i = 0; i < m; ++i) {
-    const eval::Box3D box = to_box(estimate(tracks[i]));
+    const Box3D box = to_box(estimate(tracks[i]));
     const uint32_t cls = track_class(tracks[i]);
     for (size_t j = 0; j < n; ++j) {
-      if (dets[j].class_id == cls) iou[i * n + j] = eval::iou(box, {dets[j].t_wo, dets[j].dims, dets[j].yaw_wo});
+      if (dets[j].class_id == cls) iou[i * n + j] = odam::iou(box, {dets[j].t_wo, dets[j].dims, dets[j].yaw_wo});
       cost[i * n + j] = 1.0 - iou[i * n + j];
     }
   }

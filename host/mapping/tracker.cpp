@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "host/eval/association.h"
+#include "host/core/detection.h"
 
 namespace odam::mapping {
 namespace {
@@ -35,7 +35,7 @@ std::vector<int> Tracker::step(const FrameInput& in) {
       out[kept[k]] = track;
     } else if (track == -1) {
       out[kept[k]] = int(store_.start(world[k]));
-      if (by_instance_ && in.instances[kept[k]] != eval::kNoInstance) instance_track_[in.instances[kept[k]]] = size_t(out[kept[k]]);
+      if (by_instance_ && in.instances[kept[k]] != kNoInstance) instance_track_[in.instances[kept[k]]] = size_t(out[kept[k]]);
     }
   }
   return out;
@@ -65,7 +65,7 @@ std::vector<int> Tracker::associate_by_instance(const FrameInput& in, std::span<
   std::map<int, size_t> first_in_frame;  // instance -> its highest-scoring detection here
   for (size_t k = 0; k < kept.size(); ++k) {
     const int instance = in.instances[kept[k]];
-    if (instance == eval::kNoInstance) continue;
+    if (instance == kNoInstance) continue;
     if (!first_in_frame.emplace(instance, k).second) {
       matches[k] = kDropped;
     } else if (const auto t = instance_track_.find(instance); t != instance_track_.end()) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "host/associator/associator.h"
+#include "host/core/camera.h"
 #include "host/mapping/decide.h"
 #include "host/mapping/iou_association.h"
 #include "host/mapping/tracks.h"
@@ -19,10 +20,10 @@ namespace odam::mapping {
 
 struct FrameInput {
   uint32_t frame = 0;
-  std::span<const detector::Detection> detections;  // camera frame
+  std::span<const Detection> detections;  // camera frame
   Eigen::Matrix4d t_wc = Eigen::Matrix4d::Identity();  // camera-to-world
   CameraModel camera;
-  // One ground-truth instance per detection (eval::kNoInstance: none); read only by
+  // One ground-truth instance per detection (kNoInstance: none); read only by
   // Tracker(ByInstance).
   std::span<const int> instances;
 };

@@ -6,7 +6,8 @@
 #include <limits>
 #include <numbers>
 
-#include "host/backend/sampling.h"
+#include "host/core/camera.h"
+#include "host/core/sampling.h"
 
 namespace odam::mapping {
 namespace {
@@ -16,27 +17,12 @@ constexpr double kMinAxis = 1e-3;     // m: a degenerate size still samples
 constexpr double kMinDepth = 1e-3;    // points closer than this (or behind) are not projected
 
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-std::array<double, 3> arr(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 float normalised(double v, double extent) { return float(std::clamp(v / extent, -1.0, 2.0)); }
 
 }  // namespace
 
-double camera_azimuth(const Eigen::Matrix4d& t_wc) {
-  // The released get_cam_azi: the heading of the third column of R_wc. A camera looking straight
-  // up or down has no heading; atan2(0, 0) = 0 then, as released.
-  return std::atan2(t_wc(1, 2), t_wc(0, 2));
-}
-
-std::array<double, 3> camera_to_world(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_co) {
-  return arr(t_wc.block<3, 3>(0, 0) * vec(t_co) + t_wc.block<3, 1>(0, 3));
-}
-
-std::array<double, 3> world_to_camera(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_wo) {
-  return arr(t_wc.block<3, 3>(0, 0).transpose() * (vec(t_wo) - t_wc.block<3, 1>(0, 3)));
-}
-
-WorldObservation to_world(const detector::Detection& det, const Eigen::Matrix4d& t_wc, uint32_t frame) {
+WorldObservation to_world(const Detection& det, const Eigen::Matrix4d& t_wc, uint32_t frame) {
   WorldObservation o;
   o.class_id = det.class_id;
   o.score = det.score;
@@ -120,7 +106,7 @@ uint32_t track_class(const MapTrack& track) {
   return best;
 }
 
-eval::Box3D to_box(const TrackEstimate& e) { return {e.t_wo, e.dims, e.yaw_wo}; }
+Box3D to_box(const TrackEstimate& e) { return {e.t_wo, e.dims, e.yaw_wo}; }
 
 std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matrix4d& t_wc, const CameraModel& cam) {
   const Eigen::Matrix3d r_wo = Eigen::AngleAxisd(e.yaw_wo, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -132,11 +118,11 @@ std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matr
   const Eigen::Vector2d epsilon(e.epsilon[0], e.epsilon[1]);
   constexpr double inf = std::numeric_limits<double>::infinity();
   double x1 = inf, y1 = inf, x2 = -inf, y2 = -inf;
-  const backend::SurfaceGrid grid = backend::equal_distance_grid(half, epsilon, kRings, kSegments);
+  const SurfaceGrid grid = odam::equal_distance_grid(half, epsilon, kRings, kSegments);
   for (const double eta : grid.etas)
     for (const double omega : grid.omegas) {
-      const backend::SurfaceAngle a = backend::SurfaceAngle::of(eta, omega);
-      const Eigen::Vector3d p_c = r_co * backend::surface_point<double>(a, half.data(), epsilon.data()) + t_co;
+      const SurfaceAngle a = SurfaceAngle::of(eta, omega);
+      const Eigen::Vector3d p_c = r_co * odam::surface_point<double>(a, half.data(), epsilon.data()) + t_co;
       if (p_c.z() < kMinDepth) continue;
       const Eigen::Vector3d uv = cam.k * (p_c / p_c.z());
       x1 = std::min(x1, uv.x());
@@ -183,7 +169,7 @@ associator::Track reexpress(const MapTrack& track, const TrackEstimate& estimate
   return rows;
 }
 
-associator::Observation detection_observation(const detector::Detection& det, uint32_t frame, const CameraModel& cam) {
+associator::Observation detection_observation(const Detection& det, uint32_t frame, const CameraModel& cam) {
   associator::Observation row;
   row.fill(associator::kPad);
   row[0] = float(frame);

@@ -2,13 +2,8 @@
 // The track store: every track (map object) as the list of its observations in the world frame,
 // the track's current estimate, and the re-expression of a track (and of the current detections)
 // in the current camera frame as the associator's 79-value observations.
-//
-// Yaw convention (the released code's, docs/files.md): the camera azimuth is the world heading
-// of the camera's forward (optical, +z) axis, atan2(f_y, f_x) with f the third column of R_wc,
-// and yaw_wo = yaw_co + azimuth, yaw_co = yaw_wo - azimuth. For a camera without roll, yaw_co is
-// the object's heading in the camera's gravity-aligned frame, measured about up from forward
-// towards the camera's left (-x): for a level camera atan2(-d_c.x, d_c.z) of the object's x axis
-// d_c. (odam before this convention used the right axis, 90 degrees less.)
+
+// The yaw convention is host/core/camera.h's.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -17,7 +12,8 @@
 
 #include "host/associator/observations.h"
 #include "host/detector/postprocess.h"
-#include "host/eval/box3d.h"
+#include "host/core/box3d.h"
+#include "host/core/camera.h"
 
 namespace odam::mapping {
 
@@ -45,16 +41,7 @@ struct MapTrack {
   std::vector<WorldObservation> observations;  // oldest first, never empty
 };
 
-// Camera intrinsics and image size, for the projection of a track's estimate.
-struct CameraModel {
-  Eigen::Matrix3d k = Eigen::Matrix3d::Identity();
-  uint32_t width = 1, height = 1;
-};
-
-// World heading of the camera's forward axis (see the convention above). T_wc: camera-to-world.
-double camera_azimuth(const Eigen::Matrix4d& t_wc);
-
-WorldObservation to_world(const detector::Detection& det, const Eigen::Matrix4d& t_wc, uint32_t frame);
+WorldObservation to_world(const Detection& det, const Eigen::Matrix4d& t_wc, uint32_t frame);
 
 // Mean t_wo, mean dims and the circular mean of yaw taken with period pi (a box turned by pi is
 // the same box, and the detector's yaw only covers [0, pi)), after turning each observation by
@@ -68,10 +55,10 @@ TrackEstimate released_estimate(const MapTrack& track);
 // The class most observations of the track have (the earliest such on ties).
 uint32_t track_class(const MapTrack& track);
 
-eval::Box3D to_box(const TrackEstimate& e);
+Box3D to_box(const TrackEstimate& e);
 
 // The estimate as a super-quadric (semi-axes dims / 2, its epsilon), its surface sampled on the
-// equal-distance latitude-longitude grid (host/backend/sampling.h) and the points in front of the
+// equal-distance latitude-longitude grid (host/core/sampling.h) and the points in front of the
 // camera projected: min/max in pixels. All -1 when no point is in front of the camera.
 std::array<double, 4> project_estimate(const TrackEstimate& e, const Eigen::Matrix4d& t_wc, const CameraModel& cam);
 
@@ -83,12 +70,9 @@ associator::Track reexpress(const MapTrack& track, const Eigen::Matrix4d& t_wc, 
 associator::Track reexpress(const MapTrack& track, const TrackEstimate& estimate, const Eigen::Matrix4d& t_wc,
                             const CameraModel& cam, size_t max_rows = associator::kWindow);
 
-// Back to the world frame: the inverse of reexpress for t_wo and yaw_wo (used to check it).
-std::array<double, 3> camera_to_world(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_co);
-std::array<double, 3> world_to_camera(const Eigen::Matrix4d& t_wc, const std::array<double, 3>& t_wo);
 
 // A detection of the current frame as an observation: its own box normalised by W, H.
-associator::Observation detection_observation(const detector::Detection& det, uint32_t frame, const CameraModel& cam);
+associator::Observation detection_observation(const Detection& det, uint32_t frame, const CameraModel& cam);
 
 class TrackStore {
  public:

@@ -8,11 +8,12 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "host/eval/box_corners.h"
-#include "host/eval/classes.h"
+#include "host/core/box_corners.h"
+#include "host/core/classes.h"
 #include "host/io/atomic_file.h"
-#include "host/eval/class_colors.h"
-#include "runtime/error.h"
+#include "host/core/class_colors.h"
+#include "host/core/error.h"
+#include "host/io/image.h"
 
 namespace odam::pipeline {
 
@@ -20,9 +21,9 @@ namespace {
 
 constexpr double kNearPlane = 0.05;
 
-cv::Scalar scalar(const eval::Rgb& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
+cv::Scalar scalar(const Rgb& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
 
-cv::Mat as_mat(detector::RgbImage& image) {
+cv::Mat as_mat(io::RgbImage& image) {
   return cv::Mat(int(image.height), int(image.width), CV_8UC3, image.rgb.data());
 }
 
@@ -33,25 +34,25 @@ void label(cv::Mat& m, const std::string& text, cv::Point at, const cv::Scalar& 
 }
 
 std::string class_label(int class_id) {
-  return class_id >= 0 && class_id < eval::kNumClasses ? std::string(eval::kClassNames[size_t(class_id)])
+  return class_id >= 0 && class_id < kNumClasses ? std::string(kClassNames[size_t(class_id)])
                                                          : "class " + std::to_string(class_id);
 }
 
 }  // namespace
 
-void draw_boxes(detector::RgbImage& frame, std::span<const ObjectView> objects, const Eigen::Matrix3d& k,
+void draw_boxes(io::RgbImage& frame, std::span<const ObjectView> objects, const Eigen::Matrix3d& k,
                 const Eigen::Matrix4d& t_wc) {
   cv::Mat m = as_mat(frame);
   const Eigen::Matrix4d t_cw = t_wc.inverse();
   const int thickness = std::max(1, int(frame.width) / 320);
   for (const ObjectView& o : objects) {
     std::array<Eigen::Vector3d, 8> cam;
-    const auto world = eval::box_corners(o.box);
+    const auto world = odam::box_corners(o.box);
     for (size_t i = 0; i < 8; ++i) cam[i] = (t_cw * world[i].homogeneous()).head<3>();
-    const cv::Scalar color = scalar(eval::class_color(o.class_id));
+    const cv::Scalar color = scalar(odam::class_color(o.class_id));
     bool any = false;
     cv::Point top(int(frame.width), int(frame.height));
-    for (const auto& e : eval::kBoxEdges) {
+    for (const auto& e : kBoxEdges) {
       Eigen::Vector3d a = cam[size_t(e[0])], b = cam[size_t(e[1])];
       if (a.z() < kNearPlane && b.z() < kNearPlane) continue;
       // Clip the edge at the near plane so a box around the camera never draws wild lines.
@@ -73,7 +74,7 @@ void draw_boxes(detector::RgbImage& frame, std::span<const ObjectView> objects, 
   }
 }
 
-detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
+io::RgbImage draw_topdown(const TopdownInput& in, int size) {
   // World extent of everything drawn, with a 0.5 m margin.
   Eigen::Vector2d lo(1e30, 1e30), hi(-1e30, -1e30);
   const auto grow = [&](double x, double y) {
@@ -82,14 +83,14 @@ detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
   };
   for (auto set : {in.objects, in.ground_truth})
     for (const auto& o : set)
-      for (const auto& c : eval::box_corners(o.box)) grow(c.x(), c.y());
+      for (const auto& c : odam::box_corners(o.box)) grow(c.x(), c.y());
   for (const auto& p : in.camera_path) grow(p.x(), p.y());
   if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
   lo -= Eigen::Vector2d(0.5, 0.5);
   hi += Eigen::Vector2d(0.5, 0.5);
   const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1.0});
   const double scale = (size - 1) / extent;  // pixels per metre
-  detector::RgbImage image;
+  io::RgbImage image;
   image.width = uint32_t(std::max(1.0, std::ceil((hi.x() - lo.x()) * scale)));
   image.height = uint32_t(std::max(1.0, std::ceil((hi.y() - lo.y()) * scale))) + 24;  // + the legend
   image.rgb.assign(size_t(image.width) * image.height * 3, 255);
@@ -110,14 +111,14 @@ detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
   };
   grid(lo.x(), hi.x(), [&](double g) { cv::line(m, px(g, lo.y()), px(g, hi.y()), {225, 225, 225}); });
   grid(lo.y(), hi.y(), [&](double g) { cv::line(m, px(lo.x(), g), px(hi.x(), g), {225, 225, 225}); });
-  const auto footprint = [&](const eval::Box3D& b) {
-    const auto c = eval::box_corners(b);
+  const auto footprint = [&](const Box3D& b) {
+    const auto c = odam::box_corners(b);
     return std::vector<cv::Point>{px(c[0].x(), c[0].y()), px(c[1].x(), c[1].y()), px(c[3].x(), c[3].y()),
                                   px(c[2].x(), c[2].y())};
   };
   for (const auto& o : in.objects) {
     const auto poly = footprint(o.box);
-    cv::fillConvexPoly(m, poly, scalar(eval::class_color(o.class_id)), cv::LINE_AA);
+    cv::fillConvexPoly(m, poly, scalar(odam::class_color(o.class_id)), cv::LINE_AA);
     cv::polylines(m, poly, true, {40, 40, 40}, 1, cv::LINE_AA);
     // The facing direction (+x of the box) as a tick from the centre.
     const double c = std::cos(o.box.yaw), s = std::sin(o.box.yaw), r = o.box.size[0] / 2;
@@ -132,29 +133,15 @@ detector::RgbImage draw_topdown(const TopdownInput& in, int size) {
   // Legend: the class colours, then the ground truth's grey.
   int x = 4;
   const int y = int(image.height) - 8;
-  for (int c = 0; c < eval::kNumClasses && x < int(image.width) - 60; ++c) {
-    cv::rectangle(m, {x, y - 9}, {x + 10, y + 1}, scalar(eval::class_color(c)), cv::FILLED);
-    const std::string name(eval::kClassNames[size_t(c)]);
+  for (int c = 0; c < kNumClasses && x < int(image.width) - 60; ++c) {
+    cv::rectangle(m, {x, y - 9}, {x + 10, y + 1}, scalar(odam::class_color(c)), cv::FILLED);
+    const std::string name(kClassNames[size_t(c)]);
     cv::putText(m, name, {x + 13, y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1, cv::LINE_AA);
     x += 16 + int(name.size()) * 7;
   }
   if (!in.ground_truth.empty() && x < int(image.width) - 30)
     cv::putText(m, "gt", {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {90, 90, 90}, 1, cv::LINE_AA);
   return image;
-}
-
-void write_image(const std::filesystem::path& path, const detector::RgbImage& image) {
-  const std::string ext = path.extension().string();
-  if (ext != ".jpg" && ext != ".jpeg" && ext != ".png")
-    throw rt::Error(path.string() + ": expected a .jpg or .png file name");
-  cv::Mat bgr;
-  cv::cvtColor(cv::Mat(int(image.height), int(image.width), CV_8UC3, const_cast<uint8_t*>(image.rgb.data())), bgr,
-               cv::COLOR_RGB2BGR);
-  std::vector<uchar> bytes;
-  std::vector<int> params;
-  if (ext != ".png") params = {cv::IMWRITE_JPEG_QUALITY, 90};
-  if (!cv::imencode(ext, bgr, bytes, params)) throw rt::Error(path.string() + ": could not encode the image");
-  io::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace odam::pipeline

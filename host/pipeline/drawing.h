@@ -9,20 +9,21 @@
 #include <vector>
 
 #include "host/detector/preprocess.h"
-#include "host/eval/box3d.h"
+#include "host/core/box3d.h"
+#include "host/io/image.h"
 
 namespace odam::pipeline {
 
 // What the drawings need of a map object: its box, class and id.
 struct ObjectView {
-  eval::Box3D box;
+  Box3D box;
   int class_id = -1;
   uint32_t id = 0;
 };
 
 // Each object's 12 box edges (clipped at 0.05 m in front of the camera) in its class colour,
 // labelled "id class" at the top of the box. K: 3x3 of this image; T_wc camera-to-world.
-void draw_boxes(detector::RgbImage& frame, std::span<const ObjectView> objects, const Eigen::Matrix3d& k,
+void draw_boxes(io::RgbImage& frame, std::span<const ObjectView> objects, const Eigen::Matrix3d& k,
                 const Eigen::Matrix4d& t_wc);
 
 struct TopdownInput {
@@ -32,9 +33,6 @@ struct TopdownInput {
 };
 // North-up plot of the xy plane, a class legend; `size` px on the longer side. The grid is 1 m,
 // or 10 m, 100 m, ... when a plot that large would put its lines closer than 8 px.
-detector::RgbImage draw_topdown(const TopdownInput& in, int size = 800);
-
-// Throws rt::Error naming the file when the extension is unknown or the write fails.
-void write_image(const std::filesystem::path& path, const detector::RgbImage& image);
+io::RgbImage draw_topdown(const TopdownInput& in, int size = 800);
 
 }  // namespace odam::pipeline

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <numeric>
 
+#include "host/core/box_iou.h"
 #include "host/eval/association.h"
 
 namespace odam::pipeline {
 
 void label_instances(io::DetectionsFile& detections, const io::DetectionsFile& oracle, double min_iou) {
   for (io::FrameDetections& f : detections.frames) {
-    f.instances.assign(f.detections.size(), eval::kNoInstance);
+    f.instances.assign(f.detections.size(), kNoInstance);
     const io::FrameDetections* truth = oracle.find(f.frame);
     if (!truth) continue;
     std::vector<size_t> order(f.detections.size());
@@ -21,8 +22,8 @@ void label_instances(io::DetectionsFile& detections, const io::DetectionsFile& o
       double best = min_iou;
       int pick = -1;
       for (size_t t = 0; t < truth->detections.size(); ++t) {
-        if (taken[t] || truth->instances[t] == eval::kNoInstance) continue;
-        const double iou = detector::iou_2d(f.detections[d].box, truth->detections[t].box);
+        if (taken[t] || truth->instances[t] == kNoInstance) continue;
+        const double iou = odam::iou_2d(f.detections[d].box, truth->detections[t].box);
         if (iou >= best) best = iou, pick = int(t);
       }
       if (pick < 0) continue;

@@ -1,7 +1,7 @@
 #pragma once
 // Ground-truth instances for a detector's detections, so that the association accuracy can be
 // measured on them as well: in each frame, detections (by descending score) take the oracle
-// detection (host/io/oracle.h) of the same frame whose box overlaps theirs most, when that
+// detection (host/oracle/oracle.h) of the same frame whose box overlaps theirs most, when that
 // 2D IoU is at least min_iou; the rest are detections of nothing.
 #include "host/io/detections_file.h"
 

@@ -4,21 +4,6 @@
 
 namespace odam::pipeline {
 
-std::vector<eval::Prediction> predictions(std::span<const backend::MappedObject> objects, const std::string& scene) {
-  std::vector<eval::Prediction> out;
-  for (const auto& o : objects)
-    out.push_back({scene, o.class_id < uint32_t(eval::kNumClasses) ? int(o.class_id) : -1, o.fit.box,
-                   o.score < 0 ? 0.0 : o.score});
-  return out;
-}
-
-std::vector<eval::Evaluation> score_boxes(std::span<const eval::Prediction> pred, std::span<const eval::GroundTruth> gt,
-                                          eval::Protocol protocol) {
-  std::vector<eval::Evaluation> out;
-  for (double t : kThresholds) out.push_back(eval::evaluate(pred, gt, t, protocol));
-  return out;
-}
-
 std::vector<eval::AssignedDetection> assigned_detections(std::span<const FrameAssignment> assignments) {
   std::vector<eval::AssignedDetection> out;
   for (const auto& f : assignments)
@@ -29,7 +14,7 @@ std::vector<eval::AssignedDetection> assigned_detections(std::span<const FrameAs
 namespace {
 
 bool any_known(std::span<const eval::AssignedDetection> dets) {
-  return std::any_of(dets.begin(), dets.end(), [](const auto& d) { return d.instance != eval::kNoInstance; });
+  return std::any_of(dets.begin(), dets.end(), [](const auto& d) { return d.instance != kNoInstance; });
 }
 
 }  // namespace

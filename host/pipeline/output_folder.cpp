@@ -6,7 +6,7 @@
 #include <ctime>
 
 #include "host/io/interrupt_cleanup.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::pipeline {
 namespace fs = std::filesystem;
@@ -38,18 +38,18 @@ std::string utc_now() {
 }  // namespace
 
 OutputFolder::OutputFolder(fs::path dir) {
-  if (dir.empty()) throw rt::Error("the output folder is an empty path, expected a folder to write into");
+  if (dir.empty()) throw Error("the output folder is an empty path, expected a folder to write into");
   dir_ = fs::absolute(dir).lexically_normal();
   if (!dir_.has_filename()) dir_ = dir_.parent_path();  // "out/"
   std::error_code ec;
   const fs::file_status status = fs::status(dir_, ec);
   if (fs::exists(status) && !fs::is_directory(status))
-    throw rt::Error(dir.string() + ": is a file, expected a folder for the outputs");
+    throw Error(dir.string() + ": is a file, expected a folder for the outputs");
   // Beside DIR, not in it, so that the relative links map.html makes from it hold in DIR too.
   staging_ = dir_.parent_path() / ("." + dir_.filename().string() + ".odam-run." + std::to_string(::getpid()));
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
-  if (ec) throw rt::Error(dir.string() + ": cannot make the output folder: " + ec.message());
+  if (ec) throw Error(dir.string() + ": cannot make the output folder: " + ec.message());
   cleanup_ = std::make_unique<io::RemoveOnInterrupt>(staging_);
   run_id_ = utc_now() + " pid " + std::to_string(::getpid());
 }
@@ -63,7 +63,7 @@ OutputFolder::~OutputFolder() {
 void OutputFolder::commit() {
   const io::DeferInterrupts defer;
   const auto fail = [](const fs::path& p, const std::error_code& ec) {
-    throw rt::Error(p.string() + ": cannot replace it with this run's output: " + ec.message());
+    throw Error(p.string() + ": cannot replace it with this run's output: " + ec.message());
   };
   std::error_code ec;
   if (!fs::exists(dir_)) {

@@ -24,7 +24,7 @@ inline constexpr std::string_view kRunOutputs[] = {"map.json",        "objects.p
 
 class OutputFolder {
  public:
-  // Makes the staging folder; throws rt::Error naming DIR when it is an empty path, a file,
+  // Makes the staging folder; throws Error naming DIR when it is an empty path, a file,
   // below a file, or cannot be made.
   explicit OutputFolder(std::filesystem::path dir);
   // Removes the staging folder unless committed.
@@ -38,7 +38,7 @@ class OutputFolder {
   // Names this run in map.json's meta: "<start, UTC, ISO 8601> pid <pid>".
   const std::string& run_id() const { return run_id_; }
   // Moves every staged entry into DIR, replacing the earlier one, and removes the names of
-  // kRunOutputs the run did not write. Throws rt::Error naming the entry on failure.
+  // kRunOutputs the run did not write. Throws Error naming the entry on failure.
   void commit();
 
  private:

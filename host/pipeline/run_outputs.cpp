@@ -3,6 +3,7 @@
 #include "host/backend/gltf_file.h"
 #include "host/backend/map_file.h"
 #include "host/backend/ply_file.h"
+#include "host/io/image.h"
 #include "host/pipeline/drawing.h"
 #include "host/viewer/map_page.h"
 
@@ -35,13 +36,13 @@ void write_pictures(const std::filesystem::path& dir, const io::Sequence& sequen
   std::vector<Eigen::Vector3d> path;
   for (const auto& f : sequence.frames()) path.push_back(f.t_wc.block<3, 1>(0, 3));
   std::filesystem::create_directories(dir);
-  write_image(dir / "topdown.png", draw_topdown({map, gt, path}));
+  io::write_image(dir / "topdown.png", draw_topdown({map, gt, path}));
   if (options.overlay_every > 0) {
     std::filesystem::create_directories(dir / "overlays");
     for (size_t k = 0; k < sequence.size(); k += options.overlay_every) {
-      detector::RgbImage frame = sequence.load_rgb(k);
+      io::RgbImage frame = sequence.load_rgb(k);
       draw_boxes(frame, map, sequence.k(), sequence.frames()[k].t_wc);
-      write_image(dir / "overlays" / (sequence.frames()[k].stem + ".jpg"), frame);
+      io::write_image(dir / "overlays" / (sequence.frames()[k].stem + ".jpg"), frame);
     }
   }
   // After the overlays, which its frames show.

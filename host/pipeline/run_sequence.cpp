@@ -5,7 +5,8 @@
 
 #include "host/detector/preprocess.h"
 #include "host/eval/association.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
+#include "host/io/image.h"
 
 namespace odam::pipeline {
 
@@ -16,11 +17,11 @@ DetectionSource detector_source(const io::Sequence& sequence, const DetectorRun&
     out.frame = sequence.frames()[k].id;
     std::optional<RunProfile::Scope> scope;
     if (profile) scope.emplace(*profile, "detector");
-    const detector::RgbImage image = sequence.load_rgb(k);
+    const io::RgbImage image = sequence.load_rgb(k);
     const detector::NetworkInput input = detector::preprocess(image, run.short_side, run.max_size);
     const detector::RawOutputs raw = detector.run(input.nhwc, input.height, input.width);
     out.detections = detector::postprocess(raw, image.width, image.height, sequence.k(), run.postprocess);
-    out.instances.assign(out.detections.size(), eval::kNoInstance);
+    out.instances.assign(out.detections.size(), kNoInstance);
     if (profile && detector.stream()) profile->add_layers("detector", detector.stream()->timings());
     return out;
   };
@@ -28,11 +29,11 @@ DetectionSource detector_source(const io::Sequence& sequence, const DetectorRun&
 
 DetectionSource file_source(const io::Sequence& sequence, const io::DetectionsFile& file, const std::string& name) {
   if (file.width != sequence.width() || file.height != sequence.height())
-    throw rt::Error(name + ": boxes are for " + std::to_string(file.width) + "x" + std::to_string(file.height) +
+    throw Error(name + ": boxes are for " + std::to_string(file.width) + "x" + std::to_string(file.height) +
                     " images, the sequence's frames are " + std::to_string(sequence.width()) + "x" +
                     std::to_string(sequence.height()));
   if (!file.has_3d && !file.frames.empty())
-    throw rt::Error(name + ": detections without center/size/yaw; odam run needs the 3D attributes to place objects");
+    throw Error(name + ": detections without center/size/yaw; odam run needs the 3D attributes to place objects");
   return [&sequence, &file](size_t k) {
     const uint32_t id = sequence.frames()[k].id;
     if (const io::FrameDetections* f = file.find(id)) return *f;
@@ -49,7 +50,7 @@ SequenceRun run_sequence(const io::Sequence& sequence, const DetectionSource& so
   for (size_t k = 0; k < sequence.size(); ++k) {
     io::FrameDetections f = source(k);
     mapper.add_frame(f.frame, sequence.frames()[k].t_wc, f.detections, f.instances);
-    for (int i : f.instances) run.detections.has_instances = run.detections.has_instances || i != eval::kNoInstance;
+    for (int i : f.instances) run.detections.has_instances = run.detections.has_instances || i != kNoInstance;
     run.detections.frames.push_back(std::move(f));
     if (progress) progress->step(std::to_string(mapper.tracks()) + " tracks");
   }

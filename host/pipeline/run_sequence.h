@@ -25,7 +25,7 @@ struct DetectorRun {
 };
 DetectionSource detector_source(const io::Sequence& sequence, const DetectorRun& run, RunProfile* profile);
 
-// A detections file's frames. Throws rt::Error naming the file when its image size differs from
+// A detections file's frames. Throws Error naming the file when its image size differs from
 // the sequence's or its detections carry no 3D attributes (the map needs them).
 DetectionSource file_source(const io::Sequence& sequence, const io::DetectionsFile& file, const std::string& name);
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "host/core/camera.h"
 #include "host/eval/association.h"
 
 namespace odam::pipeline {
@@ -18,7 +19,7 @@ backend::FitOptions without_optimisation(backend::FitOptions o) {
 
 }  // namespace
 
-SequenceMapper::SequenceMapper(const mapping::CameraModel& camera, const backend::ScalePrior* prior,
+SequenceMapper::SequenceMapper(const CameraModel& camera, const backend::ScalePrior* prior,
                                MapperOptions options, RunProfile* profile)
     : camera_(camera), prior_(prior), options_(options), profile_(profile) {
   const PipelineSettings& s = options_.settings;
@@ -52,7 +53,7 @@ SequenceMapper::~SequenceMapper() = default;
 size_t SequenceMapper::tracks() const { return tracker_->store().size(); }
 
 void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
-                               std::span<const detector::Detection> detections, std::span<const int> instances) {
+                               std::span<const Detection> detections, std::span<const int> instances) {
   FrameAssignment a{frame, {}, {}};
   {
     std::optional<RunProfile::Scope> scope;
@@ -63,7 +64,7 @@ void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
     a.tracks = tracker_->step({frame, detections, t_wc, camera_, instances});
   }
   a.instances.assign(instances.begin(), instances.end());
-  a.instances.resize(a.tracks.size(), eval::kNoInstance);
+  a.instances.resize(a.tracks.size(), kNoInstance);
   assignments_.push_back(std::move(a));
   if (!online_) {
     poses_.set(frame, t_wc);  // the online fitter records the poses itself

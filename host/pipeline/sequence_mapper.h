@@ -14,6 +14,7 @@
 #include "host/backend/online.h"
 #include "host/backend/scale_prior.h"
 #include "host/backend/sequence_end.h"
+#include "host/core/camera.h"
 #include "host/detector/postprocess.h"
 #include "host/mapping/tracker.h"
 #include "host/pipeline/preset.h"
@@ -35,7 +36,7 @@ struct MapperOptions {
 };
 
 // For the association accuracy: the track each detection of a frame joined or started (-1:
-// dropped), beside its ground-truth instance (eval::kNoInstance when unknown).
+// dropped), beside its ground-truth instance (kNoInstance when unknown).
 struct FrameAssignment {
   uint32_t frame = 0;
   std::vector<int> tracks;
@@ -51,12 +52,12 @@ struct MapResult {
 class SequenceMapper {
  public:
   // `prior` may be null (no prior term); `profile` may be null.
-  SequenceMapper(const mapping::CameraModel& camera, const backend::ScalePrior* prior, MapperOptions options,
+  SequenceMapper(const CameraModel& camera, const backend::ScalePrior* prior, MapperOptions options,
                  RunProfile* profile = nullptr);
   ~SequenceMapper();
 
   // One frame, in sequence order. `instances` is empty or one id per detection.
-  void add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc, std::span<const detector::Detection> detections,
+  void add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc, std::span<const Detection> detections,
                  std::span<const int> instances = {});
   size_t tracks() const;
 
@@ -64,7 +65,7 @@ class SequenceMapper {
   MapResult finish();
 
  private:
-  mapping::CameraModel camera_;
+  CameraModel camera_;
   const backend::ScalePrior* prior_;
   MapperOptions options_;
   RunProfile* profile_;

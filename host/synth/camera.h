@@ -16,7 +16,7 @@ struct Pinhole {
   }
 };
 
-// ScanNet's colour camera scaled to width x height (detector::default_intrinsics).
+// ScanNet's colour camera scaled to width x height (io::default_intrinsics).
 Pinhole scannet_camera(int width, int height);
 
 }  // namespace odam::synth

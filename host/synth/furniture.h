@@ -13,7 +13,7 @@
 
 namespace odam::synth {
 
-// Plausible mean full sizes per class id (host/eval/classes.h), x/y/z as above (docs/synth.md).
+// Plausible mean full sizes per class id (host/core/classes.h), x/y/z as above (docs/synth.md).
 extern const std::array<Eigen::Vector3f, 8> kClassMeanSize;
 // The per-class spreads of assets/scale_prior.json ("stddev"), x/y/z.
 extern const std::array<Eigen::Vector3f, 8> kClassSizeStddev;

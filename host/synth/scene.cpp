@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 #include "host/synth/clutter.h"
 #include "host/synth/furniture.h"
 #include "host/synth/palette.h"
@@ -127,7 +127,7 @@ std::string ground_truth_json(const std::string& scene_name, const std::vector<G
   nlohmann::json list = nlohmann::json::array();
   for (const auto& o : objects) {
     auto vec = [](const std::array<double, 3>& v) { return nlohmann::json{rounded(v[0]), rounded(v[1]), rounded(v[2])}; };
-    list.push_back({{"class", std::string(eval::kClassNames[size_t(o.class_id)])},
+    list.push_back({{"class", std::string(kClassNames[size_t(o.class_id)])},
                     {"class_id", o.class_id},
                     {"instance", o.instance},
                     {"center", vec(o.box.center)},

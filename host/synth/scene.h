@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "host/eval/box3d.h"
+#include "host/core/box3d.h"
 #include "host/synth/layout.h"
 #include "host/synth/mesh.h"
 #include "host/synth/shading.h"
@@ -13,7 +13,7 @@ namespace odam::synth {
 struct GtObject {
   int class_id = 0;
   int instance = 0;
-  eval::Box3D box;  // amodal, world frame
+  Box3D box;  // amodal, world frame
 };
 
 struct Scene {

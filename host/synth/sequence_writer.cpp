@@ -13,14 +13,14 @@
 
 #include "host/io/atomic_file.h"
 #include "host/synth/render.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::synth {
 namespace {
 
 std::string encode(const std::string& ext, const cv::Mat& image, const std::vector<int>& params, const std::filesystem::path& path) {
   std::vector<uchar> bytes;
-  if (!cv::imencode(ext, image, bytes, params)) throw rt::Error(path.string() + ": image encoding failed");
+  if (!cv::imencode(ext, image, bytes, params)) throw Error(path.string() + ": image encoding failed");
   return {bytes.begin(), bytes.end()};
 }
 
@@ -69,7 +69,7 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
   for (const char* sub : {"color", "pose", "intrinsic", "gt/instances"}) {
     if (!o.instances && std::string(sub) == "gt/instances") continue;
     std::filesystem::create_directories(tmp / sub, ec);
-    if (ec) throw rt::Error((tmp / sub).string() + ": cannot create the directory: " + ec.message());
+    if (ec) throw Error((tmp / sub).string() + ": cannot create the directory: " + ec.message());
   }
   if (!gt_json.empty()) {
     std::filesystem::create_directories(tmp / "gt");
@@ -105,7 +105,7 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
   }
   std::filesystem::remove_all(dir, ec);
   std::filesystem::rename(tmp, dir, ec);
-  if (ec) throw rt::Error(dir.string() + ": cannot move the finished sequence into place: " + ec.message());
+  if (ec) throw Error(dir.string() + ": cannot move the finished sequence into place: " + ec.message());
 }
 
 }  // namespace odam::synth

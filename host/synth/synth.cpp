@@ -9,12 +9,12 @@
 #include "host/io/json_fields.h"
 #include "host/synth/layout.h"
 #include "host/synth/mesh_area.h"
-#include "host/synth/ply.h"
+#include "host/synth/scan_mesh.h"
 #include "host/synth/random.h"
 #include "host/synth/room_area.h"
 #include "host/synth/scene.h"
 #include "host/synth/trajectory.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::synth {
 namespace {
@@ -53,17 +53,17 @@ SceneReport write_mesh_scene(const std::filesystem::path& out, const std::filesy
     gt_text.assign(bytes.begin(), bytes.end());
     nlohmann::json j = io::parse_json(gt_text, gt->string());
     if (!j.is_object() || !j.contains("objects") || !j["objects"].is_array())
-      throw rt::Error(gt->string() + ": expected an object with an \"objects\" array (GT.json)");
+      throw Error(gt->string() + ": expected an object with an \"objects\" array (GT.json)");
     if (j.contains("scene")) {
       if (!j["scene"].is_string() || j["scene"].get<std::string>().empty())
-        throw rt::Error(gt->string() + ": \"scene\" must be a non-empty string");
+        throw Error(gt->string() + ": \"scene\" must be a non-empty string");
       name = j["scene"].get<std::string>();
     }
     objects = int(j["objects"].size());
   }
   if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
     throw std::invalid_argument("'" + name + "' cannot name a scene directory");
-  PlyMesh ply_mesh = read_ply(ply);
+  ScanMesh ply_mesh = read_scan(ply);
   Scene scene;
   scene.mesh = std::move(ply_mesh.mesh);
   const uint64_t seed = child_seed(o.seed, 0);

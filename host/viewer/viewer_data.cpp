@@ -3,11 +3,12 @@
 #include <cmath>
 
 #include "host/backend/mesh.h"
+#include "host/core/classes.h"
 #include "host/detector/output_files.h"
-#include "host/eval/box_corners.h"
-#include "host/eval/class_colors.h"
+#include "host/core/box_corners.h"
+#include "host/core/class_colors.h"
 #include "host/eval/files.h"
-#include "host/pipeline/map_scores.h"
+#include "host/eval/map_boxes.h"
 
 namespace odam::viewer {
 namespace {
@@ -18,16 +19,16 @@ using json = nlohmann::ordered_json;
 double rounded(double v) { return std::round(v * 1e4) / 1e4; }
 
 json color(int64_t class_id) {
-  const eval::Rgb c = eval::class_color(class_id);
+  const Rgb c = odam::class_color(class_id);
   return {c[0], c[1], c[2]};
 }
 
-json box_json(const eval::Box3D& b) { return {{"center", b.center}, {"size", b.size}, {"yaw", b.yaw}}; }
+json box_json(const Box3D& b) { return {{"center", b.center}, {"size", b.size}, {"yaw", b.yaw}}; }
 
 json classes_json() {
   json out = json::array();
-  for (int c = 0; c < eval::kNumClasses; ++c)
-    out.push_back({{"id", c}, {"name", eval::kClassNames[size_t(c)]}, {"color", color(c)}});
+  for (int c = 0; c < kNumClasses; ++c)
+    out.push_back({{"id", c}, {"name", kClassNames[size_t(c)]}, {"color", color(c)}});
   return out;
 }
 
@@ -48,7 +49,7 @@ json positions(const backend::Mesh& m) {
 }
 
 struct Scores {
-  std::vector<eval::Evaluation> evaluations;  // at pipeline::kThresholds
+  std::vector<eval::Evaluation> evaluations;  // at eval::kThresholds
   std::vector<eval::Prediction> predictions;
   std::vector<eval::GroundTruth> truth;
 };
@@ -56,10 +57,10 @@ struct Scores {
 std::optional<Scores> scores(const ViewerInput& in) {
   if (in.ground_truth.empty()) return std::nullopt;
   Scores s;
-  s.predictions = pipeline::predictions(in.objects, "");
+  s.predictions = eval::predictions(in.objects, "");
   s.truth.assign(in.ground_truth.begin(), in.ground_truth.end());
   eval::reconcile_scenes(s.predictions, s.truth);
-  s.evaluations = pipeline::score_boxes(s.predictions, s.truth);
+  s.evaluations = eval::score_boxes(s.predictions, s.truth);
   return s;
 }
 
@@ -70,7 +71,7 @@ json objects_json(const ViewerInput& in, const std::optional<Scores>& s, json& t
     const backend::Mesh m = backend::mesh(o.fit.shape);
     if (triangles.is_null()) triangles = shared_triangles(m);
     json j = {{"id", o.id},
-              {"class", detector::class_name(o.class_id)},
+              {"class", odam::class_name(o.class_id)},
               {"class_id", o.class_id},
               {"color", color(o.class_id)},
               {"n_views", o.fit.usable_views},
@@ -87,7 +88,7 @@ json objects_json(const ViewerInput& in, const std::optional<Scores>& s, json& t
       for (const eval::Evaluation& e : s->evaluations) {
         json taken = json::array();
         for (size_t g = 0; g < e.taken_by.size(); ++g)
-          if (e.taken_by[g] == int(i)) taken.push_back({{"gt", g}, {"iou", eval::iou(s->predictions[i].box, s->truth[g].box)}});
+          if (e.taken_by[g] == int(i)) taken.push_back({{"gt", g}, {"iou", odam::iou(s->predictions[i].box, s->truth[g].box)}});
         matches[eval::threshold_name(e.threshold)] = taken;
       }
       j["matches"] = matches;
@@ -102,13 +103,13 @@ json ground_truth_json(const ViewerInput& in, const Scores& s) {
   for (size_t g = 0; g < s.truth.size(); ++g) {
     const eval::GroundTruth& t = s.truth[g];
     json corners = json::array();
-    for (const Eigen::Vector3d& c : eval::box_corners(t.box)) corners.push_back({c.x(), c.y(), c.z()});
+    for (const Eigen::Vector3d& c : odam::box_corners(t.box)) corners.push_back({c.x(), c.y(), c.z()});
     json matched_by = json::object();
     for (const eval::Evaluation& e : s.evaluations) {
       const int by = e.taken_by[g];
       matched_by[eval::threshold_name(e.threshold)] = by < 0 ? json(nullptr) : json(in.objects[size_t(by)].id);
     }
-    out.push_back({{"class", t.class_id < 0 ? std::string("other") : std::string(eval::kClassNames[size_t(t.class_id)])},
+    out.push_back({{"class", t.class_id < 0 ? std::string("other") : std::string(kClassNames[size_t(t.class_id)])},
                    {"class_id", t.class_id},
                    {"box", box_json(t.box)},
                    {"corners", corners},
@@ -137,7 +138,7 @@ json viewer_data(const ViewerInput& in) {
   data["objects"] = objects_json(in, s, triangles);
   data["triangles"] = triangles.is_null() ? json::array() : triangles;
   json edges = json::array();
-  for (const auto& e : eval::kBoxEdges) edges.push_back({e[0], e[1]});
+  for (const auto& e : kBoxEdges) edges.push_back({e[0], e[1]});
   data["box_edges"] = edges;
   data["ground_truth"] = s ? ground_truth_json(in, *s) : json::array();
   data["evaluation"] = s ? json(eval::results_json(s->evaluations)) : json(nullptr);

@@ -37,7 +37,7 @@ struct ViewerInput {
   std::optional<ViewerCamera> camera;               // needed for frustums
 };
 
-// Throws rt::Error when the ground truth names several scenes (a map is of one).
+// Throws Error when the ground truth names several scenes (a map is of one).
 nlohmann::ordered_json viewer_data(const ViewerInput& input);
 
 }  // namespace odam::viewer

@@ -14,7 +14,8 @@
 
 #include "host/backend/fit.h"
 #include "host/backend/scale_prior.h"
-#include "host/eval/box3d.h"
+#include "host/core/box3d.h"
+#include "host/core/camera.h"
 #include "host/io/assets.h"
 #include "host/mapping/tracks.h"
 #include "reference/scenes/look_at.h"
@@ -31,8 +32,8 @@ inline const ScalePrior& bundled_prior() {
 }
 
 // ScanNet's colour camera (1296 x 968), the images ODAM's detector sees.
-inline mapping::CameraModel camera() {
-  mapping::CameraModel c;
+inline CameraModel camera() {
+  CameraModel c;
   c.k << 1170.19, 0, 647.75, 0, 1170.19, 483.75, 0, 0, 1;
   c.width = 1296;
   c.height = 968;
@@ -62,7 +63,7 @@ constexpr std::array<ClassObject, 8> kClassObjects{{
 }};
 
 // The 8 corners of an upright box.
-inline std::vector<Eigen::Vector3d> box_points(const eval::Box3D& b) {
+inline std::vector<Eigen::Vector3d> box_points(const Box3D& b) {
   std::vector<Eigen::Vector3d> p;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d s((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
@@ -106,7 +107,7 @@ inline std::vector<Eigen::Vector3d> implicit_surface_points(const Eigen::Vector3
 // The detector-like box of world points: min/max of their pixels, clipped to the image; all
 // zero when a point is behind the camera.
 inline std::array<double, 4> project_box(const std::vector<Eigen::Vector3d>& points, const Eigen::Matrix4d& t_wc,
-                                         const mapping::CameraModel& cam) {
+                                         const CameraModel& cam) {
   const Eigen::Matrix3d r_cw = t_wc.block<3, 3>(0, 0).transpose();
   const Eigen::Vector3d t_cw = -r_cw * t_wc.block<3, 1>(0, 3);
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -140,14 +141,14 @@ inline std::vector<Eigen::Matrix4d> scan(const Eigen::Vector3d& target, int n, d
 
 // The views of an object (its exact boxes in each pose).
 inline std::vector<View> views_of(const std::vector<Eigen::Vector3d>& object, const std::vector<Eigen::Matrix4d>& poses,
-                                  const mapping::CameraModel& cam) {
+                                  const CameraModel& cam) {
   std::vector<View> views;
   for (size_t i = 0; i < poses.size(); ++i) views.push_back({poses[i], project_box(object, poses[i], cam), uint32_t(i)});
   return views;
 }
 
 // Gaussian noise of `sigma` px on every side, re-sorted and clipped to the image.
-inline void add_box_noise(std::vector<View>& views, double sigma, const mapping::CameraModel& cam, uint32_t seed) {
+inline void add_box_noise(std::vector<View>& views, double sigma, const CameraModel& cam, uint32_t seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0, sigma);
   for (View& v : views) {
@@ -175,7 +176,7 @@ inline void occlude(std::vector<View>& views, double fraction, uint32_t seed) {
 
 // The average a detector would report: the true box off by `size_error` (relative, signs
 // alternating over the axes), `offset` m in position and `yaw_error` in yaw.
-inline mapping::TrackEstimate perturbed(const eval::Box3D& truth, double size_error, double offset, double yaw_error) {
+inline mapping::TrackEstimate perturbed(const Box3D& truth, double size_error, double offset, double yaw_error) {
   mapping::TrackEstimate e;
   const Eigen::Vector3d dir = Eigen::Vector3d(1, -1, 0.5).normalized();
   for (int a = 0; a < 3; ++a) {
@@ -190,7 +191,7 @@ inline mapping::TrackEstimate perturbed(const eval::Box3D& truth, double size_er
 // exact boxes along a scan sweeping `sweep` radians (150 degrees by default), and a detector average 20% off in size, 0.3 m
 // off in position and 30 degrees off in yaw.
 struct Simulated {
-  eval::Box3D truth;
+  Box3D truth;
   std::vector<View> views;
   mapping::TrackEstimate average;
 };

@@ -8,11 +8,13 @@
 #include <optional>
 #include <stdexcept>
 
+#include "host/core/camera.h"
 #include "host/eval/assignments_file.h"
 #include "host/eval/files.h"
+#include "host/eval/map_boxes.h"
 #include "host/eval/table.h"
 #include "host/io/atomic_file.h"
-#include "host/io/oracle.h"
+#include "host/oracle/oracle.h"
 #include "host/pipeline/instance_labels.h"
 #include "host/pipeline/map_scores.h"
 #include "host/pipeline/run_outputs.h"
@@ -169,9 +171,9 @@ int cmd_ablate(const std::vector<std::string>& argv) {
     std::vector<eval::GroundTruth> gt = eval::read_ground_truth(sequence.gt_objects_path());
     for (auto& g : gt) g.scene = sequence.name();
     // The oracle draws the boxes the detector learned, so that it is the detector's upper bound.
-    io::OracleOptions oracle_options;
+    oracle::OracleOptions oracle_options;
     oracle_options.amodal = models.detector_meta.amodal_boxes;
-    const io::DetectionsFile oracle = io::oracle_detections(sequence, oracle_options);
+    const io::DetectionsFile oracle = oracle::oracle_detections(sequence, oracle_options);
     io::DetectionsFile detected;
     {
       pipeline::Progress progress("detector " + sequence.name(), sequence.size());
@@ -188,7 +190,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       std::filesystem::create_directories(out / sequence.name());
       io::write_detections(out / sequence.name() / "detections.json", detected, {{"source", "odam ablate"}});
     }
-    const mapping::CameraModel camera{sequence.k(), sequence.width(), sequence.height()};
+    const CameraModel camera{sequence.k(), sequence.width(), sequence.height()};
     for (size_t v = 0; v < rows.size(); ++v) {
       const Variant& var = rows[v];
       pipeline::MapperOptions mo = models.mapper_options();
@@ -211,7 +213,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       meta.update(pipeline::settings_json(s));
       meta["tracks"] = run.map.tracks;
       pipeline::write_map_files(out / sequence.name() / var.key, run.map.objects, meta);
-      for (auto& p : pipeline::predictions(run.map.objects, sequence.name())) pooled[v].pred.push_back(p);
+      for (auto& p : eval::predictions(run.map.objects, sequence.name())) pooled[v].pred.push_back(p);
       pooled[v].gt.insert(pooled[v].gt.end(), gt.begin(), gt.end());
       if (const auto s = pipeline::score_association(run.map.assignments)) {
         pooled[v].correct += s->correct;
@@ -232,7 +234,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   nlohmann::ordered_json j = {{"sequences", a.positional}, {"variants", nlohmann::ordered_json::array()}};
   std::vector<std::vector<eval::Evaluation>> scores;
   for (size_t v = 0; v < rows.size(); ++v) {
-    const auto& e = scores.emplace_back(pipeline::score_boxes(pooled[v].pred, pooled[v].gt));
+    const auto& e = scores.emplace_back(eval::score_boxes(pooled[v].pred, pooled[v].gt));
     table += row(variant_name(rows[v], gnn), e, pooled[v]);
     j["variants"].push_back({{"name", variant_name(rows[v], gnn)},
                              {"scores", eval::results_json(e)},

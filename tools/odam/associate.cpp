@@ -7,6 +7,8 @@
 #include "host/associator/problem.h"
 #include "host/detector/output_files.h"
 #include "host/io/checkpoint.h"
+#include "host/io/json_file.h"
+#include "host/mapping/decide.h"
 #include "runtime/device.h"
 #include "tools/odam/cli.h"
 
@@ -44,8 +46,8 @@ int cmd_associate(const std::vector<std::string>& argv) {
   if (z.n < problem.detections.size())
     std::fprintf(stderr, "odam associate: note: %zu detections, the associator sees the first %u\n",
                  problem.detections.size(), z.n);
-  const std::vector<int> matches = associator::decide_matches(z, config.match_threshold);
-  detector::write_json_file(a.get("raw"), associator::result_to_json(z, matches));
+  const std::vector<int> matches = mapping::decide_matches(z, config.match_threshold);
+  io::write_json_file(a.get("raw"), associator::result_to_json(z, matches));
   size_t matched = 0;
   for (int t : matches) matched += t >= 0;
   std::printf("%u tracks, %u detections: %zu matched\n", z.m, z.n, matched);

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "host/associator/associator.h"
+#include "host/mapping/decide.h"
 #include "runtime/device.h"
 #include "tools/odam/bench_timing.h"
 #include "tools/odam/cli.h"
@@ -18,9 +19,9 @@ namespace odam::cli {
 
 namespace {
 
-// tools/python/bench_associator.py of the source tree this file was built from.
+// tools/python/bench_associator.py of the source tree odam was built from.
 std::string default_bench_script() {
-  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "python" / "bench_associator.py").string();
+  return (std::filesystem::path(ODAM_PYTHON_TOOLS) / "bench_associator.py").string();
 }
 
 // Runs the PyTorch reference; returns its median ms (negative when unavailable, with the reason).
@@ -92,7 +93,7 @@ int bench_associate(const Args& a, int repeats) {
     for (uint32_t f = 0; f < associator::kWindow; ++f) t.push_back(observation(float(f)));
   std::vector<associator::Observation> dets;
   for (uint32_t i = 0; i < kDetections; ++i) dets.push_back(observation(float(associator::kWindow)));
-  auto step = [&] { associator::decide_matches(net.run(tracks, dets), config.match_threshold); };
+  auto step = [&] { mapping::decide_matches(net.run(tracks, dets), config.match_threshold); };
   const auto t0 = std::chrono::steady_clock::now();
   step();
   const double first = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

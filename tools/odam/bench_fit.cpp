@@ -15,7 +15,8 @@
 #include "host/backend/enclosing_box.h"
 #include "host/backend/fit.h"
 #include "host/backend/json_matrix.h"
-#include "host/backend/sampling.h"
+#include "host/core/camera.h"
+#include "host/core/sampling.h"
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
 #include "reference/scenes/backend.h"
@@ -29,18 +30,18 @@ constexpr int kViews = 100;
 constexpr uint32_t kChair = 5;
 
 std::string adam_script() {
-  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "python" / "bench_fit_adam.py").string();
+  return (std::filesystem::path(ODAM_PYTHON_TOOLS) / "bench_fit_adam.py").string();
 }
 
 // OBS.json of the object (docs/backend.md, "Files"), plus what the Adam baseline needs beyond it:
 // the surface angles, the border and depth cut, and the class's inverse covariance.
-nlohmann::json bench_input(const backend::test::Simulated& s, const mapping::CameraModel& cam,
-                           const std::vector<backend::SurfaceAngle>& angles, const backend::ClassPrior& prior,
+nlohmann::json bench_input(const backend::test::Simulated& s, const CameraModel& cam,
+                           const std::vector<SurfaceAngle>& angles, const backend::ClassPrior& prior,
                            const backend::FitOptions& o, int repeats) {
   nlohmann::json obs = nlohmann::json::array();
   for (const backend::View& v : s.views) obs.push_back({{"T_wc", backend::matrix_to_json(v.t_wc)}, {"box", v.box}, {"frame", v.frame}});
   nlohmann::json eta = nlohmann::json::array(), omega = nlohmann::json::array();
-  for (const backend::SurfaceAngle& a : angles) eta.push_back(a.eta), omega.push_back(a.omega);
+  for (const SurfaceAngle& a : angles) eta.push_back(a.eta), omega.push_back(a.omega);
   return {{"K", backend::matrix_to_json(cam.k)},
           {"width", cam.width},
           {"height", cam.height},
@@ -95,7 +96,7 @@ int loss_table() {
             const auto t0 = std::chrono::steady_clock::now();
             const FitResult r = fit_object(uint32_t(cls), s.average, s.views, test::camera(), &prior, o);
             ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-            iou[c] += eval::iou(r.box, s.truth) / 24;
+            iou[c] += odam::iou(r.box, s.truth) / 24;
             ++fits;
           }
       std::printf("%-10s %-9s %12.3f %12.3f %12.3f %9.1f\n", std::string(name(loss)).c_str(), std::string(name(p)).c_str(),
@@ -113,7 +114,7 @@ void row(const char* what, double ms, double iou) {
 int bench_fit(const Args& a, int repeats) {
   using namespace backend;
   if (a.has("losses")) return loss_table();
-  const mapping::CameraModel cam = test::camera();
+  const CameraModel cam = test::camera();
   test::Simulated s = test::simulate_class(int(kChair), kViews, 7);
   test::add_box_noise(s.views, 5, cam, 8);
   const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
@@ -121,7 +122,7 @@ int bench_fit(const Args& a, int repeats) {
   std::printf("one chair (true size %.2f x %.2f x %.2f m), %d views of %ux%u px with 5 px box noise, %d surface points;\n"
               "start 20%% off in size, 0.3 m in position, 30 degrees in yaw (IoU %.3f)\n",
               s.truth.size[0], s.truth.size[1], s.truth.size[2], kViews, cam.width, cam.height, FitOptions{}.points,
-              eval::iou(mapping::to_box(s.average), s.truth));
+              odam::iou(mapping::to_box(s.average), s.truth));
   FitOptions released;
   released.loss = LossKind::L1;
   released.prior = PriorKind::Released;
@@ -129,7 +130,7 @@ int bench_fit(const Args& a, int repeats) {
                                std::pair{"Ceres LM, released loss (L1 + released prior)", released}}) {
     FitResult r;
     const double ms = median_ms(repeats, [&] { r = fit_object(kChair, s.average, s.views, cam, &prior, o); });
-    row(what, ms, eval::iou(r.box, s.truth));
+    row(what, ms, odam::iou(r.box, s.truth));
     std::printf("%-46s %d iterations\n", "", r.iterations);
   }
 
@@ -150,7 +151,7 @@ int bench_fit(const Args& a, int repeats) {
   const auto v = [&](const char* key, int i) { return adam[key][size_t(i)].get<double>(); };
   const SuperQuadric q = upright({v("center", 0), v("center", 1), v("center", 2)}, adam["yaw"].get<double>(),
                                  {v("axes", 0), v("axes", 1), v("axes", 2)}, {v("epsilon", 0), v("epsilon", 1)});
-  row("PyTorch Adam, released loss, 200 iterations", adam["ms"].get<double>(), eval::iou(enclosing_box(q), s.truth));
+  row("PyTorch Adam, released loss, 200 iterations", adam["ms"].get<double>(), odam::iou(enclosing_box(q), s.truth));
   std::printf("%-46s %s\n", "", adam["threads"].get<std::string>().c_str());
   return kExitOk;
 }

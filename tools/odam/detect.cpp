@@ -3,13 +3,16 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "host/core/classes.h"
 #include "host/detector/checkpoint_meta.h"
 #include "host/detector/detector.h"
-#include "host/detector/intrinsics.h"
+#include "host/io/image.h"
+#include "host/io/intrinsics.h"
 #include "host/detector/output_files.h"
 #include "host/detector/preprocess.h"
 #include "host/io/checkpoint.h"
 #include "host/io/image_header.h"
+#include "host/io/json_file.h"
 #include "runtime/device.h"
 #include "tools/odam/cli.h"
 
@@ -38,9 +41,9 @@ int cmd_detect(const std::vector<std::string>& argv) {
   if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
   if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
   io::read_image_header(a.get("image"));  // a huge declared size is refused before decoding
-  const detector::RgbImage image = detector::load_rgb(a.get("image"));
-  const Eigen::Matrix3d k = a.has("intrinsics") ? detector::read_intrinsics(a.get("intrinsics"))
-                                                : detector::default_intrinsics(image.width, image.height);
+  const io::RgbImage image = io::load_rgb(a.get("image"));
+  const Eigen::Matrix3d k = a.has("intrinsics") ? io::read_intrinsics(a.get("intrinsics"))
+                                                : io::default_intrinsics(image.width, image.height);
   const io::Checkpoint ckpt = io::read_checkpoint(a.get("weights"));
   const detector::CheckpointMeta meta = detector::read_meta(ckpt);
   const uint32_t short_side = uint32_t(a.get_int_in("short-side", int(meta.short_side), 1, kMaxDetectorInputSide));
@@ -57,14 +60,14 @@ int cmd_detect(const std::vector<std::string>& argv) {
   const detector::RawOutputs raw = det.run(input.nhwc, input.height, input.width);
   const auto detections = detector::postprocess(raw, image.width, image.height, k, detector::postprocess_options(meta));
 
-  if (a.has("raw")) detector::write_json_file(a.get("raw"), detector::raw_to_json(raw));
+  if (a.has("raw")) io::write_json_file(a.get("raw"), detector::raw_to_json(raw));
   if (a.has("json"))
-    detector::write_json_file(a.get("json"), detector::detections_to_json(detections, image.width, image.height, k));
+    io::write_json_file(a.get("json"), detector::detections_to_json(detections, image.width, image.height, k));
   std::printf("%s; input %ux%u (WxH); %zu detections\n", det.architecture().summary().c_str(), input.width,
               input.height, detections.size());
   for (const auto& d : detections)
     std::printf("  %-10s %.3f  box [%.1f %.1f %.1f %.1f]  center [%.2f %.2f %.2f] m  yaw %.0f deg\n",
-                detector::class_name(d.class_id).c_str(), d.score, d.box[0], d.box[1], d.box[2], d.box[3],
+                odam::class_name(d.class_id).c_str(), d.score, d.box[0], d.box[1], d.box[2], d.box[3],
                 d.center[0], d.center[1], d.center[2], d.yaw * 180.0 / 3.141592653589793);
   return validation_status(dev, "detect");
 }

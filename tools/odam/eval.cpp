@@ -13,7 +13,7 @@
 #include "host/eval/files.h"
 #include "host/eval/table.h"
 #include "host/io/atomic_file.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
@@ -66,8 +66,8 @@ nlohmann::ordered_json score_boxes(const Args& a) {
 // Scores a run's association by its assignments file: prints it, returns its JSON.
 nlohmann::ordered_json score_association(const std::string& path) {
   const std::vector<eval::AssignedDetection> dets = eval::read_assignments(path);
-  if (std::none_of(dets.begin(), dets.end(), [](const auto& d) { return d.instance != eval::kNoInstance; }))
-    throw rt::Error(path + ": no detection has a ground-truth instance (every \"instances\" entry is 0); the " +
+  if (std::none_of(dets.begin(), dets.end(), [](const auto& d) { return d.instance != kNoInstance; }))
+    throw Error(path + ": no detection has a ground-truth instance (every \"instances\" entry is 0); the " +
                     "association is scored on detections that carry instances, such as odam oracle's");
   const auto accuracy = eval::association_accuracy(dets);
   const auto identity = eval::identity_scores(dets);

@@ -57,7 +57,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
                                        {"loss", backend::name(o.loss)},
                                        {"anchor", backend::name(o.anchor)}};
   if (a.has("ply"))
-    backend::write_ply(a.get("ply"), map, a.has("ascii-ply") ? backend::PlyEncoding::Ascii : backend::PlyEncoding::Binary);
+    backend::write_ply(a.get("ply"), map, a.has("ascii-ply") ? io::PlyEncoding::Ascii : io::PlyEncoding::Binary);
   std::printf("%s\n", backend::map_json(map, meta).dump(2).c_str());
   return kExitOk;
 }

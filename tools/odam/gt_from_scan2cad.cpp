@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 #include "host/io/atomic_file.h"
 #include "host/io/axis_alignment.h"
 #include "host/io/scan2cad.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
@@ -41,7 +41,7 @@ int cmd_gt_from_scan2cad(const std::vector<std::string>& argv) {
   std::string alignment_from = "identity (no --meta)";
   if (a.has("meta")) {
     const auto found = io::read_axis_alignment(a.get("meta"));
-    if (!found) throw rt::Error(a.get("meta") + ": no axisAlignment line");
+    if (!found) throw Error(a.get("meta") + ": no axisAlignment line");
     options.axis_alignment = *found;
     alignment_from = "from " + a.get("meta");
   }
@@ -54,7 +54,7 @@ int cmd_gt_from_scan2cad(const std::vector<std::string>& argv) {
   double max_tilt = 0;
   for (size_t i = 0; i < s.boxes.size(); ++i) {
     const io::Scan2CadBox& b = s.boxes[i];
-    const nlohmann::ordered_json o = {{"class", eval::kClassNames[size_t(b.class_id)]},
+    const nlohmann::ordered_json o = {{"class", kClassNames[size_t(b.class_id)]},
                                       {"class_id", b.class_id},
                                       {"center", b.box.center},
                                       {"size", b.box.size},
@@ -67,7 +67,7 @@ int cmd_gt_from_scan2cad(const std::vector<std::string>& argv) {
 
   std::string classes;
   for (const auto& [id, n] : per_class)
-    classes += (classes.empty() ? "" : ", ") + std::string(eval::kClassNames[size_t(id)]) + " " + std::to_string(n);
+    classes += (classes.empty() ? "" : ", ") + std::string(kClassNames[size_t(id)]) + " " + std::to_string(n);
   std::printf("%s: %zu boxes (%s); skipped %zu of other classes, %zu with min(scale) < 1e-3\n", scene.c_str(),
               s.boxes.size(), classes.empty() ? "none" : classes.c_str(), s.other_classes, s.degenerate);
   std::printf("axis alignment %s; largest tilt of a model's up axis from +z: %.1f deg\n", alignment_from.c_str(),

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tools/odam/cli.h"
 
 namespace {
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "odam %s: %s\n", v.name, e.what());
       return odam::cli::kExitBadInput;
-    } catch (const odam::rt::Error& e) {
+    } catch (const odam::Error& e) {
       std::fprintf(stderr, "odam %s: %s\n", v.name, e.what());
       return odam::cli::kExitBadInput;
     } catch (const std::exception& e) {

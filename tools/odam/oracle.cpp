@@ -1,6 +1,6 @@
 // odam oracle: detections made from a sequence's ground truth (instance images and boxes), with
 // optional seeded noise, in the --detections format.
-#include "host/io/oracle.h"
+#include "host/oracle/oracle.h"
 
 #include <cstdio>
 #include <stdexcept>
@@ -13,11 +13,11 @@
 namespace odam::cli {
 namespace {
 
-io::OracleOptions oracle_options(const Args& a) {
+oracle::OracleOptions oracle_options(const Args& a) {
   constexpr double kAny = 1e12;
   constexpr const char* kSigma = "a standard deviation >= 0";
   constexpr const char* kProbability = "a probability in [0, 1]";
-  io::OracleOptions o;
+  oracle::OracleOptions o;
   const int min_pixels = a.get_int("min-pixels", int(o.min_pixels)), seed = a.get_int("seed", 0);
   if (min_pixels < 0) throw std::invalid_argument("--min-pixels expects an integer >= 0");
   if (seed < 0) throw std::invalid_argument("--seed expects an integer >= 0");
@@ -34,8 +34,8 @@ io::OracleOptions oracle_options(const Args& a) {
   return o;
 }
 
-nlohmann::json meta_of(const io::Sequence& s, const io::OracleOptions& o) {
-  const io::OracleNoise& n = o.noise;
+nlohmann::json meta_of(const io::Sequence& s, const oracle::OracleOptions& o) {
+  const oracle::OracleNoise& n = o.noise;
   return {
       {"source", "odam oracle"},  {"sequence", s.name()},     {"min_pixels", o.min_pixels},      {"seed", n.seed},
       {"amodal", o.amodal},
@@ -72,12 +72,12 @@ int cmd_oracle(const std::vector<std::string>& argv) {
   }
   if (a.positional.size() != 1) throw std::invalid_argument("expected one sequence directory SEQ (see --help)");
   if (!a.has("out")) throw std::invalid_argument("--out dets.json is required");
-  const io::OracleOptions options = oracle_options(a);
+  const oracle::OracleOptions options = oracle_options(a);
   const io::Sequence sequence(a.positional.front(), sequence_options(a));
   std::printf("%s\n", describe(sequence).c_str());
 
-  io::OracleStats stats;
-  const io::DetectionsFile dets = io::oracle_detections(sequence, options, &stats);
+  oracle::OracleStats stats;
+  const io::DetectionsFile dets = oracle::oracle_detections(sequence, options, &stats);
   io::write_detections(a.get("out"), dets, meta_of(sequence, options));
   std::printf(
       "%zu detections in %zu frames: %zu dropped, %zu class flips, %zu spurious; %zu instance views under %u px\n",

@@ -12,7 +12,9 @@
 #include "host/detector/output_files.h"
 #include "host/detector/preprocess.h"
 #include "host/io/checkpoint.h"
+#include "host/io/image.h"
 #include "host/io/image_header.h"
+#include "host/io/json_file.h"
 #include "runtime/device.h"
 #include "tools/odam/cli.h"
 
@@ -62,7 +64,7 @@ int cmd_profile(const std::vector<std::string>& argv) {
   const int repeat = int(a.get_positive("repeat", 3));
 
   io::read_image_header(a.get("image"));  // a huge declared size is refused before decoding
-  const detector::RgbImage image = detector::load_rgb(a.get("image"));
+  const io::RgbImage image = io::load_rgb(a.get("image"));
   const io::Checkpoint ckpt = io::read_checkpoint(a.get("weights"));
   const detector::CheckpointMeta meta = detector::read_meta(ckpt);  // the default input size
   const uint32_t short_side = uint32_t(a.get_int_in("short-side", int(meta.short_side), 1, kMaxDetectorInputSide));
@@ -124,7 +126,7 @@ int cmd_profile(const std::vector<std::string>& argv) {
   if (a.has("trace")) {
     std::vector<rt::DispatchTiming> mean = timings;
     for (size_t j = 0; j < mean.size(); ++j) mean[j].gpu_ms = gpu[j];
-    detector::write_json_file(a.get("trace"), chrome_trace(mean));
+    io::write_json_file(a.get("trace"), chrome_trace(mean));
   }
   return validation_status(dev, "profile");
 }

@@ -9,6 +9,7 @@
 #include "host/eval/assignments_file.h"
 #include "host/eval/association_report.h"
 #include "host/eval/files.h"
+#include "host/eval/map_boxes.h"
 #include "host/eval/table.h"
 #include "host/io/atomic_file.h"
 #include "host/io/detections_file.h"
@@ -26,10 +27,10 @@ namespace {
 // Prints the tables and writes them to `json`.
 void report_scores(const pipeline::SequenceRun& run, std::span<const eval::GroundTruth> gt,
                    const std::filesystem::path& json) {
-  auto pred = pipeline::predictions(run.map.objects, "");
+  auto pred = eval::predictions(run.map.objects, "");
   std::vector<eval::GroundTruth> truth(gt.begin(), gt.end());
   eval::reconcile_scenes(pred, truth);
-  const auto scores = pipeline::score_boxes(pred, truth);
+  const auto scores = eval::score_boxes(pred, truth);
   for (const auto& e : scores) std::printf("\n%s", eval::format_table(e, eval::Protocol::Released).c_str());
   eval::write_results(json, scores);
   if (const auto a = pipeline::score_association(run.map.assignments))

@@ -11,7 +11,8 @@
 #include <set>
 
 #include "host/associator/problem.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
+#include "host/mapping/decide.h"
 #include "tests/host/associator/fixtures.h"
 #include "tests/support/vulkan_test.h"
 
@@ -39,7 +40,7 @@ void check(const std::string& config, rt::Tier tier, const std::set<std::string>
     const LogAssignment z = net.run(p.tracks, p.detections);
     const double err = test::log_assignment_error(z, want);
     EXPECT_LE(err, test::kAssociatorTolerance) << config << "/" << name;
-    const std::vector<int> matches = decide_matches(z, cfg.match_threshold);
+    const std::vector<int> matches = mapping::decide_matches(z, cfg.match_threshold);
     EXPECT_EQ(matches, want.at("matches").get<std::vector<int>>()) << config << "/" << name;
     size_t matched = 0;
     for (int t : matches) matched += t >= 0;
@@ -92,15 +93,15 @@ TEST(Associator, RejectsACheckpointThatDoesNotFitTheConfig) {
   try {
     Associator net(dev, ckpt, fewer);
     ADD_FAILURE() << "a checkpoint with 8 GNN layers loaded with a 2-layer config";
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("8 gnn.layers.N layers, the config lists 2"), std::string::npos) << e.what();
   }
   AssociatorConfig narrower;
   narrower.descriptor_dim = 128;
-  EXPECT_THROW((Associator{dev, ckpt, narrower}), rt::Error);
+  EXPECT_THROW((Associator{dev, ckpt, narrower}), Error);
   AssociatorConfig deeper;
   deeper.keypoint_encoder = {256, 256};
-  EXPECT_THROW((Associator{dev, ckpt, deeper}), rt::Error);
+  EXPECT_THROW((Associator{dev, ckpt, deeper}), Error);
 }
 
 TEST(Associator, RejectsEmptyProblems) {
@@ -112,9 +113,9 @@ TEST(Associator, RejectsEmptyProblems) {
   o.fill(0.5f);
   const std::vector<Track> one{{o}}, with_empty{{o}, {}};
   const std::vector<Observation> dets{o};
-  EXPECT_THROW(net.run({}, dets), rt::Error);
-  EXPECT_THROW(net.run(one, {}), rt::Error);
-  EXPECT_THROW(net.run(with_empty, dets), rt::Error);
+  EXPECT_THROW(net.run({}, dets), Error);
+  EXPECT_THROW(net.run(one, {}), Error);
+  EXPECT_THROW(net.run(with_empty, dets), Error);
 }
 
 TEST(AssociatorCollate, KeepsTheFirst30AndPadsWithMinusOne) {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "host/associator/config.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::associator {
 namespace {
@@ -61,7 +61,7 @@ TEST(AssociatorConfig, RejectsBadValues) {
     try {
       parse_config(text, "bad.yaml");
       ADD_FAILURE() << "accepted: " << text;
-    } catch (const rt::Error& e) {
+    } catch (const Error& e) {
       const std::string what = e.what();
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
       EXPECT_NE(what.find("bad.yaml"), std::string::npos) << what;

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "host/backend/fit.h"
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 #include "reference/scenes/backend.h"
 
 namespace odam::backend {
@@ -30,9 +30,9 @@ TEST(Anchor, BoxesMoveTheCentreWhileTheYawStaysTheAverages) {
     const FitResult r = fit_object(uint32_t(cls), c.average, c.views, camera(), &bundled_prior(), anchored());
     ASSERT_TRUE(r.optimised);
     const double miss = (r.shape.center - vec(c.truth.center)).norm();
-    const double iou = eval::iou(r.box, c.truth);
+    const double iou = odam::iou(r.box, c.truth);
     std::printf("%-9s anchored, centre 0.3 m off: centre error %.3f m, IoU %.3f\n",
-                std::string(eval::kClassNames[size_t(cls)]).c_str(), miss, iou);
+                std::string(kClassNames[size_t(cls)]).c_str(), miss, iou);
     EXPECT_EQ(r.shape.yaw(), std::remainder(c.average.yaw_wo, 2 * kPi));
     EXPECT_LT(miss, 0.05);
     EXPECT_GE(iou, 0.85);

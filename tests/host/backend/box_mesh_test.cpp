@@ -31,7 +31,7 @@ TEST(Implicit, OneOnTheAxisTipsAndHomogeneous) {
 TEST(EnclosingBox, EllipsoidAndCuboidHaveTheirAxesBox) {
   for (const double e : {1.0, 0.2, 0.6}) {
     const SuperQuadric q = upright({1, -2, 0.5}, 0.7, {0.4, 0.25, 0.3}, {e, e});
-    const eval::Box3D b = enclosing_box(q);
+    const Box3D b = enclosing_box(q);
     EXPECT_NEAR(b.size[0], 0.8, 1e-6);
     EXPECT_NEAR(b.size[1], 0.5, 1e-6);
     EXPECT_NEAR(b.size[2], 0.6, 1e-6);
@@ -48,7 +48,7 @@ TEST(EnclosingBox, PinchedSectionTurnsTheBoxByFortyFiveDegrees) {
   // the square turned by 45 degrees has side 2 a 2^(1/5) / sqrt 2 = 1.62 a, well under 2 a.
   const double a = 0.3, side = 2 * a * std::pow(2.0, 0.2) / std::sqrt(2.0);
   const SuperQuadric q = upright({0, 0, 1}, 0.2, {a, a, 0.5}, {0.5, 1.6});
-  const eval::Box3D b = enclosing_box(q);
+  const Box3D b = enclosing_box(q);
   EXPECT_NEAR(b.size[0], side, 1e-4 * side);
   EXPECT_NEAR(b.size[1], side, 1e-4 * side);
   EXPECT_NEAR(b.size[2], 1.0, 1e-9);
@@ -61,7 +61,7 @@ TEST(EnclosingBox, YawHintPicksAmongTheFourEquivalentBoxes) {
   for (const double x : {-1.0, 1.0})
     for (const double y : {-0.5, 0.5})
       for (const double z : {0.0, 2.0}) p.emplace_back(x, y, z);
-  const eval::Box3D b = enclosing_box(p, 1.5);
+  const Box3D b = enclosing_box(p, 1.5);
   EXPECT_NEAR(angle_diff(b.yaw, kPi / 2), 0, 1e-9);
   EXPECT_NEAR(b.size[0], 1, 1e-9);
   EXPECT_NEAR(b.size[1], 2, 1e-9);
@@ -81,7 +81,7 @@ TEST(EnclosingBox, TiltedObjectSpansItsRotatedExtent) {
   // An ellipsoid (e = 1) turned by 90 degrees about world x: its y and z axes swap places.
   SuperQuadric q = upright({0, 0, 1}, 0, {0.4, 0.25, 0.1}, {1, 1});
   q.rotation = {kPi / 2, 0, 0};
-  const eval::Box3D b = enclosing_box(q);
+  const Box3D b = enclosing_box(q);
   EXPECT_NEAR(b.size[0], 0.8, 1e-6);
   EXPECT_NEAR(b.size[1], 0.2, 1e-3);
   EXPECT_NEAR(b.size[2], 0.5, 1e-6);

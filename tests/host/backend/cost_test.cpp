@@ -11,7 +11,7 @@
 
 #include "host/backend/box_cost.h"
 #include "host/backend/prior_cost.h"
-#include "host/backend/sampling.h"
+#include "host/core/sampling.h"
 
 namespace odam::backend {
 namespace {

@@ -13,7 +13,7 @@ namespace {
 
 using namespace test;
 
-const eval::Box3D kChair{{0.4, -0.2, 0.45}, {0.55, 0.5, 0.9}, 0.4};
+const Box3D kChair{{0.4, -0.2, 0.45}, {0.55, 0.5, 0.9}, 0.4};
 
 bool finite(const FitResult& r) {
   bool ok = r.shape.center.allFinite() && r.shape.rotation.allFinite() && r.shape.axes.allFinite() &&

@@ -8,9 +8,9 @@
 #include "host/backend/map_file.h"
 #include "host/backend/observations_file.h"
 #include "host/backend/ply_file.h"
-#include "host/eval/class_colors.h"
+#include "host/core/class_colors.h"
 #include "host/eval/files.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/support/scratch_dir.h"
 
 namespace odam::backend {
@@ -63,8 +63,8 @@ TEST_F(BackendFiles, MapJsonReadsBackThroughTheEvaluation) {
 
 TEST_F(BackendFiles, PlyHeaderCountsAndBothEncodingsAgree) {
   const auto objects = two_objects();
-  write_ply(dir() / "a.ply", objects, PlyEncoding::Ascii);
-  write_ply(dir() / "b.ply", objects, PlyEncoding::Binary);
+  write_ply(dir() / "a.ply", objects, io::PlyEncoding::Ascii);
+  write_ply(dir() / "b.ply", objects, io::PlyEncoding::Binary);
   const std::string ascii = read("a.ply"), binary = read("b.ply");
   // 24 rings x 48 segments: 23 x 48 + 2 vertices and 2 x 48 + 22 x 2 x 48 triangles per mesh.
   const size_t v = 2 * (23 * 48 + 2), f = 2 * (2 * 48 + 22 * 2 * 48);
@@ -81,7 +81,7 @@ TEST_F(BackendFiles, PlyHeaderCountsAndBothEncodingsAgree) {
   EXPECT_NEAR(x, 1, 1e-5);
   EXPECT_NEAR(y, 2, 1e-5);
   EXPECT_NEAR(z, 0.0, 1e-5);
-  EXPECT_EQ((std::array<uint8_t, 3>{uint8_t(r), uint8_t(g), uint8_t(b)}), eval::class_color(5));
+  EXPECT_EQ((std::array<uint8_t, 3>{uint8_t(r), uint8_t(g), uint8_t(b)}), odam::class_color(5));
   EXPECT_EQ(id, 0u);
   float xyz[3];
   std::memcpy(xyz, binary.data() + body, sizeof xyz);
@@ -98,7 +98,7 @@ TEST_F(BackendFiles, ObservationsFileErrorsNameTheKey) {
     try {
       read_fit_input(path);
       ADD_FAILURE() << "no error for " << body;
-    } catch (const rt::Error& e) {
+    } catch (const Error& e) {
       EXPECT_EQ(std::string(e.what()), path.string() + ": " + message);
     }
   };

@@ -37,8 +37,8 @@ TEST_F(FitCli, RecoversTheObjectsAndWritesThePly) {
   EXPECT_EQ(t["n_views"], 30);
   EXPECT_EQ(t["optimised"], true);
   const auto& b = t["box"];
-  const eval::Box3D box{b["center"].get<std::array<double, 3>>(), b["size"].get<std::array<double, 3>>(), b["yaw"].get<double>()};
-  EXPECT_GT(eval::iou(box, table.truth), 0.9);
+  const Box3D box{b["center"].get<std::array<double, 3>>(), b["size"].get<std::array<double, 3>>(), b["yaw"].get<double>()};
+  EXPECT_GT(odam::iou(box, table.truth), 0.9);
   EXPECT_EQ(t["observations"].size(), 30u);
   EXPECT_EQ(t["observations"][29], 29);
   const auto& c = map["objects"][1];

@@ -4,7 +4,7 @@
 
 #include "host/backend/map_file.h"
 #include "host/backend/map_reader.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/support/scratch_dir.h"
 
 namespace odam::backend {
@@ -75,7 +75,7 @@ TEST_F(MapReader, MalformedFilesNameTheFileAndTheKey) {
     try {
       read_map(dir() / "m.json");
       ADD_FAILURE() << c.text;
-    } catch (const rt::Error& e) {
+    } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
   }

@@ -50,16 +50,16 @@ TEST(MergeRules, AverageLinkageAtTheThreshold) {
   // Unit boxes along x: IoU(0, 0.9) = 0.1/1.9, distance 0.947 < 0.95: merged; at 0.95 apart the
   // IoU is 0.05/1.95, distance 0.974: not. Incompatible classes never merge, however close.
   auto track = [](uint32_t id, uint32_t cls) { return mapping::MapTrack{id, {obs(id, cls)}}; };
-  auto box = [](double x) { return eval::Box3D{{x, 0, 0}, {1, 1, 1}, 0}; };
+  auto box = [](double x) { return Box3D{{x, 0, 0}, {1, 1, 1}, 0}; };
   const std::vector<mapping::MapTrack> tracks{track(0, 5), track(1, 5), track(2, 5), track(3, 1)};
-  const std::vector<eval::Box3D> boxes{box(0), box(0.9), box(5), box(5)};
+  const std::vector<Box3D> boxes{box(0), box(0.9), box(5), box(5)};
   EXPECT_EQ(merge_groups(tracks, boxes), (std::vector<std::vector<size_t>>{{0, 1}, {2}, {3}}));
-  const std::vector<eval::Box3D> apart{box(0), box(0.95), box(5), box(5)};
+  const std::vector<Box3D> apart{box(0), box(0.95), box(5), box(5)};
   EXPECT_EQ(merge_groups(tracks, apart), (std::vector<std::vector<size_t>>{{0}, {1}, {2}, {3}}));
 }
 
 struct Scene {
-  eval::Box3D chair_a, chair_b;
+  Box3D chair_a, chair_b;
   std::vector<mapping::MapTrack> tracks;  // chair A split in two, then chair B
   FramePoses poses;
 };
@@ -73,7 +73,7 @@ Scene two_chairs() {
   const auto poses = scan({0, 0, 0.45}, 90, -0.6, 1.6, 71);
   for (size_t f = 0; f < poses.size(); ++f) s.poses.set(uint32_t(f), poses[f]);
   const ClassObject& c = kClassObjects[5];
-  auto views = [&](const eval::Box3D& b) {
+  auto views = [&](const Box3D& b) {
     return views_of(implicit_surface_points(vec(b.center), b.yaw, vec(b.size) / 2, c.e1, c.e2), poses, camera());
   };
   const std::vector<View> a = views(s.chair_a), b = views(s.chair_b);
@@ -87,12 +87,12 @@ Scene two_chairs() {
 TEST(Merge, SplitTracksMergeDistinctChairsDoNot) {
   const Scene s = two_chairs();
   const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
-  std::vector<eval::Box3D> boxes;
+  std::vector<Box3D> boxes;
   for (const mapping::MapTrack& t : s.tracks)
     boxes.push_back(fit_object(5, mapping::estimate(t), track_views(t, s.poses), camera(), &prior, {}).box);
-  EXPECT_GT(eval::iou(boxes[0], s.chair_a), 0.8);
-  EXPECT_GT(eval::iou(boxes[1], s.chair_a), 0.8);
-  EXPECT_GT(eval::iou(boxes[2], s.chair_b), 0.8);
+  EXPECT_GT(odam::iou(boxes[0], s.chair_a), 0.8);
+  EXPECT_GT(odam::iou(boxes[1], s.chair_a), 0.8);
+  EXPECT_GT(odam::iou(boxes[2], s.chair_b), 0.8);
   EXPECT_EQ(merge_groups(s.tracks, boxes), (std::vector<std::vector<size_t>>{{0, 1}, {2}}));
 }
 
@@ -116,9 +116,9 @@ TEST(Merge, SequenceEndFitsMergesAndRefits) {
   EXPECT_EQ(map[0].frames.size(), 90u);
   EXPECT_EQ(map[0].fit.usable_views, 90);
   EXPECT_EQ(map[0].class_id, 5u);
-  EXPECT_GT(eval::iou(map[0].fit.box, s.chair_a), 0.9);
+  EXPECT_GT(odam::iou(map[0].fit.box, s.chair_a), 0.9);
   EXPECT_EQ(map[1].tracks, (std::vector<uint32_t>{2}));
-  EXPECT_GT(eval::iou(map[1].fit.box, s.chair_b), 0.9);
+  EXPECT_GT(odam::iou(map[1].fit.box, s.chair_b), 0.9);
   EXPECT_NEAR(map[1].score, 0.9, 1e-12);
 }
 

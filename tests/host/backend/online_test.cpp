@@ -36,9 +36,9 @@ TEST(OnlineFitter, RefitsEveryFiftyObservationsAndImprovesTheEstimate) {
   EXPECT_EQ(refit_frames, (std::vector<size_t>{49, 99}));  // at 50 and 100 observations
   ASSERT_NE(online.fitted(0), nullptr);
 
-  const double mean_iou = eval::iou(mapping::to_box(mapping::estimate(store.tracks()[0])), chair.truth);
+  const double mean_iou = odam::iou(mapping::to_box(mapping::estimate(store.tracks()[0])), chair.truth);
   const mapping::TrackEstimate fitted = online.estimate(0);
-  const double fitted_iou = eval::iou(online.fitted(0)->box, chair.truth);
+  const double fitted_iou = odam::iou(online.fitted(0)->box, chair.truth);
   std::printf("online estimate after 100 observations: IoU %.3f (detector mean %.3f)\n", fitted_iou, mean_iou);
   EXPECT_GT(fitted_iou, 0.8);
   EXPECT_GT(fitted_iou, mean_iou + 0.3);

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "host/backend/fit.h"
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 #include "reference/scenes/backend.h"
 
 namespace odam::backend {
@@ -20,10 +20,10 @@ using namespace test;
 double fit_iou(int class_id, const Simulated& c, const FitOptions& o) {
   const FitResult r = fit_object(uint32_t(class_id), c.average, c.views, camera(), &bundled_prior(), o);
   EXPECT_TRUE(r.optimised);
-  return eval::iou(r.box, c.truth);
+  return odam::iou(r.box, c.truth);
 }
 
-std::string class_name(int c) { return std::string(eval::kClassNames[size_t(c)]); }
+std::string class_name(int c) { return std::string(kClassNames[size_t(c)]); }
 
 class Recovery : public ::testing::TestWithParam<int> {};
 
@@ -32,7 +32,7 @@ TEST_P(Recovery, ExactBoxes) {
   const Simulated c = simulate_class(cls, 20 + 5 * cls, 11 + uint32_t(cls));  // 20 to 55 views
   const double iou = fit_iou(cls, c, {});
   std::printf("%-9s exact boxes, %zu views: IoU %.3f (start %.3f)\n", class_name(cls).c_str(), c.views.size(), iou,
-              eval::iou(mapping::to_box(c.average), c.truth));
+              odam::iou(mapping::to_box(c.average), c.truth));
   EXPECT_GE(iou, 0.9);
 }
 

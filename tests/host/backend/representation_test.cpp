@@ -13,21 +13,21 @@ namespace {
 using namespace test;
 
 double fit_iou(uint32_t class_id, const std::vector<View>& views, const mapping::TrackEstimate& average,
-               Representation r, const eval::Box3D* truth, double cylinder_radius = 0, double cylinder_height = 0) {
+               Representation r, const Box3D* truth, double cylinder_radius = 0, double cylinder_height = 0) {
   FitOptions o;
   o.representation = r;
   const FitResult fit = fit_object(class_id, average, views, camera(), &bundled_prior(), o);
   EXPECT_TRUE(fit.optimised);
-  if (truth) return eval::iou(fit.box, *truth);
+  if (truth) return odam::iou(fit.box, *truth);
   // A cylinder has no yaw: its true box is the 2r x 2r x h box at whatever yaw the fit's box has.
-  const eval::Box3D cylinder{fit.box.center, {2 * cylinder_radius, 2 * cylinder_radius, cylinder_height}, fit.box.yaw};
-  eval::Box3D centred = cylinder;
+  const Box3D cylinder{fit.box.center, {2 * cylinder_radius, 2 * cylinder_radius, cylinder_height}, fit.box.yaw};
+  Box3D centred = cylinder;
   centred.center = {0.2, 0.5, cylinder_height / 2};
-  return eval::iou(fit.box, centred);
+  return odam::iou(fit.box, centred);
 }
 
 TEST(Representations, BoxShapedObjectsFavourCuboidAndSuperQuadric) {
-  const eval::Box3D cabinet{{0.4, -0.2, 0.5}, {0.5, 1.0, 1.0}, 0.3};
+  const Box3D cabinet{{0.4, -0.2, 0.5}, {0.5, 1.0, 1.0}, 0.3};
   const std::vector<View> views = views_of(box_points(cabinet), scan(vec(cabinet.center), 40, 0.2, 2.6, 5), camera());
   const mapping::TrackEstimate average = perturbed(cabinet, 0.2, 0.3, kPi / 6);
   const double sq = fit_iou(6, views, average, Representation::SuperQuadric, &cabinet);
@@ -42,7 +42,7 @@ TEST(Representations, CylindricalBinFavoursSuperQuadric) {
   const double radius = 0.18, height = 0.5;
   const Eigen::Vector3d center(0.2, 0.5, height / 2);
   const std::vector<View> views = views_of(cylinder_points(center, radius, height), scan(center, 40, 1.0, 2.6, 6), camera());
-  const eval::Box3D truth{{center.x(), center.y(), center.z()}, {2 * radius, 2 * radius, height}, 0.0};
+  const Box3D truth{{center.x(), center.y(), center.z()}, {2 * radius, 2 * radius, height}, 0.0};
   const mapping::TrackEstimate average = perturbed(truth, 0.2, 0.3, kPi / 6);
   const double sq = fit_iou(3, views, average, Representation::SuperQuadric, nullptr, radius, height);
   const double cuboid = fit_iou(3, views, average, Representation::Cuboid, nullptr, radius, height);

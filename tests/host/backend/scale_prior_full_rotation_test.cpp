@@ -7,7 +7,7 @@
 #include "host/backend/fit.h"
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "reference/scenes/backend.h"
 #include "tests/support/scratch_dir.h"
 
@@ -34,12 +34,12 @@ TEST_F(ScalePriorFile, MalformedEntriesNameTheKey) {
   try {
     read_scale_prior(path);
     FAIL();
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
               path.string() + ": classes.chair.inverse_covariance: expected a symmetric positive definite 3x3 matrix");
   }
   const auto other = write("other.json", R"({"format": "odam-scale-prior/2", "classes": {}})");
-  EXPECT_THROW(read_scale_prior(other), rt::Error);
+  EXPECT_THROW(read_scale_prior(other), Error);
 }
 
 TEST(FullRotation, RecoversATilt) {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/host/detector/tiny_checkpoint.h"
 
 namespace odam::detector {
@@ -12,7 +12,7 @@ std::string error_of(const test::TinyCheckpoint& t, const std::string& name) {
   const auto path = t.write(name);
   try {
     infer_architecture(io::read_checkpoint(path));
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "(no error)";

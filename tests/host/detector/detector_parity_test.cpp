@@ -7,6 +7,7 @@
 #include "host/detector/architecture.h"
 #include "host/detector/detector.h"
 #include "host/detector/preprocess.h"
+#include "host/io/image.h"
 #include "tests/host/detector/parity.h"
 #include "tests/support/vulkan_test.h"
 
@@ -25,7 +26,7 @@ size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions op
 
   rt::Device& dev = test::test_device(tier);
   const uint64_t messages = dev.validation_messages();
-  const RgbImage image = load_rgb(dir / "image.png");
+  const io::RgbImage image = io::load_rgb(dir / "image.png");
   const NetworkInput input = preprocess(image, std::min(image.height, image.width));
   EXPECT_EQ(input.height, ref.at("height").get<uint32_t>());
   EXPECT_EQ(input.width, ref.at("width").get<uint32_t>());
@@ -64,7 +65,7 @@ TEST(DetectorParity, TinyReRecordsWhenTheSizeChanges) {
   const auto dir = test::detector_fixture("tiny");
   ASSERT_FALSE(dir.empty()) << "ODAM_DETECTOR_FIXTURES is not set (ctest sets it)";
   const RawOutputs want = raw_from_json(test::read_json(dir / "raw.json"), "raw.json");
-  const NetworkInput input = preprocess(load_rgb(dir / "image.png"), 96);
+  const NetworkInput input = preprocess(io::load_rgb(dir / "image.png"), 96);
   Detector det(test::test_device(rt::Tier::CpuDriver), io::read_checkpoint(dir / "detector.pth"));
   const std::vector<float> other(64 * 80 * 4, 0.25f);
   det.run(other, 64, 80);
@@ -78,7 +79,7 @@ void check_fp16_weights(const std::string& config, rt::Tier tier) {
   const auto dir = test::detector_fixture(config);
   ASSERT_FALSE(dir.empty()) << "ODAM_DETECTOR_FIXTURES is not set (ctest sets it)";
   const RawOutputs want = raw_from_json(test::read_json(dir / "raw.json"), "raw.json");
-  const RgbImage image = load_rgb(dir / "image.png");
+  const io::RgbImage image = io::load_rgb(dir / "image.png");
   const NetworkInput input = preprocess(image, std::min(image.height, image.width));
   rt::Device& dev = test::test_device(tier);
   if (!dev.fp16_weights()) GTEST_SKIP() << "device cannot read fp16 weights";

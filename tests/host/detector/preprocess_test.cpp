@@ -4,8 +4,9 @@
 
 #include <fstream>
 
-#include "host/detector/intrinsics.h"
-#include "runtime/error.h"
+#include "host/io/image.h"
+#include "host/io/intrinsics.h"
+#include "host/core/error.h"
 
 namespace odam::detector {
 namespace {
@@ -28,7 +29,7 @@ TEST(DetectorPreprocess, ResizeRuleOfDetr) {
 }
 
 TEST(DetectorPreprocess, NormalisesRgbWithTheImagenetStatisticsWithoutResampling) {
-  RgbImage img;
+  io::RgbImage img;
   img.height = 1, img.width = 2;
   img.rgb = {255, 0, 128, 10, 20, 30};
   const NetworkInput in = preprocess(img, 1, 1333);
@@ -43,7 +44,7 @@ TEST(DetectorPreprocess, NormalisesRgbWithTheImagenetStatisticsWithoutResampling
 }
 
 TEST(DetectorPreprocess, ResizesWhenTheSizeDiffers) {
-  RgbImage img;
+  io::RgbImage img;
   img.height = 4, img.width = 8;
   img.rgb.assign(4 * 8 * 3, 100);
   const NetworkInput in = preprocess(img, 2, 1333);
@@ -54,13 +55,13 @@ TEST(DetectorPreprocess, ResizesWhenTheSizeDiffers) {
 
 TEST(DetectorPreprocess, UnreadableImagesAreOneLineErrors) {
   const auto dir = std::filesystem::temp_directory_path();
-  EXPECT_THROW(load_rgb(dir / "odam_no_such_image.png"), rt::Error);
+  EXPECT_THROW(io::load_rgb(dir / "odam_no_such_image.png"), Error);
   const auto junk = dir / "odam_junk_image.png";
   std::ofstream(junk) << "not a png";
   try {
-    load_rgb(junk);
+    io::load_rgb(junk);
     FAIL() << "decoded junk";
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("odam_junk_image.png"), std::string::npos) << e.what();
   }
 }
@@ -72,21 +73,21 @@ std::filesystem::path write_text(const std::string& name, const std::string& tex
 }
 
 TEST(DetectorIntrinsics, ReadsScannet4x4And3x3) {
-  const auto k4 = read_intrinsics(write_text(
+  const auto k4 = io::read_intrinsics(write_text(
       "odam_k4.txt", "1170.187988 0.000000 647.750000 0.000000\n0.000000 1170.187988 483.750000 0.000000\n"
                      "0.000000 0.000000 1.000000 0.000000\n0.000000 0.000000 0.000000 1.000000\n"));
   EXPECT_DOUBLE_EQ(k4(0, 0), 1170.187988);
   EXPECT_DOUBLE_EQ(k4(0, 2), 647.75);
   EXPECT_DOUBLE_EQ(k4(1, 2), 483.75);
-  const auto k3 = read_intrinsics(write_text("odam_k3.txt", "500 0 320 0 400 240 0 0 1"));
+  const auto k3 = io::read_intrinsics(write_text("odam_k3.txt", "500 0 320 0 400 240 0 0 1"));
   EXPECT_DOUBLE_EQ(k3(1, 1), 400);
-  EXPECT_THROW(read_intrinsics(write_text("odam_k_short.txt", "1 2 3")), rt::Error);
-  EXPECT_THROW(read_intrinsics(write_text("odam_k_word.txt", "500 0 320 0 400 x 0 0 1")), rt::Error);
-  EXPECT_THROW(read_intrinsics(write_text("odam_k_bad.txt", "0 0 320 0 400 240 0 0 1")), rt::Error);
+  EXPECT_THROW(io::read_intrinsics(write_text("odam_k_short.txt", "1 2 3")), Error);
+  EXPECT_THROW(io::read_intrinsics(write_text("odam_k_word.txt", "500 0 320 0 400 x 0 0 1")), Error);
+  EXPECT_THROW(io::read_intrinsics(write_text("odam_k_bad.txt", "0 0 320 0 400 240 0 0 1")), Error);
 }
 
 TEST(DetectorIntrinsics, DefaultIsScannetScaledToTheImage) {
-  const auto k = default_intrinsics(648, 484);
+  const auto k = io::default_intrinsics(648, 484);
   EXPECT_NEAR(k(0, 0), 1170.187988 / 2, 1e-9);
   EXPECT_NEAR(k(1, 2), 483.75 / 2, 1e-9);
 }

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::detector {
 namespace {
@@ -43,15 +43,15 @@ TEST(DetectorRawOutputs, BadFilesNameTheKey) {
   try {
     raw_from_json(j, "r.json");
     FAIL();
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "r.json: key 'pred_size' is missing");
   }
   j = raw_to_json(sample());
   j["pred_angle"][1].push_back(3.0);
-  EXPECT_THROW(raw_from_json(j, "r.json"), rt::Error);
+  EXPECT_THROW(raw_from_json(j, "r.json"), Error);
   j = raw_to_json(sample());
   j["pred_depth"][0][0] = "deep";
-  EXPECT_THROW(raw_from_json(j, "r.json"), rt::Error);
+  EXPECT_THROW(raw_from_json(j, "r.json"), Error);
 }
 
 }  // namespace

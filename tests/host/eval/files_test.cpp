@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/support/scratch_dir.h"
 
 namespace odam::eval {
@@ -22,7 +22,7 @@ class EvalFiles : public test::ScratchDirTest {
   std::string error_of(F f) {
     try {
       f();
-    } catch (const rt::Error& e) {
+    } catch (const Error& e) {
       return e.what();
     }
     return "(no error)";

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::eval {
 namespace {
@@ -191,7 +191,7 @@ TEST(Protocol, ASideWithoutScenesCannotJoinSeveral) {
   try {
     reconcile_scenes(p, gt);
     FAIL() << "expected an error";
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     EXPECT_STREQ(e.what(),
                  "2 scenes in the ground truth but the predictions name none: give each a \"scene\" or set meta.scene");
   }

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/support/scratch_dir.h"
 
 namespace odam::io {
@@ -32,7 +32,7 @@ TEST_F(Assets, EnvironmentOverridesAndMissingNamesTheFolders) {
   try {
     asset_path("scale_prior.json");
     FAIL() << "expected an error";
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(dir().string()), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("ODAM_ASSETS"), std::string::npos) << e.what();
   }

@@ -15,17 +15,17 @@
 
 #include "host/io/file.h"
 #include "host/io/zip_archive.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 
 namespace odam::test {
 
 using Bytes = std::vector<std::uint8_t>;
 
-// The message of the rt::Error that f throws, or "(no error)".
+// The message of the Error that f throws, or "(no error)".
 inline std::string error_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "(no error)";

@@ -6,7 +6,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/host/io/builders.h"
 
 namespace odam::test {
@@ -330,7 +330,7 @@ TEST(Checkpoint, SafetensorsDeepNestingIsRefused) {
   EXPECT_NE(error_reading(shallow).find("key 'w': shape [[[["), std::string::npos);
 }
 
-// Every prefix and every byte flip of the real files reads or fails with rt::Error; so does
+// Every prefix and every byte flip of the real files reads or fails with Error; so does
 // every byte flip of a torch pickle repacked with a valid CRC, which reaches the checks on
 // storages, offsets, sizes and strides.
 TEST(Checkpoint, EveryTruncationAndByteFlipFailsCleanly) {
@@ -339,7 +339,7 @@ TEST(Checkpoint, EveryTruncationAndByteFlipFailsCleanly) {
   const auto read = [&](const std::string& name, const Bytes& bytes) {
     try {
       read_checkpoint(scratch.write(name, bytes));
-    } catch (const rt::Error&) {
+    } catch (const Error&) {
     }
   };
   for (const char* name : {"plain.pth", "tensors.safetensors"}) {

@@ -19,8 +19,8 @@ using test::error_of;
 
 class DetectionsFiles : public test::ScratchDirTest {};
 
-detector::Detection detection(uint32_t class_id, double score, std::array<double, 4> box) {
-  detector::Detection d;
+Detection detection(uint32_t class_id, double score, std::array<double, 4> box) {
+  Detection d;
   d.class_id = class_id;
   d.score = score;
   d.box = box;
@@ -32,16 +32,16 @@ TEST_F(DetectionsFiles, WriteThenReadGivesTheSameValues) {
   f.width = 1296;
   f.height = 968;
   f.has_3d = f.has_instances = true;
-  detector::Detection a = detection(5, 1.0 / 3, {10.25, 20.5, 300.125, 400.0625});
+  Detection a = detection(5, 1.0 / 3, {10.25, 20.5, 300.125, 400.0625});
   a.center = {0.1, -0.2, 2.0 / 3};
   a.size = {0.55, 0.6, 0.9};
   a.yaw = 1e-17;
-  detector::Detection b = detection(12, 0.7, {0, 0, 1296, 968});
+  Detection b = detection(12, 0.7, {0, 0, 1296, 968});
   b.query = 1;
   b.center = {1, 2, 3};
   b.size = {1, 1, 1};
   b.yaw = 3.1;
-  f.frames.push_back({7, {a, b}, {4, eval::kNoInstance}});
+  f.frames.push_back({7, {a, b}, {4, kNoInstance}});
   f.frames.push_back({9, {}, {}});
   write_detections(dir() / "dets.json", f, {{"source", "test"}});
 
@@ -55,8 +55,8 @@ TEST_F(DetectionsFiles, WriteThenReadGivesTheSameValues) {
   EXPECT_EQ(f7.frame, 7u);
   ASSERT_EQ(f7.detections.size(), 2u);
   for (size_t i = 0; i < 2; ++i) {
-    const detector::Detection& want = f.frames[0].detections[i];
-    const detector::Detection& got = f7.detections[i];
+    const Detection& want = f.frames[0].detections[i];
+    const Detection& got = f7.detections[i];
     EXPECT_EQ(got.query, i);
     EXPECT_EQ(got.class_id, want.class_id);
     EXPECT_EQ(got.score, want.score);  // shortest round-trip digits: exact
@@ -66,7 +66,7 @@ TEST_F(DetectionsFiles, WriteThenReadGivesTheSameValues) {
     EXPECT_EQ(got.yaw, want.yaw);
     EXPECT_EQ(got.depth, want.center[2]);
   }
-  EXPECT_EQ(f7.instances, (std::vector<int>{4, eval::kNoInstance}));
+  EXPECT_EQ(f7.instances, (std::vector<int>{4, kNoInstance}));
   EXPECT_TRUE(r.frames[1].detections.empty());
   EXPECT_EQ(r.find(9), &r.frames[1]);
   EXPECT_EQ(r.find(8), nullptr);
@@ -90,7 +90,7 @@ TEST_F(DetectionsFiles, ReadsAHandWrittenFileWithout3dOrInstances) {
   EXPECT_EQ(r.frames[0].detections[0].class_id, 7u);
   EXPECT_EQ(r.frames[0].detections[1].class_id, 15u);
   EXPECT_EQ(r.frames[0].detections[1].query, 1u);
-  EXPECT_EQ(r.frames[0].instances, (std::vector<int>{eval::kNoInstance, eval::kNoInstance}));
+  EXPECT_EQ(r.frames[0].instances, (std::vector<int>{kNoInstance, kNoInstance}));
   EXPECT_EQ(r.frames[1].detections[0].class_id, 4u);
   EXPECT_EQ(r.frames[1].detections[0].box, (std::array<double, 4>{1, 2, 3, 4}));
   EXPECT_EQ(r.frames[1].detections[0].center, (std::array<double, 3>{0, 0, 0}));

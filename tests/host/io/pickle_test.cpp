@@ -6,7 +6,7 @@
 #include <functional>
 
 #include "host/io/zip_archive.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/host/io/builders.h"
 
 namespace odam::test {
@@ -17,7 +17,7 @@ namespace pickle = io::pickle;
 std::string error_of(const Bytes& bytes) {
   try {
     pickle::load(bytes, "t.pkl");
-  } catch (const rt::Error& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "(no error)";
@@ -210,7 +210,7 @@ TEST(Pickle, RejectsRecursionAndDeepNesting) {
   EXPECT_NE(e.find("values nest deeper than 200 levels"), std::string::npos) << e;
 }
 
-// Every prefix and every byte flip of a real torch pickle loads or fails with rt::Error.
+// Every prefix and every byte flip of a real torch pickle loads or fails with Error.
 TEST(Pickle, EveryTruncationAndByteFlipOfATorchPickleFailsCleanly) {
   ODAM_REQUIRE_IO_FIXTURES();
   const auto zip = io::ZipArchive::open(io_fixtures() / "full.pth");
@@ -220,7 +220,7 @@ TEST(Pickle, EveryTruncationAndByteFlipOfATorchPickleFailsCleanly) {
   auto load = [](const Bytes& bytes) {
     try {
       pickle::load(bytes, "fuzz.pkl");
-    } catch (const rt::Error&) {
+    } catch (const Error&) {
     }
   };
   for (std::size_t n = 0; n < original.size(); ++n) load(Bytes(original.begin(), original.begin() + n));

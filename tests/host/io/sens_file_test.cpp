@@ -9,7 +9,7 @@
 #include "host/io/file.h"
 #include "host/io/matrix_text.h"
 #include "host/io/sens_file.h"
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/support/scratch_dir.h"
 
 namespace odam::io {
@@ -68,7 +68,7 @@ TEST_F(SensFileTest, BrokenFilesNameTheFileAndWhatIsWrong) {
     try {
       SensFile{c.file};
       ADD_FAILURE() << c.file;
-    } catch (const rt::Error& e) {
+    } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
   }

@@ -1,5 +1,6 @@
 // The ScanNet-layout sequence reader: frame order, pose skipping and frame selection, the axis
 // alignment, images, and one-line errors naming the file and line.
+#include "host/io/image.h"
 #include "host/io/sequence.h"
 
 #include <gtest/gtest.h>
@@ -120,7 +121,7 @@ TEST_F(SequenceReader, LoadsRgbInRgbOrderAndInstanceIds) {
   s.instances("1", ids);
   s.text("gt/objects.json", R"({"objects": []})");
   const Sequence seq(s.dir());
-  const detector::RgbImage rgb = seq.load_rgb(0);
+  const io::RgbImage rgb = seq.load_rgb(0);
   ASSERT_EQ(rgb.rgb.size(), 64u * 48 * 3);
   EXPECT_EQ(rgb.rgb[0], 30);
   EXPECT_EQ(rgb.rgb[1], 20);

@@ -4,7 +4,7 @@
 
 #include <functional>
 
-#include "runtime/error.h"
+#include "host/core/error.h"
 #include "tests/host/io/builders.h"
 
 namespace odam::test {
@@ -105,7 +105,7 @@ TEST(ZipArchive, RejectsInconsistentDirectories) {
 }
 
 // Every prefix and every single-byte corruption of a real archive either parses or fails with
-// rt::Error: no read strays outside the buffer (run under ASan to see it), nothing else throws.
+// Error: no read strays outside the buffer (run under ASan to see it), nothing else throws.
 TEST(ZipArchive, EveryTruncationAndByteFlipFailsCleanly) {
   ODAM_REQUIRE_IO_FIXTURES();
   const Bytes original = io::read_file(io_fixtures() / "plain.pth");
@@ -113,7 +113,7 @@ TEST(ZipArchive, EveryTruncationAndByteFlipFailsCleanly) {
     try {
       const ZipArchive zip(bytes, "fuzz.zip");
       for (const auto& e : zip.entries()) zip.read(e);
-    } catch (const rt::Error&) {
+    } catch (const Error&) {
     }
   };
   for (std::size_t n = 0; n < original.size(); ++n) parse_all(Bytes(original.begin(), original.begin() + n));

@@ -58,7 +58,7 @@ TEST(Decide, HungarianIsGlobal) {
 }
 
 TEST(Decide, TopDetections) {
-  std::vector<detector::Detection> dets(35);
+  std::vector<Detection> dets(35);
   for (size_t i = 0; i < dets.size(); ++i) dets[i].score = double((i * 8) % 35) / 35;
   const std::vector<size_t> top = top_detections(dets);
   ASSERT_EQ(top.size(), kMaxDetections);

@@ -3,6 +3,7 @@
 // scenes, reference/scenes/look_at.h), and a 640x480 pinhole.
 #include <numbers>
 
+#include "host/core/camera.h"
 #include "host/mapping/tracks.h"
 #include "reference/scenes/look_at.h"
 

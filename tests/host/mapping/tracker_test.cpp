@@ -1,5 +1,6 @@
 // The tracker on a simulated sequence (IoU baseline, compared with the ground-truth identities),
 // through the GNN callback, and by ground-truth instance.
+#include "host/core/camera.h"
 #include "host/mapping/tracker.h"
 
 #include <gtest/gtest.h>
@@ -31,13 +32,13 @@ struct GtObject {
 
 // The detection of a ground-truth object, if all its corners are in front of the camera and
 // its centre projects into the image; noise on centre, size and yaw in the camera frame.
-std::optional<detector::Detection> observe(const GtObject& g, const Eigen::Matrix4d& t_wc, const CameraModel& cam,
+std::optional<Detection> observe(const GtObject& g, const Eigen::Matrix4d& t_wc, const CameraModel& cam,
                                            std::mt19937& rng) {
   std::normal_distribution<double> n(0, 1);
   const Eigen::Matrix3d r_cw = t_wc.block<3, 3>(0, 0).transpose();
   const Eigen::Vector3d t_cw = -r_cw * t_wc.block<3, 1>(0, 3);
   const Eigen::Matrix3d r_wo = Eigen::AngleAxisd(g.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  detector::Detection d;
+  Detection d;
   d.class_id = g.class_id;
   d.score = 0.7 + 0.2 * std::abs(std::sin(g.center.x()));
   double x1 = 1e9, y1 = 1e9, x2 = -1e9, y2 = -1e9;
@@ -68,8 +69,8 @@ std::optional<detector::Detection> observe(const GtObject& g, const Eigen::Matri
 
 // n detections of one class in a row along x, `spacing` apart at depth 3, scores descending from
 // 0.9 (so the tracker keeps them in input order).
-std::vector<detector::Detection> detections_in_a_row(size_t n, double spacing) {
-  std::vector<detector::Detection> dets(n);
+std::vector<Detection> detections_in_a_row(size_t n, double spacing) {
+  std::vector<Detection> dets(n);
   for (size_t k = 0; k < n; ++k) {
     dets[k].score = 0.9 - 0.1 * double(k);
     dets[k].center = {spacing * double(k), 0, 3};
@@ -97,7 +98,7 @@ TEST(MappingSim, IouTrackerFollowsTheGroundTruthIdentities) {
     const double theta = -kPi / 2 + 1.2 * kPi * f / (kFrames - 1);
     const Eigen::Vector3d eye(3.0 + 3.2 * std::cos(theta), 2.5 + 3.0 * std::sin(theta), 1.5 + 0.1 * std::sin(3 * theta));
     const Eigen::Matrix4d t_wc = look_at(eye, {3.0, 2.5, 0.3});
-    std::vector<detector::Detection> dets;
+    std::vector<Detection> dets;
     std::vector<int> truth;
     for (size_t o = 0; o < objects.size(); ++o) {
       const auto d = observe(objects[o], t_wc, cam, rng);
@@ -110,7 +111,7 @@ TEST(MappingSim, IouTrackerFollowsTheGroundTruthIdentities) {
       truth.push_back(int(o));
     }
     if (f == 20) {  // one spurious detection, 0.8 m in front of the camera, in the air
-      detector::Detection s;
+      Detection s;
       s.class_id = 2;
       s.score = 0.65;
       s.box = {300, 220, 340, 260};
@@ -171,7 +172,7 @@ TEST(MappingSim, GnnCallbackDrivesTheDecisions) {
   Tracker tracker(gnn);
   const CameraModel cam = camera();
   const Eigen::Matrix4d t_wc = look_at({0, -3, 1}, {0, 0, 1});
-  const std::vector<detector::Detection> dets = detections_in_a_row(4, 0.3);
+  const std::vector<Detection> dets = detections_in_a_row(4, 0.3);
   // Frame 0: the first frame with detections starts a track each, no GNN call.
   EXPECT_EQ(tracker.step({0, std::span(dets).first(2), t_wc, cam}), (std::vector<int>{0, 1}));
   EXPECT_EQ(calls, 0u);
@@ -191,8 +192,8 @@ TEST(MappingSim, ByInstanceFollowsTheGivenInstancesWhereverTheBoxesAre) {
   const CameraModel cam = camera();
   const Eigen::Matrix4d t_wc = look_at({0, -3, 1}, {0, 0, 1});
   // 1.5 m apart, so no geometric rule would put two of them in one track: only the instances decide.
-  const std::vector<detector::Detection> dets = detections_in_a_row(4, 1.5);
-  const int none = eval::kNoInstance;
+  const std::vector<Detection> dets = detections_in_a_row(4, 1.5);
+  const int none = kNoInstance;
   // Frame 0: instances 7 and 4 start tracks 0 and 1; the detection of nothing starts track 2.
   const std::vector<int> first{7, 4, none};
   EXPECT_EQ(tracker.step({0, std::span(dets).first(3), t_wc, cam, first}), (std::vector<int>{0, 1, 2}));

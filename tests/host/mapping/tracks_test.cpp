@@ -17,8 +17,8 @@ using test::camera;
 using test::kPi;
 using test::look_at;
 
-detector::Detection detection(std::array<double, 3> center, std::array<double, 3> size, double yaw) {
-  detector::Detection d;
+Detection detection(std::array<double, 3> center, std::array<double, 3> size, double yaw) {
+  Detection d;
   d.class_id = 3;
   d.score = 0.9;
   d.box = {100, 120, 300, 360};
@@ -52,7 +52,7 @@ TEST(Reexpress, RoundTripWorldCameraWorld) {
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(back[a], t_wo[a], 1e-12);
 
     // A detection into the world and the track re-expressed in the same camera: the same values.
-    const detector::Detection det = detection({u(rng) / 3, u(rng) / 3, 2 + u(rng) / 2}, {0.5, 0.6, 0.7}, 1.1);
+    const Detection det = detection({u(rng) / 3, u(rng) / 3, 2 + u(rng) / 2}, {0.5, 0.6, 0.7}, 1.1);
     MapTrack track{0, {to_world(det, t_wc, 5)}};
     const associator::Track rows = reexpress(track, t_wc, camera());
     ASSERT_EQ(rows.size(), 1u);
@@ -112,7 +112,7 @@ TEST(ReleasedConvention, DetectionToWorldUnderHeadingsPitchesAndRoll) {
         const Eigen::Matrix3d r_wc = t_wc.block<3, 3>(0, 0);
         const Eigen::Vector3d t_co = r_wc.transpose() * (centre - eye);
         const double forward_heading = std::atan2(r_wc(1, 2), r_wc(0, 2));
-        detector::Detection det = detection({t_co.x(), t_co.y(), t_co.z()}, dims, yaw_wo - forward_heading);
+        Detection det = detection({t_co.x(), t_co.y(), t_co.z()}, dims, yaw_wo - forward_heading);
         const WorldObservation o = to_world(det, t_wc, 0);
         const Eigen::Vector3d want_t = r_wc * t_co + eye;
         for (int a = 0; a < 3; ++a) EXPECT_NEAR(o.t_wo[a], want_t[a], 1e-12);
@@ -195,7 +195,7 @@ TEST(Reexpress, BoxBehindOrCloseToTheCamera) {
 }
 
 TEST(Reexpress, DetectionObservationAndWindow) {
-  const detector::Detection det = detection({0.1, 0.2, 2}, {0.5, 0.6, 0.7}, 0.4);
+  const Detection det = detection({0.1, 0.2, 2}, {0.5, 0.6, 0.7}, 0.4);
   const associator::Observation o = detection_observation(det, 9, camera());
   EXPECT_EQ(o[0], 9.0f);
   EXPECT_NEAR(o[2], 100.0 / 640, 1e-7);

@@ -9,8 +9,8 @@
 namespace odam::pipeline {
 namespace {
 
-detector::Detection det(std::array<double, 4> box, double score) {
-  detector::Detection d;
+Detection det(std::array<double, 4> box, double score) {
+  Detection d;
   d.box = box;
   d.score = score;
   return d;
@@ -28,8 +28,8 @@ TEST(InstanceLabels, BestOverlapWinsAndEachTruthIsTakenOnce) {
                           {}});
   found.frames.push_back({4, {det({0, 0, 10, 10}, 0.9)}, {}});
   label_instances(found, oracle);
-  EXPECT_EQ(found.frames[0].instances, (std::vector<int>{eval::kNoInstance, 7, 9, eval::kNoInstance}));
-  EXPECT_EQ(found.frames[1].instances, (std::vector<int>{eval::kNoInstance}));
+  EXPECT_EQ(found.frames[0].instances, (std::vector<int>{kNoInstance, 7, 9, kNoInstance}));
+  EXPECT_EQ(found.frames[1].instances, (std::vector<int>{kNoInstance}));
   EXPECT_TRUE(found.has_instances);
 }
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "host/eval/classes.h"
+#include "host/core/classes.h"
 #include "host/synth/furniture.h"
 
 namespace odam::synth {
@@ -17,11 +17,11 @@ namespace {
 
 TEST(Furniture, EveryClassFillsItsBoxExactly) {
   Rng rng(5);
-  for (int c = 0; c < eval::kNumClasses; ++c)
+  for (int c = 0; c < kNumClasses; ++c)
     for (int k = 0; k < 25; ++k) {
       const Eigen::Vector3f size = sample_size(c, rng);
       const Mesh m = build_furniture(c, size, rng.next());
-      ASSERT_GT(m.triangles.size(), 12u) << eval::kClassNames[size_t(c)] << ": several primitives";
+      ASSERT_GT(m.triangles.size(), 12u) << kClassNames[size_t(c)] << ": several primitives";
       Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
       for (const auto& v : m.vertices) {
         lo = lo.cwiseMin(v.position);
@@ -30,8 +30,8 @@ TEST(Furniture, EveryClassFillsItsBoxExactly) {
       const Eigen::Vector3f want_lo(-size.x() / 2, -size.y() / 2, 0), want_hi(size.x() / 2, size.y() / 2, size.z());
       for (int a = 0; a < 3; ++a) {
         // Within 1 mm: the tight box, neither smaller nor larger than the object.
-        EXPECT_NEAR(lo[a], want_lo[a], 1e-3) << eval::kClassNames[size_t(c)] << " axis " << a << " size " << size.transpose();
-        EXPECT_NEAR(hi[a], want_hi[a], 1e-3) << eval::kClassNames[size_t(c)] << " axis " << a << " size " << size.transpose();
+        EXPECT_NEAR(lo[a], want_lo[a], 1e-3) << kClassNames[size_t(c)] << " axis " << a << " size " << size.transpose();
+        EXPECT_NEAR(hi[a], want_hi[a], 1e-3) << kClassNames[size_t(c)] << " axis " << a << " size " << size.transpose();
       }
     }
 }
@@ -47,13 +47,12 @@ TEST(Furniture, SameStyleGivesTheSameMesh) {
 }
 
 TEST(Furniture, SpreadsAreThoseOfTheScalePrior) {
-  // This file is tests/host/synth/furniture_test.cpp; the prior is assets/scale_prior.json.
-  const auto path = std::filesystem::path(__FILE__).parent_path() / "../../../assets/scale_prior.json";
+  const auto path = std::filesystem::path(ODAM_SOURCE_DIR) / "assets" / "scale_prior.json";
   std::ifstream in(path);
   ASSERT_TRUE(in) << path;
   const auto j = nlohmann::json::parse(in);
-  for (int c = 0; c < eval::kNumClasses; ++c) {
-    const auto& sd = j["classes"][std::string(eval::kClassNames[size_t(c)])]["stddev"];
+  for (int c = 0; c < kNumClasses; ++c) {
+    const auto& sd = j["classes"][std::string(kClassNames[size_t(c)])]["stddev"];
     for (int a = 0; a < 3; ++a) EXPECT_FLOAT_EQ(kClassSizeStddev[size_t(c)][a], sd[size_t(a)].get<float>());
   }
 }
@@ -75,7 +74,7 @@ std::pair<double, double> clamped_normal_moments(double m, double s) {
 TEST(Furniture, SizesScatterAroundTheMeanWithTheClassSpread) {
   Rng rng(11);
   const int n = 4000;
-  for (int c = 0; c < eval::kNumClasses; ++c) {
+  for (int c = 0; c < kNumClasses; ++c) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sq = Eigen::Vector3d::Zero();
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector3d s = sample_size(c, rng).cast<double>();
@@ -86,8 +85,8 @@ TEST(Furniture, SizesScatterAroundTheMeanWithTheClassSpread) {
       const double mean = sum[a] / n, sd = std::sqrt(sq[a] / n - mean * mean);
       const auto [m, s] = clamped_normal_moments(kClassMeanSize[size_t(c)][a], kClassSizeStddev[size_t(c)][a]);
       // 4 standard errors of the sample mean; the sample sd of 4000 draws is within 5%.
-      EXPECT_NEAR(mean, m, 4 * s / std::sqrt(n)) << eval::kClassNames[size_t(c)] << " axis " << a;
-      EXPECT_NEAR(sd, s, 0.05 * s) << eval::kClassNames[size_t(c)] << " axis " << a;
+      EXPECT_NEAR(mean, m, 4 * s / std::sqrt(n)) << kClassNames[size_t(c)] << " axis " << a;
+      EXPECT_NEAR(sd, s, 0.05 * s) << kClassNames[size_t(c)] << " axis " << a;
     }
   }
 }

@@ -6,20 +6,20 @@
 #include <cstdio>
 #include <map>
 
-#include "host/eval/box3d.h"
-#include "host/eval/classes.h"
+#include "host/core/box3d.h"
+#include "host/core/classes.h"
 #include "host/synth/layout.h"
 #include "host/synth/random.h"
 
 namespace odam::synth {
 namespace {
 
-eval::Box3D box_of(const PlacedObject& o) {
+Box3D box_of(const PlacedObject& o) {
   return {{o.base.x(), o.base.y(), o.base.z() + o.size.z() / 2.0}, {o.size.x(), o.size.y(), o.size.z()}, o.yaw};
 }
 
 TEST(Layout, RoomsHoldFourToTwelveObjectsThatDoNotCollide) {
-  std::array<int, eval::kNumClasses> count{};
+  std::array<int, kNumClasses> count{};
   int total = 0, sets = 0;
   const int rooms = 100;
   for (int r = 0; r < rooms; ++r) {
@@ -44,25 +44,25 @@ TEST(Layout, RoomsHoldFourToTwelveObjectsThatDoNotCollide) {
       }
       for (size_t j = 0; j < i; ++j) {
         const PlacedObject& p = objs[j];
-        const double overlap = eval::iou(box_of(o), box_of(p));
+        const double overlap = odam::iou(box_of(o), box_of(p));
         const bool stacked = (o.base.z() > 0 && std::abs(o.base.z() - (p.base.z() + p.size.z())) < 1e-6) ||
                              (p.base.z() > 0 && std::abs(p.base.z() - (o.base.z() + o.size.z())) < 1e-6);
         EXPECT_TRUE(overlap == 0 || stacked) << "room " << r << ": objects " << j + 1 << " and " << i + 1 << " collide";
         if (stacked && overlap == 0 && o.base.z() > 0) {
           // It stands on it: its footprint overlaps the support's.
-          EXPECT_GT(eval::footprint_overlap(box_of(o), box_of(p)), 0);
+          EXPECT_GT(odam::footprint_overlap(box_of(o), box_of(p)), 0);
         }
       }
     }
   }
   std::string histogram;
-  for (int c = 0; c < eval::kNumClasses; ++c)
-    histogram += std::string(eval::kClassNames[size_t(c)]) + " " + std::to_string(count[size_t(c)]) + "  ";
+  for (int c = 0; c < kNumClasses; ++c)
+    histogram += std::string(kClassNames[size_t(c)]) + " " + std::to_string(count[size_t(c)]) + "  ";
   std::printf("%d rooms, %d objects: %s\n", rooms, total, histogram.c_str());
   // Balance: every class between 5% and 30% of all objects.
-  for (int c = 0; c < eval::kNumClasses; ++c) {
-    EXPECT_GE(count[size_t(c)], total / 20) << eval::kClassNames[size_t(c)] << ": " << histogram;
-    EXPECT_LE(count[size_t(c)], total * 3 / 10) << eval::kClassNames[size_t(c)] << ": " << histogram;
+  for (int c = 0; c < kNumClasses; ++c) {
+    EXPECT_GE(count[size_t(c)], total / 20) << kClassNames[size_t(c)] << ": " << histogram;
+    EXPECT_LE(count[size_t(c)], total * 3 / 10) << kClassNames[size_t(c)] << ": " << histogram;
   }
   EXPECT_GT(sets, rooms) << "repetitive sets";
 }

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "host/synth/mesh_area.h"
-#include "host/synth/ply.h"
+#include "host/synth/scan_mesh.h"
 #include "host/synth/render.h"
 #include "host/synth/trajectory.h"
 #include "tests/host/synth/ray_cast.h"
@@ -18,10 +18,10 @@ namespace {
 using PlyMeshTest = odam::test::ScratchDirTest;
 
 TEST_F(PlyMeshTest, AsciiAndBinaryReadTheSameMesh) {
-  const PlyMesh a = read_ply(write("a.ply", test::tiny_ply(false)));
-  const PlyMesh b = read_ply(write("b.ply", test::tiny_ply(true)));
+  const ScanMesh a = read_scan(write("a.ply", test::tiny_ply(false)));
+  const ScanMesh b = read_scan(write("b.ply", test::tiny_ply(true)));
   const auto v = test::tiny_vertices();
-  for (const PlyMesh* m : {&a, &b}) {
+  for (const ScanMesh* m : {&a, &b}) {
     EXPECT_TRUE(m->has_colour);
     EXPECT_TRUE(m->has_instance);
     ASSERT_EQ(m->mesh.vertices.size(), v.size());
@@ -39,13 +39,13 @@ TEST_F(PlyMeshTest, AsciiAndBinaryReadTheSameMesh) {
 }
 
 TEST_F(PlyMeshTest, TheScanStaysOverTheFloorAndSeesTheCube) {
-  const PlyMesh ply = read_ply(write("tiny.ply", test::tiny_ply(true)));
+  const ScanMesh ply = read_scan(write("tiny.ply", test::tiny_ply(true)));
   Scene scene;
   scene.mesh = ply.mesh;
   const auto poses = scan_trajectory(mesh_scan_area(scene.mesh, 1), 24, 2);
   ASSERT_EQ(poses.size(), 24u);
   const Pinhole cam = scannet_camera(160, 120);
-  const eval::Box3D cube{{2, 2, 0.3}, {0.6, 0.6, 0.6}, 0};
+  const Box3D cube{{2, 2, 0.3}, {0.6, 0.6, 0.6}, 0};
   int cube_pixels = 0;
   for (const auto& t_wc : poses) {
     const Eigen::Vector3d eye = t_wc.block<3, 1>(0, 3);
@@ -85,7 +85,7 @@ TEST_F(PlyMeshTest, MalformedFilesNameTheFileAndTheLine) {
   auto message = [&](const std::string& text) {
     const auto path = write("bad.ply", text);
     try {
-      read_ply(path);
+      read_scan(path);
     } catch (const std::exception& e) {
       return std::string(e.what());
     }

@@ -78,7 +78,7 @@ TEST(Rasterizer, CubeCoversExactlyItsProjectedSilhouette) {
   rasterize(mesh, t_wc, cam, g);
   int covered = 0, expected = 0;
   double closest = 1e300;
-  const eval::Box3D box{{0, 0, 0}, {0.8, 0.8, 0.8}, 0};
+  const Box3D box{{0, 0, 0}, {0.8, 0.8, 0.8}, 0};
   for (int v = 0; v < cam.height; ++v)
     for (int u = 0; u < cam.width; ++u) {
       const double d = hull_distance(hull, {double(u), double(v)});

@@ -7,7 +7,7 @@
 #include <limits>
 #include <optional>
 
-#include "host/eval/box3d.h"
+#include "host/core/box3d.h"
 #include "host/synth/camera.h"
 #include "host/synth/mesh.h"
 
@@ -27,7 +27,7 @@ inline Ray pixel_ray(const Eigen::Matrix4d& t_wc, const Pinhole& c, double u, do
 
 // Entry distance of the ray into the yaw-turned box grown by `grow` metres, if it hits it (a ray
 // starting inside also hits).
-inline std::optional<double> hit_box(const Ray& r, const eval::Box3D& b, double grow = 0) {
+inline std::optional<double> hit_box(const Ray& r, const Box3D& b, double grow = 0) {
   const Eigen::AngleAxisd turn(-b.yaw, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d o = turn * (r.origin - Eigen::Vector3d(b.center[0], b.center[1], b.center[2]));
   const Eigen::Vector3d d = turn * r.dir;

@@ -27,7 +27,7 @@ from PIL import Image
 
 WIDTH, HEIGHT = 1200, 800
 TIMEOUT_S = 30
-# The class palette (host/eval/class_colors.h), as the independent statement of what each
+# The class palette (host/core/class_colors.h), as the independent statement of what each
 # class must look like.
 PALETTE = {
     "display": (66, 135, 245), "table": (245, 166, 35), "bathtub": (80, 200, 220),

@@ -1,5 +1,5 @@
 """Checks the training labels' 2D boxes (labels.frame_labels) against odam's C++ on a rendered scene: the modal box
-against `odam oracle`, the amodal box against `odam oracle --amodal` (host/io/amodal_box.cpp), for every instance
+against `odam oracle`, the amodal box against `odam oracle --amodal` (host/oracle/amodal_box.cpp), for every instance
 both label. A ctest (python.training_labels_match_odam); exits non-zero on a mismatch.
 
   python3 check_labels.py ODAM_BINARY SCRATCH_DIR

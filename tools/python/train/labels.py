@@ -4,7 +4,7 @@ boxes), gt/instances/<i>.png (16-bit instance ids) and pose/<i>.txt (camera-to-w
 The conventions are the released code's (host/mapping/tracks.h): t_co = R_wc^T (t_wo - t_wc), depth = t_co.z,
 yaw_co = yaw_wo - camera_azimuth(T_wc) with the azimuth of the camera's forward axis, the 30 angle bins cover yaw modulo pi (bin k means k * 6 degrees). The 2D box is the modal
 box of the instance mask or, with box_mode "amodal", the projection of the ground-truth 3D box clipped to the image
-(a mirror of host/io/amodal_box.cpp); the offset is the projected 3D centre minus the box centre, both normalised by
+(a mirror of host/oracle/amodal_box.cpp); the offset is the projected 3D centre minus the box centre, both normalised by
 W, H.
 """
 import json
@@ -17,7 +17,7 @@ from PIL import Image
 ANGLE_BINS = 30
 MIN_PIXELS = 60     # smaller visible parts are not labelled (and not scored)
 MIN_DEPTH = 0.2
-NEAR_PLANE = 0.05   # host/io/amodal_box.h kAmodalNearPlane
+NEAR_PLANE = 0.05   # host/oracle/amodal_box.h kAmodalNearPlane
 
 
 def camera_azimuth(t_wc):
@@ -43,7 +43,7 @@ def yaw_bin(yaw):
 
 
 def box_corners(o):
-    """The 8 world corners of an upright box (gt/objects.json centre, size, yaw), in host/eval/box_corners.h's order."""
+    """The 8 world corners of an upright box (gt/objects.json centre, size, yaw), in host/core/box_corners.h's order."""
     c, s = math.cos(float(o["yaw"])), math.sin(float(o["yaw"]))
     sx, sy, sz = (float(v) for v in o["size"])
     out = []

@@ -1,0 +1,21 @@
+#pragma once
+// A user's scan (a PLY mesh, host/io/ply_file.h) as the renderer's mesh: one Unlit material,
+// since a scan's colours carry its lighting; sRGB colours turned into linear light (grey when
+// the file has none); each triangle's instance the one most of its vertices have.
+#include <filesystem>
+
+#include "host/synth/mesh.h"
+
+namespace odam::synth {
+
+struct ScanMesh {
+  Mesh mesh;
+  bool has_colour = false;
+  bool has_instance = false;
+};
+
+// Throws Error naming the file on anything malformed, a coordinate beyond float range or an
+// instance outside 0..65535 included.
+ScanMesh read_scan(const std::filesystem::path& path);
+
+}  // namespace odam::synth
