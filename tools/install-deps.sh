@@ -3,6 +3,7 @@
 set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
+  clang-format-14                     # the C++ style check (tools/format.sh)
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools vulkan-tools
   libeigen3-dev nlohmann-json3-dev libgtest-dev
   libopencv-dev libceres-dev

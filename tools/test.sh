@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
+bash tools/format.sh --check
 bash tools/build.sh -DBUILD_TESTING=ON
 # odam must also build without its tests (-DBUILD_TESTING=OFF): nothing in the product may need
 # a target of tests/. Reconfiguring this tree relinks odam if that changes its link line, which
