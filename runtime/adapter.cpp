@@ -64,8 +64,8 @@ const char* device_type_name(VkPhysicalDeviceType t) {
 }
 
 std::string version_string(uint32_t v) {
-  return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) +
-         "." + std::to_string(VK_API_VERSION_PATCH(v));
+  return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
+         std::to_string(VK_API_VERSION_PATCH(v));
 }
 
 std::optional<Tier> tier_requested_by_env() {
@@ -93,10 +93,8 @@ Instance::Instance(bool validation) {
 
   std::vector<const char*> layers, extensions;
   VkDebugUtilsMessengerCreateInfoEXT dbg{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  dbg.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                        VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  dbg.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                    VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+  dbg.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  dbg.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   dbg.pfnUserCallback = &Instance::on_message;
   dbg.pUserData = this;
@@ -141,8 +139,8 @@ void Instance::finish_setup(bool validation, const VkDebugUtilsMessengerCreateIn
   for (uint32_t i = 0; i < n; ++i) caps_.push_back(probe_capabilities(physical_[i], i));
   std::erase_if(caps_, [](const Capabilities& c) { return c.api_version < VK_API_VERSION_1_1; });
   if (caps_.empty())
-    throw Error(std::string("no Vulkan 1.1 device found (") + std::to_string(n) +
-                " physical devices reported); " + kNoDeviceHelp);
+    throw Error(std::string("no Vulkan 1.1 device found (") + std::to_string(n) + " physical devices reported); " +
+                kNoDeviceHelp);
 }
 
 Instance::~Instance() { release(); }
@@ -160,8 +158,7 @@ void Instance::release() {
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Instance::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                     VkDebugUtilsMessageTypeFlagsEXT,
-                                                    const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                    void* self) {
+                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
   static_cast<Instance*>(self)->messages_.fetch_add(1);
   g_process_messages.fetch_add(1);
   std::fprintf(stderr, "odam: vulkan validation %s: %s\n",
@@ -261,13 +258,13 @@ uint32_t select_device(const std::vector<Capabilities>& devices, std::string_vie
 
   auto listing = [&] {
     std::string s;
-    for (const auto& d : devices)
-      s += (s.empty() ? "" : ", ") + std::to_string(d.index) + ": " + d.name;
+    for (const auto& d : devices) s += (s.empty() ? "" : ", ") + std::to_string(d.index) + ": " + d.name;
     return s;
   };
 
   if (!req.empty()) {
-    const bool numeric = std::all_of(req.begin(), req.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); });
+    const bool numeric =
+        std::all_of(req.begin(), req.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); });
     for (size_t i = 0; i < devices.size(); ++i) {
       if (numeric ? std::to_string(devices[i].index) == req
                   : lower(devices[i].name).find(lower(req)) != std::string::npos)

@@ -56,9 +56,7 @@ struct Capabilities {
   bool is_cpu() const { return type == VK_PHYSICAL_DEVICE_TYPE_CPU; }
   bool supports_cpu_tier() const { return subgroup_shuffle && texel_rgba32f && texel_r32f; }
   // fp16 weights beside fp32 activations (gemm/conv B operands), for a given tier.
-  bool supports_fp16_weights(Tier t) const {
-    return t == Tier::CpuDriver ? texel_rgba16f && texel_r16f : fp16_storage;
-  }
+  bool supports_fp16_weights(Tier t) const { return t == Tier::CpuDriver ? texel_rgba16f && texel_r16f : fp16_storage; }
   // The tier a device gets unless the user forces one.
   Tier preferred_tier() const { return is_cpu() && supports_cpu_tier() ? Tier::CpuDriver : Tier::Portable; }
 };
@@ -86,8 +84,7 @@ class Instance {
   void release();
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
                                                    VkDebugUtilsMessageTypeFlagsEXT,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT*,
-                                                   void* self);
+                                                   const VkDebugUtilsMessengerCallbackDataEXT*, void* self);
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   std::atomic<uint64_t> messages_{0};

@@ -14,8 +14,9 @@ Device::Device(const DeviceOptions& options) : instance_(std::make_unique<Instan
 
   tier_ = options.tier.value_or(caps_.preferred_tier());
   if (tier_ == Tier::CpuDriver && !caps_.supports_cpu_tier()) {
-    notes_.push_back("the cpu-driver kernel tier needs subgroup shuffle and r32f/rgba32f storage texel buffers; "
-                     "using the portable tier");
+    notes_.push_back(
+        "the cpu-driver kernel tier needs subgroup shuffle and r32f/rgba32f storage texel buffers; "
+        "using the portable tier");
     tier_ = Tier::Portable;
   }
   fp16_ = options.fp16;

@@ -16,11 +16,11 @@
 namespace odam::rt {
 
 struct DeviceOptions {
-  std::string device;                            // index or name substring; "" = $ODAM_DEVICE or policy
+  std::string device;  // index or name substring; "" = $ODAM_DEVICE or policy
   bool validation = validation_requested_by_env();
-  bool fp16 = false;                             // fp16 storage for kernels that offer it
+  bool fp16 = false;                                   // fp16 storage for kernels that offer it
   std::optional<Tier> tier = tier_requested_by_env();  // force a kernel tier ($ODAM_TIER)
-  bool force_staging = false;                    // never map device memory; always stage
+  bool force_staging = false;                          // never map device memory; always stage
   VkDeviceSize block_bytes = VkDeviceSize(64) << 20;
   bool persistent_pipeline_cache = true;
 };

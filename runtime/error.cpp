@@ -26,8 +26,8 @@ const char* vk_result_name(VkResult r) {
 
 void vk_check(VkResult r, const char* what) {
   if (r != VK_SUCCESS)
-    throw Error(std::string(what) + " failed with " + vk_result_name(r) + " (" +
-                std::to_string(static_cast<int>(r)) + ")");
+    throw Error(std::string(what) + " failed with " + vk_result_name(r) + " (" + std::to_string(static_cast<int>(r)) +
+                ")");
 }
 
 }  // namespace odam::rt

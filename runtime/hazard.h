@@ -10,8 +10,8 @@
 namespace odam::rt {
 
 struct MemAccess {
-  uint64_t resource;     // the VkBuffer handle
-  uint64_t begin, end;   // byte range [begin, end)
+  uint64_t resource;    // the VkBuffer handle
+  uint64_t begin, end;  // byte range [begin, end)
   bool write;
 };
 

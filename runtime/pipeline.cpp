@@ -65,8 +65,9 @@ const Kernel& Pipelines::get(const KernelSpec& spec) {
   if (auto it = kernels_.find(key); it != kernels_.end()) return *it->second;
 
   const uint32_t invocations = spec.local[0] * spec.local[1] * spec.local[2];
-  if (invocations == 0 || invocations > caps_.max_workgroup_invocations || spec.local[0] > caps_.max_workgroup_size[0] ||
-      spec.local[1] > caps_.max_workgroup_size[1] || spec.local[2] > caps_.max_workgroup_size[2])
+  if (invocations == 0 || invocations > caps_.max_workgroup_invocations ||
+      spec.local[0] > caps_.max_workgroup_size[0] || spec.local[1] > caps_.max_workgroup_size[1] ||
+      spec.local[2] > caps_.max_workgroup_size[2])
     throw Error("kernel " + spec.shader + ": workgroup " + std::to_string(spec.local[0]) + "x" +
                 std::to_string(spec.local[1]) + "x" + std::to_string(spec.local[2]) + " exceeds the device limit of " +
                 std::to_string(caps_.max_workgroup_invocations) + " invocations");

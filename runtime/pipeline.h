@@ -31,7 +31,7 @@ struct KernelSpec {
   std::vector<BindingKind> bindings;  // binding i of set 0
   uint32_t push_bytes = 0;
   std::array<uint32_t, 3> local{1, 1, 1};
-  std::vector<uint32_t> constants;    // ids 3, 4, ...
+  std::vector<uint32_t> constants;  // ids 3, 4, ...
 };
 
 inline uint32_t spec_float(float f) { return std::bit_cast<uint32_t>(f); }

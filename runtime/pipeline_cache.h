@@ -23,7 +23,7 @@ class PipelineCache {
 
   VkPipelineCache vk() const { return cache_; }
   const std::string& load_status() const { return status_; }  // "loaded", "empty", or "stale: why"
-  void save();  // best effort: failure to write the cache is not an error
+  void save();                                                // best effort: failure to write the cache is not an error
 
   // The file for this device, or an empty path if $ODAM_PIPELINE_CACHE=0 or no home is known.
   static std::filesystem::path default_path(const Capabilities& caps);

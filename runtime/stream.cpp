@@ -93,9 +93,8 @@ void Stream::dispatch(const Kernel& k, std::span<const Arg> args, std::span<cons
   const auto& caps = device_.caps();
   for (int i = 0; i < 3; ++i)
     if (groups[i] > caps.max_workgroup_count[i])
-      throw Error("kernel " + k.shader + " (" + name + "): " + std::to_string(groups[i]) +
-                  " workgroups in dimension " + std::to_string(i) + " exceed the device limit " +
-                  std::to_string(caps.max_workgroup_count[i]));
+      throw Error("kernel " + k.shader + " (" + name + "): " + std::to_string(groups[i]) + " workgroups in dimension " +
+                  std::to_string(i) + " exceed the device limit " + std::to_string(caps.max_workgroup_count[i]));
 
   VkDescriptorSet set = allocate_set(k);
   std::vector<VkDescriptorBufferInfo> infos(args.size());
@@ -151,7 +150,8 @@ void Stream::dispatch(const Kernel& k, std::span<const Arg> args, std::span<cons
   // Reads of a ReadWrite binding are hazards too: record it as both.
   std::vector<MemAccess> all = accesses;
   for (size_t i = 0; i < args.size(); ++i)
-    if (args[i].access == Access::ReadWrite) all.push_back({accesses[i].resource, accesses[i].begin, accesses[i].end, false});
+    if (args[i].access == Access::ReadWrite)
+      all.push_back({accesses[i].resource, accesses[i].begin, accesses[i].end, false});
   if (hazards_.conflicts(all)) {
     barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT,
             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);

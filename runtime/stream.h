@@ -65,8 +65,8 @@ class Stream {
   template <class Push>
   void dispatch(const Kernel& k, std::initializer_list<Arg> args, const Push& push, std::array<uint32_t, 3> groups,
                 std::string name) {
-    dispatch(k, std::span<const Arg>(args.begin(), args.size()),
-             std::as_bytes(std::span<const Push>(&push, 1)), groups, std::move(name));
+    dispatch(k, std::span<const Arg>(args.begin(), args.size()), std::as_bytes(std::span<const Push>(&push, 1)), groups,
+             std::move(name));
   }
 
   // Ends recording on the first call, then submits and waits.

@@ -38,7 +38,7 @@ void split_observations(std::span<const float> obs, size_t rows, std::vector<flo
 LogAssignment Associator::run(std::span<const Track> tracks, std::span<const Observation> detections) {
   if (tracks.empty() || detections.empty())
     throw Error("associator: needs at least one track and one detection (got " + std::to_string(tracks.size()) +
-                    " and " + std::to_string(detections.size()) + ")");
+                " and " + std::to_string(detections.size()) + ")");
   if (tracks.size() > rt::ops::kSinkhornMaxSide)
     throw Error("associator: at most " + std::to_string(rt::ops::kSinkhornMaxSide) + " tracks");
   for (size_t i = 0; i < tracks.size(); ++i)

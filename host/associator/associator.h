@@ -58,9 +58,7 @@ class Associator {
   // The stream of the last run; null before the first.
   const rt::Stream* stream() const;
 
-
  private:
-
   rt::Device& device_;
   AssociatorConfig config_;
   AssociatorOptions options_;

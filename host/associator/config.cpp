@@ -7,8 +7,8 @@
 #include <optional>
 #include <sstream>
 
-#include "host/io/json_fields.h"
 #include "host/core/error.h"
+#include "host/io/json_fields.h"
 
 namespace odam::associator {
 
@@ -35,7 +35,8 @@ std::string trim(std::string_view s) {
 }
 
 std::string unquote(const std::string& s) {
-  if (s.size() >= 2 && (s.front() == '\'' || s.front() == '"') && s.back() == s.front()) return s.substr(1, s.size() - 2);
+  if (s.size() >= 2 && (s.front() == '\'' || s.front() == '"') && s.back() == s.front())
+    return s.substr(1, s.size() - 2);
   return s;
 }
 
@@ -165,13 +166,15 @@ AssociatorConfig parse_config(std::string_view text, const std::string& origin) 
       names = v.items;
       for (const auto& n : names) {
         const bool ok = n == "self" || (n == "cross" && key == "GNN_layers");
-        if (!ok) throw Error(where + ": unknown layer '" + n + "' (expected self" + (key == "GNN_layers" ? " or cross)" : ")"));
+        if (!ok)
+          throw Error(where + ": unknown layer '" + n + "' (expected self" +
+                      (key == "GNN_layers" ? " or cross)" : ")"));
       }
     }
   }
   if (c.descriptor_dim % 4 != 0 || c.descriptor_dim / 4 > 128)
     throw Error(origin + ": descriptor_dim " + std::to_string(c.descriptor_dim) +
-                    " must be a multiple of 4 heads, at most 512");
+                " must be a multiple of 4 heads, at most 512");
   return c;
 }
 

@@ -11,9 +11,9 @@ namespace odam::associator {
 
 // [frame_id, class, x1, y1, x2, y2 (normalised), dim(3), t_co(3), sin(yaw_co), cos(yaw_co), score, code(64)]
 constexpr uint32_t kObsDim = 79;
-constexpr uint32_t kWindow = 100;  // observations of a track the fuser sees
+constexpr uint32_t kWindow = 100;        // observations of a track the fuser sees
 constexpr uint32_t kMaxDetections = 30;  // detection rows of the matcher, as the released _collater pads them
-constexpr float kPad = -1.0f;      // every value of a padding row, frame id included
+constexpr float kPad = -1.0f;            // every value of a padding row, frame id included
 
 using Observation = std::array<float, kObsDim>;
 using Track = std::vector<Observation>;  // oldest first

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "host/io/json_fields.h"
 #include "host/core/error.h"
+#include "host/io/json_fields.h"
 
 namespace odam::associator {
 
@@ -38,7 +38,8 @@ Problem problem_from_json(const nlohmann::json& j, const std::string& origin) {
     const std::string where = origin + ": tracks[" + std::to_string(t) + "]";
     if (!tracks[t].is_array() || tracks[t].empty()) throw Error(where + ": expected a non-empty list of observations");
     Track track;
-    for (size_t r = 0; r < tracks[t].size(); ++r) track.push_back(observation(tracks[t][r], where + "[" + std::to_string(r) + "]"));
+    for (size_t r = 0; r < tracks[t].size(); ++r)
+      track.push_back(observation(tracks[t][r], where + "[" + std::to_string(r) + "]"));
     p.tracks.push_back(std::move(track));
   }
   for (size_t d = 0; d < dets.size(); ++d)
@@ -46,9 +47,7 @@ Problem problem_from_json(const nlohmann::json& j, const std::string& origin) {
   return p;
 }
 
-Problem read_problem(const std::string& path) {
-  return problem_from_json(io::parse_json_file(path), path);
-}
+Problem read_problem(const std::string& path) { return problem_from_json(io::parse_json_file(path), path); }
 
 nlohmann::json result_to_json(const LogAssignment& z, const std::vector<int>& matches) {
   nlohmann::json rows = nlohmann::json::array();

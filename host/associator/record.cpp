@@ -34,8 +34,8 @@ struct Recorder {
   // side.message = attention of side's queries over src's keys and values, `batch` sequences.
   void attend(Side& side, const Side& src, uint32_t batch, uint32_t q_len, uint32_t kv_len, const std::string& name) {
     const rt::ops::AttentionShape shape{batch, q_len, kv_len, kHeads, d / kHeads, rt::ops::HeadLayout::Interleaved};
-    rt::ops::attention(s, {&side.qkv, 0, 3 * d}, {&src.qkv, d, 3 * d}, {&src.qkv, 2 * d, 3 * d}, nullptr,
-                       side.message, shape, name + ".attention");
+    rt::ops::attention(s, {&side.qkv, 0, 3 * d}, {&src.qkv, d, 3 * d}, {&src.qkv, 2 * d, 3 * d}, nullptr, side.message,
+                       shape, name + ".attention");
   }
   void update(const PropagationLayer& l, Side& side, const std::string& name) {
     linear(side.x, l.mlp_x, side.mlp, side.rows, nullptr, false, name + ".mlp.0.x");
@@ -83,8 +83,8 @@ std::unique_ptr<Recording> record(rt::Device& device, const Weights& weights, co
   r.linear(det.x, weights.final_proj, rec->proj1, n, nullptr, false, "detections.final_proj");
   rt::ops::GemmShape g;
   g.M = m, g.N = n, g.K = d, g.b_layout = rt::ops::BLayout::NK;
-  rt::ops::gemm(*rec->stream, rec->proj0, rec->proj1, rec->scores, g, {nullptr, nullptr, false, 1.0f / std::sqrt(float(d))},
-                "scores");
+  rt::ops::gemm(*rec->stream, rec->proj0, rec->proj1, rec->scores, g,
+                {nullptr, nullptr, false, 1.0f / std::sqrt(float(d))}, "scores");
   rt::ops::log_sinkhorn(*rec->stream, rec->scores, weights.bin_score, rec->potentials, rec->out, 1, m, n,
                         config.sinkhorn_iterations);
   return rec;

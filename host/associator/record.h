@@ -27,7 +27,8 @@ struct Side {
     if (encoded) {
       features = rt::Tensor(dev, {n, kFeaturesPadded}, rt::DType::F32, name + ".features");
       frame_ids = rt::Tensor(dev, {n}, rt::DType::F32, name + ".frame_ids");
-      for (uint32_t w : c.keypoint_encoder) hidden.emplace_back(dev, std::vector<int64_t>{n, w}, rt::DType::F32, name + ".enc");
+      for (uint32_t w : c.keypoint_encoder)
+        hidden.emplace_back(dev, std::vector<int64_t>{n, w}, rt::DType::F32, name + ".enc");
     }
     x = rt::Tensor(dev, {n, d}, rt::DType::F32, name + ".x");
     qkv = rt::Tensor(dev, {n, 3 * d}, rt::DType::F32, name + ".qkv");
@@ -40,7 +41,8 @@ struct Side {
 // detection side has kMaxDetections rows whatever n; final_proj and the scores read its first n.
 struct Recording {
   Recording(rt::Device& dev, uint32_t m_, uint32_t n_, const AssociatorConfig& c)
-      : m(m_), n(n_),
+      : m(m_),
+        n(n_),
         history(dev, m_ * kWindow, c.descriptor_dim, c, true, "history"),
         tracks(dev, m_, c.descriptor_dim, c, false, "tracks"),
         detections(dev, kMaxDetections, c.descriptor_dim, c, true, "detections"),

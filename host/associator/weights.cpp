@@ -92,12 +92,12 @@ Weights load_weights(rt::Device& device, const io::Checkpoint& ckpt, const Assoc
   const std::string file = ckpt.path().string();
   const uint32_t d = config.descriptor_dim;
   const std::pair<const char*, const std::vector<std::string>*> lists[] = {{"fuser.layers.", &config.self_gnn_layers},
-                                                                          {"gnn.layers.", &config.gnn_layers}};
+                                                                           {"gnn.layers.", &config.gnn_layers}};
   for (const auto& [prefix, names] : lists) {
     const size_t have = count_layers(ckpt, prefix);
     if (have != names->size())
       throw Error(file + ": " + std::to_string(have) + " " + prefix + "N layers, the config lists " +
-                      std::to_string(names->size()) + " " + layer_list(*names));
+                  std::to_string(names->size()) + " " + layer_list(*names));
   }
   Weights w;
   w.layout = nn::weight_layout(device);
@@ -122,8 +122,8 @@ Weights load_weights(rt::Device& device, const io::Checkpoint& ckpt, const Assoc
   for (const auto& name : ckpt.names())
     if (!load.used.count(name))
       throw Error(file + ": unexpected tensor '" + name + "' for an associator with " +
-                      std::to_string(widths.size() - 1) + " encoder layers, fuser " +
-                      layer_list(config.self_gnn_layers) + " and GNN " + layer_list(config.gnn_layers));
+                  std::to_string(widths.size() - 1) + " encoder layers, fuser " + layer_list(config.self_gnn_layers) +
+                  " and GNN " + layer_list(config.gnn_layers));
   return w;
 }
 

@@ -15,9 +15,9 @@
 
 namespace odam::associator {
 
-constexpr uint32_t kHeads = 4;                // SuperGlue's MultiHeadedAttention always has 4
-constexpr uint32_t kFeatures = kObsDim - 1;   // values 1..78 feed the encoder
-constexpr uint32_t kFeaturesPadded = 80;      // zero-padded so the first product reads whole vec4s
+constexpr uint32_t kHeads = 4;               // SuperGlue's MultiHeadedAttention always has 4
+constexpr uint32_t kFeatures = kObsDim - 1;  // values 1..78 feed the encoder
+constexpr uint32_t kFeaturesPadded = 80;     // zero-padded so the first product reads whole vec4s
 
 // One AttentionalPropagation layer, x += mlp([x, merge(attn(proj x, proj src))]), with the
 // merge folded into mlp.0's message half on the host (double precision):

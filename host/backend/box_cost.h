@@ -22,8 +22,8 @@ namespace odam::backend {
 struct ViewGeometry {
   Eigen::Matrix3d r_cw = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_cw = Eigen::Vector3d::Zero();
-  std::array<double, 4> box{};       // x1, y1, x2, y2 px
-  std::array<bool, 4> kept{};        // false: truncated at the border (or a degenerate box)
+  std::array<double, 4> box{};  // x1, y1, x2, y2 px
+  std::array<bool, 4> kept{};   // false: truncated at the border (or a degenerate box)
 };
 
 // The object's rotation from its parameter block: yaw about world z (1 value) or an
@@ -94,8 +94,8 @@ class BoxSidesCost {
       for (int s = 0; s < 4; ++s) {
         if (!view.kept[size_t(s)]) continue;
         const Vec3 q = r_co * point(extreme[size_t(s)]) + t_co;
-        const T pixel = s % 2 == 0 ? (k_(0, 0) * q.x() + k_(0, 1) * q.y()) / q.z() + k_(0, 2)
-                                   : k_(1, 1) * q.y() / q.z() + k_(1, 2);
+        const T pixel =
+            s % 2 == 0 ? (k_(0, 0) * q.x() + k_(0, 1) * q.y()) / q.z() + k_(0, 2) : k_(1, 1) * q.y() / q.z() + k_(1, 2);
         out[s] = loss_.residual(pixel - view.box[size_t(s)]);
       }
     }
@@ -108,7 +108,8 @@ class BoxSidesCost {
   std::array<int, 4> extremes(const Eigen::Matrix<double, 3, Eigen::Dynamic>& p_c) const {
     constexpr double inf = std::numeric_limits<double>::infinity();
     const Eigen::ArrayXd z = p_c.row(2).transpose().array();
-    const Eigen::ArrayXd u = (k_(0, 0) * p_c.row(0).transpose().array() + k_(0, 1) * p_c.row(1).transpose().array()) / z;
+    const Eigen::ArrayXd u =
+        (k_(0, 0) * p_c.row(0).transpose().array() + k_(0, 1) * p_c.row(1).transpose().array()) / z;
     const Eigen::ArrayXd v = k_(1, 1) * p_c.row(1).transpose().array() / z;
     const auto front = z > min_depth_;
     std::array<int, 4> idx{-1, -1, -1, -1};

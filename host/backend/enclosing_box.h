@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "host/core/superquadric.h"
 #include "host/core/box3d.h"
+#include "host/core/superquadric.h"
 
 namespace odam::backend {
 

@@ -58,13 +58,12 @@ bool usable(const View& v, const CameraModel& cam, double border) {
 
 SuperQuadric initial_shape(const mapping::TrackEstimate& average, Representation r) {
   const Eigen::Vector3d dims(average.dims[0], average.dims[1], average.dims[2]);
-  return upright({average.t_wo[0], average.t_wo[1], average.t_wo[2]}, average.yaw_wo,
-                 (dims / 2).cwiseMax(kMinAxis), representation_epsilon(r));
+  return upright({average.t_wo[0], average.t_wo[1], average.t_wo[2]}, average.yaw_wo, (dims / 2).cwiseMax(kMinAxis),
+                 representation_epsilon(r));
 }
 
 FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, std::span<const View> views,
-                     const CameraModel& cam, const ScalePrior* prior, const FitOptions& o,
-                     const SuperQuadric* start) {
+                     const CameraModel& cam, const ScalePrior* prior, const FitOptions& o, const SuperQuadric* start) {
   FitResult result;
   result.shape = start && finite(*start) ? *start : initial_shape(average, o.representation);
   if (o.representation != Representation::SuperQuadric) result.shape.epsilon = representation_epsilon(o.representation);
@@ -101,21 +100,22 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
   double* rotation = o.full_rotation ? q.rotation.data() : &yaw;
   std::vector<SurfaceAngle> angles = sample_surface(q.axes, q.epsilon, o.points);
   ceres::Problem problem;
-  ceres::CostFunction* cost = o.full_rotation ? box_cost<3>(std::move(angles), std::move(geometry), cam.k, loss, o.min_depth)
-                                              : box_cost<1>(std::move(angles), std::move(geometry), cam.k, loss, o.min_depth);
+  ceres::CostFunction* cost = o.full_rotation
+                                  ? box_cost<3>(std::move(angles), std::move(geometry), cam.k, loss, o.min_depth)
+                                  : box_cost<1>(std::move(angles), std::move(geometry), cam.k, loss, o.min_depth);
   problem.AddResidualBlock(cost, nullptr, q.center.data(), rotation, q.axes.data(), q.epsilon.data());
 
   const ClassPrior* p = prior && o.prior != PriorKind::None ? prior->find(class_id) : nullptr;
   const Eigen::Vector3d mean_dims(average.dims[0], average.dims[1], average.dims[2]);
   if (p && o.prior == PriorKind::Paper) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PaperPriorCost, 3, 3>(
-                                 new PaperPriorCost{p->sqrt_information, mean_dims}),
-                             nullptr, q.axes.data());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<PaperPriorCost, 3, 3>(new PaperPriorCost{p->sqrt_information, mean_dims}),
+        nullptr, q.axes.data());
   } else if (p && o.prior == PriorKind::Released) {
     const Eigen::Vector3d s0 = (mean_dims.cwiseMax(2 * kMinAxis) / 2).cwiseSqrt();
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ReleasedPriorCost, 3, 3>(
-                                 new ReleasedPriorCost{p->sqrt_information, s0}),
-                             nullptr, q.axes.data());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<ReleasedPriorCost, 3, 3>(new ReleasedPriorCost{p->sqrt_information, s0}),
+        nullptr, q.axes.data());
   }
   if (o.anchor == Anchor::Detections) {
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SizeAnchorCost, 3, 3>(
@@ -124,8 +124,9 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
     if (hold_yaw) problem.SetParameterBlockConstant(rotation);
   }
   if (o.floor && !o.full_rotation)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FloorCost, 1, 3, 3>(new FloorCost{*o.floor, o.floor_sigma}),
-                             nullptr, q.center.data(), q.axes.data());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<FloorCost, 1, 3, 3>(new FloorCost{*o.floor, o.floor_sigma}), nullptr,
+        q.center.data(), q.axes.data());
   for (int a = 0; a < 3; ++a) {
     problem.SetParameterLowerBound(q.axes.data(), a, kMinAxis);
     problem.SetParameterUpperBound(q.axes.data(), a, kMaxAxis);

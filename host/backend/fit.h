@@ -15,9 +15,9 @@
 
 #include "host/backend/fit_options.h"
 #include "host/backend/scale_prior.h"
+#include "host/core/box3d.h"
 #include "host/core/camera.h"
 #include "host/core/superquadric.h"
-#include "host/core/box3d.h"
 #include "host/mapping/tracks.h"
 
 namespace odam::backend {
@@ -31,10 +31,10 @@ struct View {
 
 struct FitResult {
   SuperQuadric shape;
-  Box3D box;        // the minimum yaw-oriented box around the shape (enclosing_box.h)
-  int usable_views = 0;   // views that keep at least one box side
+  Box3D box;               // the minimum yaw-oriented box around the shape (enclosing_box.h)
+  int usable_views = 0;    // views that keep at least one box side
   bool optimised = false;  // false: the start shape kept (too few usable views)
-  int iterations = 0;     // solver iterations run
+  int iterations = 0;      // solver iterations run
 };
 
 // The sides of `box` that are object edges: not within `border` px of the image border.

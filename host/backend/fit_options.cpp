@@ -25,7 +25,9 @@ std::string_view lookup(E e, const std::array<std::pair<std::string_view, E>, N>
 }
 
 constexpr std::array<std::pair<std::string_view, Representation>, 3> kRepresentations{
-    {{"superquadric", Representation::SuperQuadric}, {"cuboid", Representation::Cuboid}, {"ellipsoid", Representation::Ellipsoid}}};
+    {{"superquadric", Representation::SuperQuadric},
+     {"cuboid", Representation::Cuboid},
+     {"ellipsoid", Representation::Ellipsoid}}};
 constexpr std::array<std::pair<std::string_view, PriorKind>, 3> kPriors{
     {{"paper", PriorKind::Paper}, {"released", PriorKind::Released}, {"none", PriorKind::None}}};
 constexpr std::array<std::pair<std::string_view, LossKind>, 3> kLosses{

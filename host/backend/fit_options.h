@@ -37,14 +37,14 @@ struct FitOptions {
   LossKind loss = LossKind::Robust;  // chosen by measurement (docs/backend.md)
   Anchor anchor = Anchor::None;      // odam run/ablate default to Detections (docs/backend.md)
   double anchor_size_rel = 0.05;     // the anchor's sigma on each log size
-  int iterations = 50;         // Levenberg-Marquardt iterations at most
-  int points = 1000;           // surface samples
-  int min_views = 10;          // fewer usable views: keep the detector average, not optimised
-  bool full_rotation = false;  // rotate about all three axes instead of yaw about world z
-  double sigma2 = 20;          // px^2, the assumed box-side noise (Gaussian and robust)
-  double cauchy_scale = 3;     // the robust loss's scale, in sigmas (measured: docs/backend.md)
-  double border = 20;          // px: a detected side this close to the image border is truncated
-  double min_depth = 0.5;      // m: surface points closer to the camera are not projected
+  int iterations = 50;               // Levenberg-Marquardt iterations at most
+  int points = 1000;                 // surface samples
+  int min_views = 10;                // fewer usable views: keep the detector average, not optimised
+  bool full_rotation = false;        // rotate about all three axes instead of yaw about world z
+  double sigma2 = 20;                // px^2, the assumed box-side noise (Gaussian and robust)
+  double cauchy_scale = 3;           // the robust loss's scale, in sigmas (measured: docs/backend.md)
+  double border = 20;                // px: a detected side this close to the image border is truncated
+  double min_depth = 0.5;            // m: surface points closer to the camera are not projected
   // World height of the floor the object stands on: its lowest point is pulled there with
   // sigma floor_sigma (docs/backend.md, "The floor"). Ignored with full_rotation.
   std::optional<double> floor;

@@ -20,7 +20,7 @@ struct FloorOptions {
   FloorPrior prior = FloorPrior::None;
   size_t min_objects = 3;  // fewer floor-standing objects: no floor estimate, no floor term
   double gate = 0.4;       // m: objects whose bottom is farther from the floor are left free
-};  // the refit's sigma is the fit's own, FitOptions::floor_sigma
+};                         // the refit's sigma is the fit's own, FitOptions::floor_sigma
 
 // The evaluation classes that stand on the floor: all but display (id 0). Other ids: no.
 bool stands_on_floor(uint32_t class_id);

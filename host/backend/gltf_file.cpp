@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "host/backend/mesh.h"
+#include "host/core/class_colors.h"
 #include "host/core/classes.h"
 #include "host/detector/output_files.h"
-#include "host/core/class_colors.h"
 #include "host/io/atomic_file.h"
 
 namespace odam::backend {
@@ -40,7 +40,9 @@ nlohmann::ordered_json material(int64_t class_id) {
   const Rgb c = odam::class_color(class_id);
   return {{"name", odam::class_name(uint32_t(class_id))},
           {"pbrMetallicRoughness",
-           {{"baseColorFactor", {linear(c[0]), linear(c[1]), linear(c[2]), 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}};
+           {{"baseColorFactor", {linear(c[0]), linear(c[1]), linear(c[2]), 1.0}},
+            {"metallicFactor", 0.0},
+            {"roughnessFactor", 1.0}}}};
 }
 
 }  // namespace
@@ -66,11 +68,24 @@ std::string glb_contents(std::span<const MappedObject> objects) {
     const size_t index_offset = bin.size();
     for (const auto& t : m.triangles)
       for (const uint32_t i : t) put(bin, i);
-    views.push_back({{"buffer", 0}, {"byteOffset", position_offset}, {"byteLength", index_offset - position_offset}, {"target", kArrayBuffer}});
-    views.push_back({{"buffer", 0}, {"byteOffset", index_offset}, {"byteLength", bin.size() - index_offset}, {"target", kElementArrayBuffer}});
-    accessors.push_back({{"bufferView", views.size() - 2}, {"componentType", kFloat}, {"count", m.vertices.size()},
-                         {"type", "VEC3"}, {"min", lo}, {"max", hi}});
-    accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", kUnsignedInt}, {"count", 3 * m.triangles.size()}, {"type", "SCALAR"}});
+    views.push_back({{"buffer", 0},
+                     {"byteOffset", position_offset},
+                     {"byteLength", index_offset - position_offset},
+                     {"target", kArrayBuffer}});
+    views.push_back({{"buffer", 0},
+                     {"byteOffset", index_offset},
+                     {"byteLength", bin.size() - index_offset},
+                     {"target", kElementArrayBuffer}});
+    accessors.push_back({{"bufferView", views.size() - 2},
+                         {"componentType", kFloat},
+                         {"count", m.vertices.size()},
+                         {"type", "VEC3"},
+                         {"min", lo},
+                         {"max", hi}});
+    accessors.push_back({{"bufferView", views.size() - 1},
+                         {"componentType", kUnsignedInt},
+                         {"count", 3 * m.triangles.size()},
+                         {"type", "SCALAR"}});
 
     if (!material_of_class.count(o.class_id)) {
       material_of_class[o.class_id] = materials.size();
@@ -79,8 +94,10 @@ std::string glb_contents(std::span<const MappedObject> objects) {
     const std::string cls = odam::class_name(o.class_id);
     meshes.push_back({{"name", cls},
                       {"primitives",
-                       {{{"attributes", {{"POSITION", accessors.size() - 2}}}, {"indices", accessors.size() - 1},
-                         {"material", material_of_class[o.class_id]}, {"mode", kTriangles}}}}});
+                       {{{"attributes", {{"POSITION", accessors.size() - 2}}},
+                         {"indices", accessors.size() - 1},
+                         {"material", material_of_class[o.class_id]},
+                         {"mode", kTriangles}}}}});
     json extras = {{"id", o.id}, {"class", cls}, {"class_id", o.class_id}, {"n_views", o.fit.usable_views}};
     if (o.score >= 0) extras["score"] = o.score;
     children.push_back(1 + nodes.size());
@@ -91,7 +108,10 @@ std::string glb_contents(std::span<const MappedObject> objects) {
   if (!children.empty()) root["children"] = children;
   nodes.insert(nodes.begin(), root);
 
-  json gltf = {{"asset", {{"version", "2.0"}, {"generator", "odam"}}}, {"scene", 0}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", nodes}};
+  json gltf = {{"asset", {{"version", "2.0"}, {"generator", "odam"}}},
+               {"scene", 0},
+               {"scenes", {{{"nodes", {0}}}}},
+               {"nodes", nodes}};
   if (!objects.empty()) {
     gltf["meshes"] = meshes;
     gltf["materials"] = materials;

@@ -34,7 +34,8 @@ nlohmann::ordered_json map_json(std::span<const MappedObject> objects, const nlo
   return {{"objects", list}, {"meta", meta}};
 }
 
-void write_map(const std::filesystem::path& path, std::span<const MappedObject> objects, const nlohmann::ordered_json& meta) {
+void write_map(const std::filesystem::path& path, std::span<const MappedObject> objects,
+               const nlohmann::ordered_json& meta) {
   io::write_file_atomically(path, map_json(objects, meta).dump(2) + "\n");
 }
 

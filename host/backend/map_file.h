@@ -17,6 +17,7 @@ namespace odam::backend {
 // `meta` is copied as the "meta" object (e.g. {"representation", "prior", "loss"}).
 nlohmann::ordered_json map_json(std::span<const MappedObject> objects, const nlohmann::ordered_json& meta);
 
-void write_map(const std::filesystem::path& path, std::span<const MappedObject> objects, const nlohmann::ordered_json& meta);
+void write_map(const std::filesystem::path& path, std::span<const MappedObject> objects,
+               const nlohmann::ordered_json& meta);
 
 }  // namespace odam::backend

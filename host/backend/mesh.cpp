@@ -9,7 +9,8 @@ Mesh mesh(const SuperQuadric& q, int rings, int segments) {
   Mesh m;
   m.vertices.push_back(q.to_world(surface_point(q, SurfaceAngle::of(g.etas.front(), 0))));  // south pole
   for (size_t i = 1; i + 1 < g.etas.size(); ++i)
-    for (const double omega : g.omegas) m.vertices.push_back(q.to_world(surface_point(q, SurfaceAngle::of(g.etas[i], omega))));
+    for (const double omega : g.omegas)
+      m.vertices.push_back(q.to_world(surface_point(q, SurfaceAngle::of(g.etas[i], omega))));
   m.vertices.push_back(q.to_world(surface_point(q, SurfaceAngle::of(g.etas.back(), 0))));  // north pole
 
   const uint32_t s = uint32_t(segments), inner = uint32_t(rings - 1), north = uint32_t(m.vertices.size() - 1);

@@ -10,8 +10,8 @@
 namespace odam::backend {
 namespace {
 
-using nlohmann::json;
 using io::JsonWhere;
+using nlohmann::json;
 
 // "class" (an evaluation class name or "class_<id>") and/or "class_id", agreeing when both are given.
 uint32_t object_class(const json& o, const JsonWhere& w) {
@@ -26,12 +26,12 @@ uint32_t object_class(const json& o, const JsonWhere& w) {
   if (name) {
     const std::string n = io::json_text(*name, w / "class");
     from_name = odam::class_id_of(n);
-    if (from_name < 0 && n.rfind("class_", 0) == 0 && n.size() > 6 && n.find_first_not_of("0123456789", 6) == std::string::npos)
+    if (from_name < 0 && n.rfind("class_", 0) == 0 && n.size() > 6 &&
+        n.find_first_not_of("0123456789", 6) == std::string::npos)
       from_name = std::stoll(n.substr(6));
     if (from_name < 0) (w / "class").fail("unknown class '" + n + "'");
   }
-  if (name && id && from_name != from_id)
-    w.fail("\"class\" and \"class_id\" " + std::to_string(from_id) + " disagree");
+  if (name && id && from_name != from_id) w.fail("\"class\" and \"class_id\" " + std::to_string(from_id) + " disagree");
   return uint32_t(id ? from_id : from_name);
 }
 
@@ -48,7 +48,8 @@ mapping::TrackEstimate average_of(const json& init, const JsonWhere& w) {
 View view_of(const json& obs, size_t index, const JsonWhere& w) {
   View v;
   v.t_wc = json_matrix(io::json_member(obs, "T_wc", w), 4, 4, w / "T_wc");
-  if (!v.t_wc.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-9)) (w / "T_wc").fail("expected a last row of 0 0 0 1");
+  if (!v.t_wc.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-9))
+    (w / "T_wc").fail("expected a last row of 0 0 0 1");
   if (!(v.t_wc.block<3, 3>(0, 0).transpose() * v.t_wc.block<3, 3>(0, 0)).isIdentity(1e-4))
     (w / "T_wc").fail("expected a rotation in the upper-left 3x3");
   v.box = io::json_numbers<4>(io::json_member(obs, "box", w), w / "box");

@@ -22,7 +22,8 @@ std::vector<size_t> OnlineFitter::after_frame(uint32_t frame, const Eigen::Matri
     refit_at_[t] = (track.observations.size() / every + 1) * every;
     const std::vector<View> views = track_views(track, poses_);
     const SuperQuadric* start = fits_[t] ? &fits_[t]->shape : nullptr;
-    FitResult r = fit_object(mapping::track_class(track), mapping::estimate(track), views, camera_, prior_, options_.fit, start);
+    FitResult r =
+        fit_object(mapping::track_class(track), mapping::estimate(track), views, camera_, prior_, options_.fit, start);
     if (!r.optimised) continue;
     fits_[t] = std::move(r);
     refitted.push_back(t);

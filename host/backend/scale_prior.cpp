@@ -12,7 +12,8 @@ void ScalePrior::set(uint32_t class_id, const Eigen::Matrix3d& inverse_covarianc
   if (!inverse_covariance.allFinite() || !inverse_covariance.isApprox(inverse_covariance.transpose(), 1e-9))
     throw std::invalid_argument("scale prior: the inverse covariance must be finite and symmetric");
   const Eigen::LLT<Eigen::Matrix3d> llt(inverse_covariance);
-  if (llt.info() != Eigen::Success) throw std::invalid_argument("scale prior: the inverse covariance must be positive definite");
+  if (llt.info() != Eigen::Success)
+    throw std::invalid_argument("scale prior: the inverse covariance must be positive definite");
   ClassPrior p;
   p.inverse_covariance = inverse_covariance;
   p.sqrt_information = llt.matrixU();
@@ -36,7 +37,8 @@ ScalePrior read_scale_prior(const std::filesystem::path& path) {
     const io::JsonWhere w = top / "classes" / name;
     const int64_t id = io::json_integer(io::json_member(entry, "class_id", w), w / "class_id");
     if (id < 0) (w / "class_id").fail("expected a class id >= 0");
-    const Eigen::Matrix3d inv = json_matrix(io::json_member(entry, "inverse_covariance", w), 3, 3, w / "inverse_covariance");
+    const Eigen::Matrix3d inv =
+        json_matrix(io::json_member(entry, "inverse_covariance", w), 3, 3, w / "inverse_covariance");
     try {
       prior.set(uint32_t(id), inv);
     } catch (const std::invalid_argument&) {

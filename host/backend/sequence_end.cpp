@@ -24,8 +24,9 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
   std::vector<Box3D> boxes;
   for (size_t t = 0; t < tracks.size(); ++t) {
     const FitResult* warm = online ? online->fitted(t) : nullptr;
-    fits.push_back(fit_object(mapping::track_class(tracks[t]), mapping::estimate(tracks[t]), track_views(tracks[t], poses),
-                              camera, prior, options.fit, warm ? &warm->shape : nullptr));
+    fits.push_back(fit_object(mapping::track_class(tracks[t]), mapping::estimate(tracks[t]),
+                              track_views(tracks[t], poses), camera, prior, options.fit,
+                              warm ? &warm->shape : nullptr));
     boxes.push_back(fits.back().box);
   }
 
@@ -40,8 +41,8 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
     o.class_id = majority_class(tracks, group);
     // A merged track starts again from its own detector mean, as released.
     o.fit = group.size() == 1 ? fits[group[0]]
-                              : fit_object(o.class_id, mapping::estimate(merged), track_views(merged, poses), camera, prior,
-                                           options.fit);
+                              : fit_object(o.class_id, mapping::estimate(merged), track_views(merged, poses), camera,
+                                           prior, options.fit);
     o.frames = std::move(frames);
     std::sort(o.frames.begin(), o.frames.end());
     for (size_t t : group) o.tracks.push_back(tracks[t].id);

@@ -20,8 +20,8 @@ double scalar(const T& x) {
 
 struct SideLoss {
   LossKind kind = LossKind::Gaussian;
-  double sigma = 1;        // px
-  double l1_weight = 1;    // per side: 1 / (number of views), as the released mean over frames
+  double sigma = 1;         // px
+  double l1_weight = 1;     // per side: 1 / (number of views), as the released mean over frames
   double cauchy_scale = 3;  // sigmas
 
   static constexpr double kL1Smoothing = 0.5;  // px: |r| becomes quadratic below this
@@ -31,8 +31,7 @@ struct SideLoss {
     using std::log1p;
     using std::sqrt;
     switch (kind) {
-      case LossKind::Gaussian:
-        return r / sigma;
+      case LossKind::Gaussian: return r / sigma;
       case LossKind::L1: {
         // 0.5 f^2 = w (sqrt(r^2 + d^2) - d), written without dividing by r.
         const T root = sqrt(r * r + kL1Smoothing * kL1Smoothing);

@@ -12,14 +12,14 @@ using Rgb = std::array<uint8_t, 3>;
 
 inline Rgb class_color(int64_t class_id) {
   static constexpr std::array<Rgb, kNumClasses> kPalette = {{
-      {66, 135, 245},   // display
-      {245, 166, 35},   // table
-      {80, 200, 220},   // bathtub
-      {140, 140, 60},   // trashbin
-      {200, 60, 160},   // sofa
-      {230, 60, 50},    // chair
-      {60, 180, 75},    // cabinet
-      {150, 90, 40},    // bookshelf
+      {66, 135, 245},  // display
+      {245, 166, 35},  // table
+      {80, 200, 220},  // bathtub
+      {140, 140, 60},  // trashbin
+      {200, 60, 160},  // sofa
+      {230, 60, 50},   // chair
+      {60, 180, 75},   // cabinet
+      {150, 90, 40},   // bookshelf
   }};
   if (class_id < 0 || class_id >= kNumClasses) return {160, 160, 160};
   return kPalette[size_t(class_id)];

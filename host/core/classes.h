@@ -9,8 +9,8 @@
 namespace odam {
 
 inline constexpr int kNumClasses = 8;
-inline constexpr std::array<std::string_view, kNumClasses> kClassNames = {
-    "display", "table", "bathtub", "trashbin", "sofa", "chair", "cabinet", "bookshelf"};
+inline constexpr std::array<std::string_view, kNumClasses> kClassNames = {"display", "table", "bathtub", "trashbin",
+                                                                          "sofa",    "chair", "cabinet", "bookshelf"};
 
 // The class id of an evaluation class name, or -1 for any other name.
 inline int class_id_of(std::string_view name) {

@@ -38,7 +38,9 @@ Curves curves(const Eigen::Vector3d& axes, const Eigen::Vector2d& epsilon) {
 
 SuperellipseArc::SuperellipseArc(double a, double b, double e, double t0, double t1) {
   const double tolerance = 1e-3 * std::max(a, b);
-  auto point = [&](double t) { return Eigen::Vector2d(a * signed_pow(std::cos(t), e), b * signed_pow(std::sin(t), e)); };
+  auto point = [&](double t) {
+    return Eigen::Vector2d(a * signed_pow(std::cos(t), e), b * signed_pow(std::sin(t), e));
+  };
   t_.push_back(t0);
   s_.push_back(0);
   // Split each of 16 starting pieces until its chords are short: near the axes, where |c|^e
@@ -129,7 +131,8 @@ std::vector<SurfaceAngle> sample_surface(const Eigen::Vector3d& axes, const Eige
 }
 
 SurfaceGrid equal_distance_grid(const Eigen::Vector3d& axes, const Eigen::Vector2d& epsilon, int rings, int segments) {
-  if (rings < 2 || segments < 3) throw std::invalid_argument("super-quadric grid: expected >= 2 rings and >= 3 segments");
+  if (rings < 2 || segments < 3)
+    throw std::invalid_argument("super-quadric grid: expected >= 2 rings and >= 3 segments");
   const Curves c = curves(axes, epsilon);
   SurfaceGrid g;
   for (int i = 0; i <= rings; ++i)

@@ -20,9 +20,9 @@ inline constexpr double kMinEpsilon = 0.2;
 inline constexpr double kMaxEpsilon = 1.6;
 
 struct SuperQuadric {
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();    // world frame, metres
-  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();  // angle-axis, object to world; yaw only: (0, 0, yaw)
-  Eigen::Vector3d axes = Eigen::Vector3d::Constant(0.5);  // semi-axes a1, a2, a3, metres
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();          // world frame, metres
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();        // angle-axis, object to world; yaw only: (0, 0, yaw)
+  Eigen::Vector3d axes = Eigen::Vector3d::Constant(0.5);     // semi-axes a1, a2, a3, metres
   Eigen::Vector2d epsilon = Eigen::Vector2d::Constant(0.9);  // e1, e2
 
   Eigen::Matrix3d r_wo() const;

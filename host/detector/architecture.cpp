@@ -12,8 +12,8 @@ namespace {
 uint32_t leading_dim(const io::Checkpoint& ck, const std::string& key, size_t rank) {
   const auto& t = ck.tensor(key);
   if (t.shape().size() != rank || t.shape()[0] <= 0)
-    throw Error(ck.path().string() + ": key '" + key + "' has shape " + io::shape_string(t.shape()) +
-                    ", expected " + std::to_string(rank) + " dimensions");
+    throw Error(ck.path().string() + ": key '" + key + "' has shape " + io::shape_string(t.shape()) + ", expected " +
+                std::to_string(rank) + " dimensions");
   return static_cast<uint32_t>(t.shape()[0]);
 }
 
@@ -77,8 +77,8 @@ void infer_transformer(const io::Checkpoint& ck, Architecture& a) {
   ck.expect("input_proj.bias", {d});
   if (ck.has("transformer.encoder.norm.weight"))
     throw Error(ck.path().string() +
-                    ": key 'transformer.encoder.norm.weight' belongs to a pre-norm transformer; expected DETR's "
-                    "post-norm layers");
+                ": key 'transformer.encoder.norm.weight' belongs to a pre-norm transformer; expected DETR's "
+                "post-norm layers");
   a.encoder_layers = count_indexed(ck, kEncoder, ".self_attn.in_proj_weight");
   a.decoder_layers = count_indexed(ck, kDecoder, ".self_attn.in_proj_weight");
   a.ffn = leading_dim(ck, kDecoder + "0.linear1.weight", 2);
@@ -107,7 +107,7 @@ void infer_heads(const io::Checkpoint& ck, Architecture& a) {
   const uint32_t logits = leading_dim(ck, "class_embed.weight", 2);
   if (logits < 2)
     throw Error(ck.path().string() + ": key 'class_embed.weight' has " + std::to_string(logits) +
-                    " rows, expected at least one class and the no-object row");
+                " rows, expected at least one class and the no-object row");
   a.classes = logits - 1;
   expect_linear(ck, "class_embed", logits, d);
   a.mlp_hidden = leading_dim(ck, "bbox_embed.layers.0.weight", 2);
@@ -136,12 +136,12 @@ void read_args(const io::Checkpoint& ck, Architecture& a) {
     const int64_t h = nheads->as_int();
     if (h <= 0 || h > a.d_model)
       throw Error(ck.path().string() + ": args.nheads is " + std::to_string(h) + ", expected 1.." +
-                      std::to_string(a.d_model));
+                  std::to_string(a.d_model));
     a.heads = static_cast<uint32_t>(h);
   }
   if (a.d_model % a.heads != 0 || a.head_dim() > 128)
     throw Error(ck.path().string() + ": d_model " + std::to_string(a.d_model) + " with " + std::to_string(a.heads) +
-                    " heads; expected heads dividing d_model into head sizes of at most 128");
+                " heads; expected heads dividing d_model into head sizes of at most 128");
   if (const io::pickle::Value* dilation = find_arg(ck, "dilation")) {
     if (!dilation->get_if<bool>())
       throw Error(ck.path().string() + ": args.dilation is " + dilation->describe() + ", expected a bool");
@@ -174,10 +174,10 @@ uint32_t Architecture::resnet_depth() const {
 }
 
 std::string Architecture::summary() const {
-  return "ResNet-" + std::to_string(resnet_depth()) + (dilation ? "-DC5" : "") + ", " +
-         std::to_string(encoder_layers) + "+" + std::to_string(decoder_layers) + " layers, d " +
-         std::to_string(d_model) + ", " + std::to_string(heads) + " heads, FFN " + std::to_string(ffn) + ", " +
-         std::to_string(queries) + " queries, " + std::to_string(classes) + "+1 classes";
+  return "ResNet-" + std::to_string(resnet_depth()) + (dilation ? "-DC5" : "") + ", " + std::to_string(encoder_layers) +
+         "+" + std::to_string(decoder_layers) + " layers, d " + std::to_string(d_model) + ", " + std::to_string(heads) +
+         " heads, FFN " + std::to_string(ffn) + ", " + std::to_string(queries) + " queries, " +
+         std::to_string(classes) + "+1 classes";
 }
 
 std::array<uint32_t, 5> mlp_head_widths(const Architecture& a) { return {4, 2, a.angle_bins, 3, 1}; }

@@ -1,8 +1,8 @@
 #include "host/detector/detector.h"
 
+#include "host/core/error.h"
 #include "host/detector/activation_pool.h"
 #include "host/detector/recorder.h"
-#include "host/core/error.h"
 #include "runtime/ops/op_support.h"
 #include "runtime/ops/posenc.h"
 
@@ -54,8 +54,8 @@ void Detector::record(uint32_t height, uint32_t width) {
 
 RawOutputs Detector::run(std::span<const float> image, uint32_t height, uint32_t width) {
   if (image.size() != size_t(height) * width * 4)
-    throw Error("detector: image of " + std::to_string(image.size()) + " values, expected " +
-                    std::to_string(height) + "x" + std::to_string(width) + "x4");
+    throw Error("detector: image of " + std::to_string(image.size()) + " values, expected " + std::to_string(height) +
+                "x" + std::to_string(width) + "x4");
   if (!rec_ || rec_->height != height || rec_->width != width) record(height, width);
   rec_->image.upload(image);
   rec_->stream->run();

@@ -18,5 +18,4 @@ namespace odam::detector {
 nlohmann::json detections_to_json(const std::vector<Detection>& detections, uint32_t width, uint32_t height,
                                   const Eigen::Matrix3d& k);
 
-
 }  // namespace odam::detector

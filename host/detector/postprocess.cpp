@@ -11,12 +11,11 @@ namespace odam::detector {
 
 namespace {
 
-
 void expect_shape(const Matrix& m, const char* key, uint32_t rows, uint32_t cols) {
   if (m.rows != rows || (cols && m.cols != cols) || m.values.size() != size_t(m.rows) * m.cols)
-    throw Error(std::string("postprocess: ") + key + " is " + std::to_string(m.rows) + "x" +
-                    std::to_string(m.cols) + ", expected " + std::to_string(rows) + " rows" +
-                    (cols ? " of " + std::to_string(cols) : std::string()));
+    throw Error(std::string("postprocess: ") + key + " is " + std::to_string(m.rows) + "x" + std::to_string(m.cols) +
+                ", expected " + std::to_string(rows) + " rows" +
+                (cols ? " of " + std::to_string(cols) : std::string()));
 }
 
 }  // namespace

@@ -16,7 +16,6 @@
 
 namespace odam::detector {
 
-
 // What the angle bins measure: the camera-frame yaw (released checkpoints), or the yaw relative to
 // the viewing ray to the object's centre (yaw_co - ray, equal for an object straight ahead).
 enum class YawFrame { Camera, Allocentric };

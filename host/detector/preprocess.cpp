@@ -12,7 +12,7 @@ namespace odam::detector {
 InputSize resized_size(uint32_t height, uint32_t width, uint32_t short_side, uint32_t max_size) {
   if (height == 0 || width == 0 || short_side == 0)
     throw Error("resize: image " + std::to_string(width) + "x" + std::to_string(height) + " and short side " +
-                    std::to_string(short_side) + ", expected positive sizes");
+                std::to_string(short_side) + ", expected positive sizes");
   double size = short_side;
   const double lo = std::min(height, width), hi = std::max(height, width);
   // Python's round(): halves to even, as nearbyint in the default rounding mode.

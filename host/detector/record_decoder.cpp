@@ -43,8 +43,8 @@ rt::Tensor& Recorder::decoder(const Decoder& w, const rt::Tensor& memory, const 
       queries = &cross_q;
       residual = &tgt;
     }
-    rt::ops::attention(stream, {queries}, {&k, l * d, layers * d}, {&v, l * d, layers * d}, nullptr, attn,
-                       cross_shape, p + "cross_attn");
+    rt::ops::attention(stream, {queries}, {&k, l * d, layers * d}, {&v, l * d, layers * d}, nullptr, attn, cross_shape,
+                       p + "cross_attn");
     linear(attn, dl.cross_out, tgt, q, residual, false, p + "cross_attn.out_proj+residual");
     norm(dl.norm2, tgt, p + "norm2");
     linear(tgt, dl.linear1, ff, q, nullptr, true, p + "linear1+relu");

@@ -63,13 +63,13 @@ struct Decoder {
 };
 
 struct Heads {
-  nn::Linear cls;                   // [classes + 1, d]
-  nn::Linear hidden1;               // the five MLPs' first layers stacked: [5h, d], relu
+  nn::Linear cls;               // [classes + 1, d]
+  nn::Linear hidden1;           // the five MLPs' first layers stacked: [5h, d], relu
   rt::Tensor hidden2_weight;    // their second layers, five [h, h] matrices (one batched gemm)
   rt::Tensor hidden2_residual;  // [Q, 5h]: their biases, in the layout of the gemm's output
-  nn::Linear box;                   // bbox_embed's last layer [4, h], then sigmoid
-  nn::Linear rest;  // offset/angle/size/depth last layers [2 + bins + 3 + 1, 5h], block-diagonal
-                // over the hidden columns (zero over bbox's)
+  nn::Linear box;               // bbox_embed's last layer [4, h], then sigmoid
+  nn::Linear rest;              // offset/angle/size/depth last layers [2 + bins + 3 + 1, 5h], block-diagonal
+                                // over the hidden columns (zero over bbox's)
   uint32_t rest_width = 0;
 };
 

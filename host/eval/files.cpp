@@ -53,12 +53,8 @@ int prediction_class(const json& obj, const Where& w) {
 }
 
 nlohmann::ordered_json counts_json(const Counts& c) {
-  return {{"tp", c.tp},
-          {"n_pred", c.n_pred},
-          {"n_gt", c.n_gt},
-          {"precision", c.precision()},
-          {"recall", c.recall()},
-          {"f1", c.f1()}};
+  return {{"tp", c.tp},           {"n_pred", c.n_pred}, {"n_gt", c.n_gt}, {"precision", c.precision()},
+          {"recall", c.recall()}, {"f1", c.f1()}};
 }
 
 }  // namespace

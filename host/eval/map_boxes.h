@@ -18,6 +18,6 @@ std::vector<Prediction> predictions(std::span<const backend::MappedObject> objec
 
 // kThresholds, in order.
 std::vector<Evaluation> score_boxes(std::span<const Prediction> pred, std::span<const GroundTruth> gt,
-                                          Protocol protocol = Protocol::Released);
+                                    Protocol protocol = Protocol::Released);
 
 }  // namespace odam::eval

@@ -52,8 +52,8 @@ struct Counts {
 struct Evaluation {
   double threshold = 0;
   std::array<Counts, kNumClasses> classes{};
-  Counts average;                // the counts of all classes summed
-  std::vector<int> taken_by;     // per ground truth: the index of the prediction that took it, or -1
+  Counts average;                        // the counts of all classes summed
+  std::vector<int> taken_by;             // per ground truth: the index of the prediction that took it, or -1
   int ignored_pred = 0, ignored_gt = 0;  // of classes outside the evaluation classes
 };
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <system_error>
 
-#include "host/io/interrupt_cleanup.h"
 #include "host/core/error.h"
+#include "host/io/interrupt_cleanup.h"
 
 namespace odam::io {
 

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <string>
 
-#include "host/io/matrix_text.h"
 #include "host/core/error.h"
+#include "host/io/matrix_text.h"
 
 namespace odam::io {
 namespace {
@@ -18,8 +18,8 @@ std::string trimmed(const std::string& s) {
 Eigen::Matrix4d checked_rigid(const Eigen::Matrix4d& a, const std::string& where) {
   if (!is_rigid(a))
     throw Error(where +
-                    ": axisAlignment is not a rigid transform (expected a rotation and a translation, "
-                    "last row 0 0 0 1)");
+                ": axisAlignment is not a rigid transform (expected a rotation and a translation, "
+                "last row 0 0 0 1)");
   return a;
 }
 
@@ -39,7 +39,7 @@ std::optional<Eigen::Matrix4d> read_axis_alignment(const std::filesystem::path& 
     const std::vector<double> v = parse_numbers(text.substr(eq + 1), file, line);
     if (v.size() != 16)
       throw Error(file + ": line " + std::to_string(line) + ": axisAlignment has " + std::to_string(v.size()) +
-                      " numbers, expected 16 (a 4x4 matrix, row-major)");
+                  " numbers, expected 16 (a 4x4 matrix, row-major)");
     Eigen::Matrix4d a;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) a(r, c) = v[size_t(r * 4 + c)];

@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
+#include "host/core/error.h"
 #include "host/io/file.h"
 #include "host/io/json_fields.h"
 #include "host/io/zip_archive.h"
-#include "host/core/error.h"
 #include "runtime/half.h"
 
 namespace odam::io {
@@ -147,7 +147,7 @@ class PthReader {
       if (slash != std::string::npos && slash > 0 && e.name.substr(slash) == "/data.pkl") {
         if (!pkl.empty())
           throw Error(file_ + ": the zip archive holds both " + in_quotes(pkl) + " and " + in_quotes(e.name) +
-                          "; expected one <archive>/data.pkl");
+                      "; expected one <archive>/data.pkl");
         pkl = e.name;
       }
     }
@@ -168,8 +168,8 @@ class PthReader {
     if (numel < 0) throw Error(what + ": invalid size " + shape_string(v.size));
     if (numel > s.numel)
       throw Error(what + " has " + std::to_string(numel) + " elements but its storage " +
-                      in_quotes(prefix_ + "data/" + v.storage->key) + " holds " + std::to_string(s.numel) +
-                      " (overlapping or expanded views are not supported)");
+                  in_quotes(prefix_ + "data/" + v.storage->key) + " holds " + std::to_string(s.numel) +
+                  " (overlapping or expanded views are not supported)");
     if (numel > 0) {
       // The last element the view addresses must lie inside the storage.
       std::int64_t last = v.offset;
@@ -181,9 +181,9 @@ class PthReader {
       }
       if (!ok || last >= s.numel)
         throw Error(what + ": view (offset " + std::to_string(v.offset) + ", size " + shape_string(v.size) +
-                        ", stride " + shape_string(v.stride) + ") reaches past its storage " +
-                        in_quotes(prefix_ + "data/" + v.storage->key) + " of " + std::to_string(s.numel) +
-                        " elements (truncated storage?)");
+                    ", stride " + shape_string(v.stride) + ") reaches past its storage " +
+                    in_quotes(prefix_ + "data/" + v.storage->key) + " of " + std::to_string(s.numel) +
+                    " elements (truncated storage?)");
     }
     return HostTensor(file_, key, v.size, gather_data(s.dtype, s.bytes, v, numel));
   }
@@ -193,7 +193,7 @@ class PthReader {
     // Before 1.6, torch.save wrote a bare pickle that starts with PROTO 2 and a LONG1 magic number.
     if (bytes.size() >= 4 && bytes[0] == 0x80 && bytes[1] == 0x02 && bytes[2] == 0x8a)
       throw Error(file_ +
-                      ": legacy (PyTorch < 1.6) torch.save format is not supported; re-save it with a newer PyTorch");
+                  ": legacy (PyTorch < 1.6) torch.save format is not supported; re-save it with a newer PyTorch");
     return bytes;
   }
 
@@ -208,12 +208,12 @@ class PthReader {
       dtype = DType::int64;
     else
       throw Error(file_ + ": key " + in_quotes(key) + " has unsupported storage type torch." + s.type +
-                      "; expected FloatStorage, HalfStorage or LongStorage");
+                  "; expected FloatStorage, HalfStorage or LongStorage");
     if (const auto it = storages_.find(s.key); it != storages_.end()) {
       if (it->second.dtype != dtype || it->second.numel != s.numel)
         throw Error(file_ + ": key " + in_quotes(key) + " reads storage " + in_quotes(entry) + " as " +
-                        std::to_string(s.numel) + " " + dtype_name(dtype) + " elements, another key as " +
-                        std::to_string(it->second.numel) + " " + dtype_name(it->second.dtype));
+                    std::to_string(s.numel) + " " + dtype_name(dtype) + " elements, another key as " +
+                    std::to_string(it->second.numel) + " " + dtype_name(it->second.dtype));
       return it->second;
     }
     const ZipEntry* e = zip_.find(entry);
@@ -222,9 +222,8 @@ class PthReader {
     if (static_cast<std::uint64_t>(s.numel) > std::numeric_limits<std::uint64_t>::max() / item ||
         e->size != static_cast<std::uint64_t>(s.numel) * item)
       throw Error(file_ + ": key " + in_quotes(key) + ": storage " + in_quotes(entry) + " holds " +
-                      std::to_string(e->size) + " bytes, expected " + std::to_string(s.numel) + " " +
-                      dtype_name(dtype) + " elements (" + std::to_string(static_cast<std::uint64_t>(s.numel) * item) +
-                      " bytes)");
+                  std::to_string(e->size) + " bytes, expected " + std::to_string(s.numel) + " " + dtype_name(dtype) +
+                  " elements (" + std::to_string(static_cast<std::uint64_t>(s.numel) * item) + " bytes)");
     return storages_.emplace(s.key, StorageData{dtype, s.numel, zip_.read(*e)}).first->second;
   }
 
@@ -249,7 +248,7 @@ std::vector<HostTensor> read_safetensors(const std::string& file, std::span<cons
   for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | bytes[static_cast<std::size_t>(i)];
   if (header_len > bytes.size() - 8)
     throw Error(file + ": safetensors header of " + std::to_string(header_len) +
-                    " bytes runs past the end of the file (" + std::to_string(bytes.size()) + " bytes)");
+                " bytes runs past the end of the file (" + std::to_string(bytes.size()) + " bytes)");
   const auto header = bytes.subspan(8, static_cast<std::size_t>(header_len));
   const auto data = bytes.subspan(8 + static_cast<std::size_t>(header_len));
   const nlohmann::ordered_json json =
@@ -303,7 +302,7 @@ HostTensor::HostTensor(std::string file, std::string name, std::vector<std::int6
   const std::int64_t numel = checked_numel(shape_);
   if (numel < 0 || static_cast<std::uint64_t>(numel) != stored)
     throw Error(file_ + ": key " + in_quotes(name_) + ": shape " + shape_string(shape_) + " does not match its " +
-                    std::to_string(stored) + " values");
+                std::to_string(stored) + " values");
 }
 
 std::int64_t HostTensor::numel() const { return checked_numel(shape_); }
@@ -368,8 +367,8 @@ const HostTensor& Checkpoint::tensor(std::string_view name) const {
 const HostTensor& Checkpoint::expect(std::string_view name, const std::vector<std::int64_t>& shape) const {
   const HostTensor& t = tensor(name);
   if (t.shape() != shape)
-    throw Error(path_.string() + ": key " + in_quotes(name) + " has shape " + shape_string(t.shape()) +
-                    ", expected " + shape_string(shape));
+    throw Error(path_.string() + ": key " + in_quotes(name) + " has shape " + shape_string(t.shape()) + ", expected " +
+                shape_string(shape));
   return t;
 }
 
@@ -400,7 +399,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     const auto* name = key->get_if<pickle::String>();
     if (!name)
       throw Error(file + ": the state dict has a tensor under a key that is " + std::string(key->describe()) +
-                      ", expected a str");
+                  ", expected a str");
     ck.add(pth.tensor(name->text, *tensor));
   }
   return ck;

@@ -8,10 +8,9 @@
 
 #include "host/core/classes.h"
 #include "host/core/detection.h"
-#include "host/core/classes.h"
+#include "host/core/error.h"
 #include "host/io/atomic_file.h"
 #include "host/io/json_fields.h"
-#include "host/core/error.h"
 
 namespace odam::io {
 namespace {
@@ -168,9 +167,8 @@ void write_detections(const std::filesystem::path& path, const DetectionsFile& f
   for (size_t n = 0; n < file.frames.size(); ++n) {
     const FrameDetections& f = file.frames[n];
     if (file.has_instances && f.instances.size() != f.detections.size())
-      throw Error(path.string() + ": frame " + std::to_string(f.frame) + " has " +
-                      std::to_string(f.detections.size()) + " detections but " + std::to_string(f.instances.size()) +
-                      " instance ids");
+      throw Error(path.string() + ": frame " + std::to_string(f.frame) + " has " + std::to_string(f.detections.size()) +
+                  " detections but " + std::to_string(f.instances.size()) + " instance ids");
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (size_t i = 0; i < f.detections.size(); ++i) {
       const Detection& d = f.detections[i];

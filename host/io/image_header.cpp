@@ -38,7 +38,7 @@ class HeaderReader {
 // After the 8-byte signature, the first chunk is IHDR: length, type, width, height.
 ImageSize png_size(HeaderReader& r) {
   if (r.big_endian(4) != 0x0D0A1A0Au) r.fail("not a PNG (broken signature)");  // the signature's second half
-  r.big_endian(4);  // the chunk length
+  r.big_endian(4);                                                             // the chunk length
   if (r.big_endian(4) != 0x49484452u) r.fail("not a PNG (the first chunk is not IHDR)");
   ImageSize s;
   s.width = r.big_endian(4);
@@ -51,7 +51,7 @@ ImageSize jpeg_size(HeaderReader& r) {
   for (;;) {
     if (r.byte() != 0xFF) r.fail("not a JPEG (expected a marker)");
     std::uint32_t m = r.byte();
-    while (m == 0xFF) m = r.byte();  // fill bytes
+    while (m == 0xFF) m = r.byte();                       // fill bytes
     if (m == 0x01 || (m >= 0xD0 && m <= 0xD7)) continue;  // markers without a payload
     if (m == 0xD9 || m == 0xDA) r.fail("JPEG without a frame header before its image data");
     const std::uint32_t length = r.big_endian(2);

@@ -18,7 +18,7 @@ Eigen::Matrix3d read_intrinsics(const std::filesystem::path& path) {
     for (const double x : parse_numbers(text, path.string(), line)) v.push_back(x);
   if (v.size() != 16 && v.size() != 9)
     throw Error(path.string() + ": " + std::to_string(v.size()) +
-                    " numbers, expected 16 (a 4x4 intrinsic_color.txt) or 9 (a 3x3 K)");
+                " numbers, expected 16 (a 4x4 intrinsic_color.txt) or 9 (a 3x3 K)");
   const size_t n = v.size() == 16 ? 4 : 3;
   Eigen::Matrix3d k;
   for (size_t r = 0; r < 3; ++r)

@@ -1,7 +1,7 @@
 #include "host/io/json_fields.h"
 
-#include "host/io/file.h"
 #include "host/core/error.h"
+#include "host/io/file.h"
 
 namespace odam::io {
 
@@ -34,8 +34,7 @@ bool nests_too_deep(std::string_view text) {
 
 template <class Json>
 Json parse_checked(std::string_view text, const std::string& what) {
-  if (nests_too_deep(text))
-    throw Error(what + ": JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  if (nests_too_deep(text)) throw Error(what + ": JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   try {
     return Json::parse(text);
   } catch (const nlohmann::json::exception& e) {

@@ -38,11 +38,10 @@ Eigen::Matrix4d read_matrix_rows(const std::filesystem::path& path) {
   for (size_t line = 1; std::getline(in, text); ++line) {
     const std::vector<double> v = parse_numbers(text, file, line);
     if (v.empty()) continue;
-    if (rows == 4)
-      throw Error(file + ": line " + std::to_string(line) + ": more than 4 rows (expected a 4x4 matrix)");
+    if (rows == 4) throw Error(file + ": line " + std::to_string(line) + ": more than 4 rows (expected a 4x4 matrix)");
     if (v.size() != 4)
       throw Error(file + ": line " + std::to_string(line) + ": " + std::to_string(v.size()) +
-                      " numbers, expected 4 (a row of a 4x4 matrix)");
+                  " numbers, expected 4 (a row of a 4x4 matrix)");
     for (int c = 0; c < 4; ++c) m(rows, c) = v[size_t(c)];
     ++rows;
   }

@@ -1,8 +1,8 @@
 #include "host/io/ply_file.h"
 
 #include <algorithm>
-#include <bit>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -22,9 +22,9 @@ enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 
 bool parse_type(const std::string& s, Type& t) {
   static const std::pair<const char*, Type> names[] = {
-      {"char", Type::Int8},     {"int8", Type::Int8},     {"uchar", Type::UInt8},    {"uint8", Type::UInt8},
-      {"short", Type::Int16},   {"int16", Type::Int16},   {"ushort", Type::UInt16},  {"uint16", Type::UInt16},
-      {"int", Type::Int32},     {"int32", Type::Int32},   {"uint", Type::UInt32},    {"uint32", Type::UInt32},
+      {"char", Type::Int8},     {"int8", Type::Int8},       {"uchar", Type::UInt8},    {"uint8", Type::UInt8},
+      {"short", Type::Int16},   {"int16", Type::Int16},     {"ushort", Type::UInt16},  {"uint16", Type::UInt16},
+      {"int", Type::Int32},     {"int32", Type::Int32},     {"uint", Type::UInt32},    {"uint32", Type::UInt32},
       {"float", Type::Float32}, {"float32", Type::Float32}, {"double", Type::Float64}, {"float64", Type::Float64}};
   for (const auto& [n, v] : names)
     if (s == n) {
@@ -36,9 +36,13 @@ bool parse_type(const std::string& s, Type& t) {
 
 size_t type_size(Type t) {
   switch (t) {
-    case Type::Int8: case Type::UInt8: return 1;
-    case Type::Int16: case Type::UInt16: return 2;
-    case Type::Int32: case Type::UInt32: case Type::Float32: return 4;
+    case Type::Int8:
+    case Type::UInt8: return 1;
+    case Type::Int16:
+    case Type::UInt16: return 2;
+    case Type::Int32:
+    case Type::UInt32:
+    case Type::Float32: return 4;
     case Type::Float64: return 8;
   }
   return 0;
@@ -83,12 +87,36 @@ class Reader {
       switch (t) {
         case Type::Int8: return double(int8_t(p[0]));
         case Type::UInt8: return double(p[0]);
-        case Type::Int16: { int16_t v; std::memcpy(&v, p, 2); return v; }
-        case Type::UInt16: { uint16_t v; std::memcpy(&v, p, 2); return v; }
-        case Type::Int32: { int32_t v; std::memcpy(&v, p, 4); return v; }
-        case Type::UInt32: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-        case Type::Float32: { float v; std::memcpy(&v, p, 4); return v; }
-        case Type::Float64: { double v; std::memcpy(&v, p, 8); return v; }
+        case Type::Int16: {
+          int16_t v;
+          std::memcpy(&v, p, 2);
+          return v;
+        }
+        case Type::UInt16: {
+          uint16_t v;
+          std::memcpy(&v, p, 2);
+          return v;
+        }
+        case Type::Int32: {
+          int32_t v;
+          std::memcpy(&v, p, 4);
+          return v;
+        }
+        case Type::UInt32: {
+          uint32_t v;
+          std::memcpy(&v, p, 4);
+          return v;
+        }
+        case Type::Float32: {
+          float v;
+          std::memcpy(&v, p, 4);
+          return v;
+        }
+        case Type::Float64: {
+          double v;
+          std::memcpy(&v, p, 8);
+          return v;
+        }
       }
       return 0;
     }
@@ -109,9 +137,11 @@ class Reader {
       used = 0;
     }
     if (used != word.size())
-      throw Error(path_.string() + ": line " + std::to_string(line_) + ": '" + word + "' is not a number (" + where + ")");
+      throw Error(path_.string() + ": line " + std::to_string(line_) + ": '" + word + "' is not a number (" + where +
+                  ")");
     if (is_integer(t) && v != std::floor(v))
-      throw Error(path_.string() + ": line " + std::to_string(line_) + ": '" + word + "' is not an integer (" + where + ")");
+      throw Error(path_.string() + ": line " + std::to_string(line_) + ": '" + word + "' is not an integer (" + where +
+                  ")");
     return v;
   }
   void set_line(size_t line) { line_ = line; }
@@ -230,7 +260,8 @@ PlyMesh read_ply(const std::filesystem::path& path) {
         }
         if (label) {
           const double id = v[size_t(ii)];
-          if (id < INT32_MIN || id > INT32_MAX) throw Error(bad + where + ": instance " + std::to_string(id) + " is not an int32");
+          if (id < INT32_MIN || id > INT32_MAX)
+            throw Error(bad + where + ": instance " + std::to_string(id) + " is not an int32");
           mesh.labels[n] = int32_t(id);
         }
       }
@@ -239,7 +270,8 @@ PlyMesh read_ply(const std::filesystem::path& path) {
       if (!have_vertices) throw Error(bad + "the face element comes before the vertex element");
       int list = -1;
       for (size_t i = 0; i < e.properties.size(); ++i)
-        if (e.properties[i].list && (e.properties[i].name == "vertex_indices" || e.properties[i].name == "vertex_index"))
+        if (e.properties[i].list &&
+            (e.properties[i].name == "vertex_indices" || e.properties[i].name == "vertex_index"))
           list = int(i);
       if (list < 0) throw Error(bad + "the face element needs a vertex_indices list");
       std::vector<uint32_t> idx;
@@ -257,7 +289,7 @@ PlyMesh read_ply(const std::filesystem::path& path) {
             const double i = reader.value(p.type, where);
             if (int(k) == list && (i < 0 || i >= double(mesh.positions.size())))
               throw Error(bad + where + ": vertex index " + std::to_string(long(i)) + " out of range (" +
-                              std::to_string(mesh.positions.size()) + " vertices)");
+                          std::to_string(mesh.positions.size()) + " vertices)");
             idx.push_back(uint32_t(i));
           }
           if (int(k) != list) continue;
@@ -284,10 +316,12 @@ std::string ply_contents(const PlyMesh& mesh, PlyEncoding encoding, std::string_
   const bool ascii = encoding == PlyEncoding::Ascii, colour = !mesh.colours.empty(), labelled = !mesh.labels.empty();
   std::string out = std::string("ply\nformat ") + (ascii ? "ascii" : "binary_little_endian") + " 1.0\n";
   if (!comment.empty()) out += "comment " + std::string(comment) + "\n";
-  out += "element vertex " + std::to_string(mesh.positions.size()) + "\nproperty float x\nproperty float y\nproperty float z\n";
+  out += "element vertex " + std::to_string(mesh.positions.size()) +
+         "\nproperty float x\nproperty float y\nproperty float z\n";
   if (colour) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   if (labelled) out += "property int " + std::string(label) + "\n";
-  out += "element face " + std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  out += "element face " + std::to_string(mesh.triangles.size()) +
+         "\nproperty list uchar int vertex_indices\nend_header\n";
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     const Eigen::Vector3d& p = mesh.positions[i];
     std::array<uint8_t, 3> rgb{};

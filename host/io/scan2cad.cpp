@@ -16,7 +16,7 @@ using nlohmann::json;
 
 // docs/released-code.md, "Classes": the synsets of class ids 0..7.
 constexpr std::array<std::string_view, kNumClasses> kSynsets = {"03211117", "04379243", "02808440", "02747177",
-                                                                      "04256520", "03001627", "02933112", "02871439"};
+                                                                "04256520", "03001627", "02933112", "02871439"};
 
 struct Trs {
   std::array<double, 3> translation{}, scale{};

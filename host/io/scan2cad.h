@@ -19,7 +19,7 @@ int class_of_synset(std::string_view synset);
 
 struct Scan2CadBox {
   int class_id = -1;
-  Box3D box;      // world frame, the box convention of docs/files.md
+  Box3D box;            // world frame, the box convention of docs/files.md
   double tilt_deg = 0;  // the model's up axis against world +z
   std::string cad_id;   // id_cad, for messages
 };

@@ -48,7 +48,8 @@ SensFile::SensFile(const std::filesystem::path& path) : path_(path) {
   const uint32_t version = r.value<uint32_t>("the version");
   if (version != 4) throw Error(path.string() + ": .sens version " + std::to_string(version) + ", expected 4");
   const uint64_t name_size = r.value<uint64_t>("the sensor name");
-  if (name_size > 4096) throw Error(path.string() + ": a sensor name of " + std::to_string(name_size) + " bytes, expected at most 4096");
+  if (name_size > 4096)
+    throw Error(path.string() + ": a sensor name of " + std::to_string(name_size) + " bytes, expected at most 4096");
   header_.sensor.resize(name_size);
   r.bytes(header_.sensor.data(), name_size, "the sensor name");
   header_.intrinsic_color = r.matrix("the colour intrinsics");
@@ -64,10 +65,12 @@ SensFile::SensFile(const std::filesystem::path& path) : path_(path) {
   header_.depth_shift = r.value<float>("the depth shift");
   if (header_.color_compression != 1 && header_.color_compression != 2)
     throw Error(path.string() + ": colour compression " + std::to_string(header_.color_compression) +
-                    ", expected 1 (PNG) or 2 (JPEG)");
+                ", expected 1 (PNG) or 2 (JPEG)");
   const uint64_t count = r.value<uint64_t>("the frame count");
   // Each frame takes at least its 96-byte header: a larger count is a broken file.
-  if (count > file_size / 96) throw Error(path.string() + ": " + std::to_string(count) + " frames do not fit in " + std::to_string(file_size) + " bytes");
+  if (count > file_size / 96)
+    throw Error(path.string() + ": " + std::to_string(count) + " frames do not fit in " + std::to_string(file_size) +
+                " bytes");
   frames_.reserve(count);
   for (uint64_t k = 0; k < count; ++k) {
     const std::string what = "frame " + std::to_string(k);
@@ -90,7 +93,8 @@ std::vector<uint8_t> SensFile::color_bytes(size_t k) const {
   const SensFrame& f = frames_.at(k);
   std::ifstream in(path_, std::ios::binary);
   std::vector<uint8_t> out(f.color_size);
-  if (!in.seekg(std::streamoff(f.color_offset)) || !in.read(reinterpret_cast<char*>(out.data()), std::streamsize(out.size())))
+  if (!in.seekg(std::streamoff(f.color_offset)) ||
+      !in.read(reinterpret_cast<char*>(out.data()), std::streamsize(out.size())))
     throw Error(path_.string() + ": cannot read frame " + std::to_string(k) + "'s colour image");
   return out;
 }

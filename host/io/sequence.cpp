@@ -9,13 +9,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "host/io/image.h"
-#include "host/io/intrinsics.h"
+#include "host/core/error.h"
 #include "host/io/axis_alignment.h"
+#include "host/io/image.h"
 #include "host/io/image_header.h"
+#include "host/io/intrinsics.h"
 #include "host/io/matrix_text.h"
 #include "host/io/sens_file.h"
-#include "host/core/error.h"
 
 namespace odam::io {
 namespace fs = std::filesystem;
@@ -47,7 +47,7 @@ std::map<uint32_t, fs::path> colour_frames(const fs::path& dir) {
     const auto [it, fresh] = frames.emplace(id, entry.path());
     if (!fresh)
       throw Error(color.string() + ": frame " + std::to_string(id) + " twice (" + it->second.filename().string() +
-                      " and " + entry.path().filename().string() + ")");
+                  " and " + entry.path().filename().string() + ")");
   }
   if (frames.empty()) throw Error(color.string() + ": no frames (expected files named <i>.jpg or <i>.png)");
   return frames;
@@ -97,7 +97,9 @@ fs::path sens_file_of(const fs::path& p) {
   fs::path found;
   for (const auto& entry : fs::directory_iterator(p)) {
     if (!entry.is_regular_file() || entry.path().extension() != ".sens") continue;
-    if (!found.empty()) throw Error(p.string() + ": two .sens files (" + found.filename().string() + " and " + entry.path().filename().string() + "), expected one");
+    if (!found.empty())
+      throw Error(p.string() + ": two .sens files (" + found.filename().string() + " and " +
+                  entry.path().filename().string() + "), expected one");
     found = entry.path();
   }
   return found;
@@ -106,7 +108,8 @@ fs::path sens_file_of(const fs::path& p) {
 io::RgbImage decode_sens_frame(const SensFile& sens, uint32_t index) {
   const cv::Mat bgr = cv::imdecode(sens.color_bytes(index), cv::IMREAD_COLOR);
   if (bgr.empty())
-    throw Error(sens.path().string() + ": frame " + std::to_string(index) + "'s colour image is not one OpenCV can decode");
+    throw Error(sens.path().string() + ": frame " + std::to_string(index) +
+                "'s colour image is not one OpenCV can decode");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   io::RgbImage out;
@@ -143,15 +146,15 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
     }
     if (!is_rigid(pose))
       throw Error(pose_file.string() +
-                      ": not a rigid transform (expected a rotation, a translation and a "
-                      "last row 0 0 0 1, or inf/NaN for a lost pose)");
+                  ": not a rigid transform (expected a rotation, a translation and a "
+                  "last row 0 0 0 1, or inf/NaN for a lost pose)");
     const bool kept = valid++ % options.stride == 0;
     if (!kept || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
     frames_.push_back({id, axis_alignment_ * pose, path, stem});
   }
   if (frames_.empty())
     throw Error(dir.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
-                    std::to_string(total_) + " poses hold inf or NaN)");
+                std::to_string(total_) + " poses hold inf or NaN)");
   first_declared_ = read_image_header(frames_.front().color);
   const cv::Mat first = decode(frames_.front().color, cv::IMREAD_COLOR, "colour image");
   width_ = uint32_t(first.cols);
@@ -164,7 +167,7 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
 namespace {
 Error wrong_size(const fs::path& path, uint32_t w, uint32_t h, uint32_t want_w, uint32_t want_h) {
   return Error(path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) + ", expected " +
-                   std::to_string(want_w) + "x" + std::to_string(want_h) + " like the first frame");
+               std::to_string(want_w) + "x" + std::to_string(want_h) + " like the first frame");
 }
 }  // namespace
 
@@ -183,9 +186,9 @@ io::RgbImage Sequence::load_rgb(size_t k) const {
   if (sens_) {
     io::RgbImage image = decode_sens_frame(*sens_, frames_.at(k).id);
     if (image.width != width_ || image.height != height_)
-      throw Error(sens_->path().string() + ": frame " + std::to_string(frames_.at(k).id) + " is " + std::to_string(image.width) +
-                      "x" + std::to_string(image.height) + ", expected " + std::to_string(width_) + "x" + std::to_string(height_) +
-                      " as the header says");
+      throw Error(sens_->path().string() + ": frame " + std::to_string(frames_.at(k).id) + " is " +
+                  std::to_string(image.width) + "x" + std::to_string(image.height) + ", expected " +
+                  std::to_string(width_) + "x" + std::to_string(height_) + " as the header says");
     return image;
   }
   const fs::path& path = frames_.at(k).color;
@@ -210,7 +213,7 @@ InstanceImage Sequence::load_instances(size_t k) const {
     throw Error(path.string() + ": expected a single-channel 16-bit (or 8-bit) image of instance ids");
   if (uint32_t(m.cols) != width_ || uint32_t(m.rows) != height_)
     throw Error(path.string() + ": " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", expected " +
-                    std::to_string(width_) + "x" + std::to_string(height_) + " like the colour frames");
+                std::to_string(width_) + "x" + std::to_string(height_) + " like the colour frames");
   cv::Mat ids;
   m.convertTo(ids, CV_16U);
   InstanceImage out;
@@ -245,7 +248,7 @@ void Sequence::read_sens(const fs::path& file, const SequenceOptions& options) {
   }
   if (frames_.empty())
     throw Error(file.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
-                    std::to_string(total_) + " poses hold inf or NaN)");
+                std::to_string(total_) + " poses hold inf or NaN)");
   width_ = h.color_width;
   height_ = h.color_height;
   load_rgb(0);  // the first frame decodes, at the header's size

@@ -4,8 +4,8 @@
 #include <array>
 #include <cstdio>
 
-#include "host/io/file.h"
 #include "host/core/error.h"
+#include "host/io/file.h"
 
 namespace odam::io {
 namespace {
@@ -49,8 +49,8 @@ class Reader {
   void need(std::uint64_t offset, std::uint64_t length, const char* what) const {
     if (offset > bytes_.size() || length > bytes_.size() - offset)
       throw Error(label_ + ": truncated zip archive: " + what + " at offset " + std::to_string(offset) + " (" +
-                      std::to_string(length) + " bytes) runs past the end of the file (" +
-                      std::to_string(bytes_.size()) + " bytes)");
+                  std::to_string(length) + " bytes) runs past the end of the file (" + std::to_string(bytes_.size()) +
+                  " bytes)");
   }
   std::uint64_t le(std::uint64_t offset, int n, const char* what) const {
     need(offset, static_cast<std::uint64_t>(n), what);
@@ -100,7 +100,7 @@ Directory find_directory(const Reader& r, std::size_t size, const std::string& l
   }
   if (eocd == SIZE_MAX)
     throw Error(label + (local_first ? ": truncated zip archive (no end-of-central-directory record)"
-                                         : ": not a zip archive (no end-of-central-directory record)"));
+                                     : ": not a zip archive (no end-of-central-directory record)"));
   Directory d;
   std::uint32_t disk = r.u16(eocd + 4, "end of central directory");
   std::uint32_t directory_disk = r.u16(eocd + 6, "end of central directory");
@@ -115,11 +115,11 @@ Directory find_directory(const Reader& r, std::size_t size, const std::string& l
     if (r.u32(loc + 4, "zip64 locator") != 0 || r.u32(loc + 16, "zip64 locator") != 1)
       throw Error(label + ": multi-disk zip archives are not supported");
     if (record > loc || loc - record < kZip64EndOfDirectorySize)
-      throw Error(label + ": corrupt zip archive: zip64 end of central directory at offset " +
-                      std::to_string(record) + " does not precede its locator at " + std::to_string(loc));
+      throw Error(label + ": corrupt zip archive: zip64 end of central directory at offset " + std::to_string(record) +
+                  " does not precede its locator at " + std::to_string(loc));
     if (r.u32(record, "zip64 end of central directory") != kZip64EndOfDirectory)
       throw Error(label + ": corrupt zip archive: no zip64 end-of-central-directory record at offset " +
-                      std::to_string(record));
+                  std::to_string(record));
     disk = r.u32(record + 16, "zip64 end of central directory");
     directory_disk = r.u32(record + 20, "zip64 end of central directory");
     entries_here = r.u64(record + 24, "zip64 end of central directory");
@@ -132,8 +132,8 @@ Directory find_directory(const Reader& r, std::size_t size, const std::string& l
     throw Error(label + ": multi-disk zip archives are not supported");
   if (d.offset > d.end_limit || d.size > d.end_limit - d.offset)
     throw Error(label + ": corrupt zip archive: central directory (offset " + std::to_string(d.offset) + ", " +
-                    std::to_string(d.size) + " bytes) overlaps the end-of-directory record at " +
-                    std::to_string(d.end_limit));
+                std::to_string(d.size) + " bytes) overlaps the end-of-directory record at " +
+                std::to_string(d.end_limit));
   return d;
 }
 
@@ -146,13 +146,12 @@ void apply_zip64_extra(const Reader& r, std::uint64_t extra, std::uint64_t extra
   const std::uint64_t end = extra + extra_len;
   bool found = false;
   while (pos < end) {
-    if (end - pos < 4)
-      throw Error(label + ": corrupt zip archive: entry '" + e.name + "' has a malformed extra field");
+    if (end - pos < 4) throw Error(label + ": corrupt zip archive: entry '" + e.name + "' has a malformed extra field");
     const std::uint16_t id = r.u16(pos, "extra field");
     const std::uint16_t len = r.u16(pos + 2, "extra field");
     if (len > end - pos - 4)
       throw Error(label + ": corrupt zip archive: entry '" + e.name +
-                      "' has an extra field longer than its extra area");
+                  "' has an extra field longer than its extra area");
     if (id == kZip64ExtraId) {
       std::uint64_t at = pos + 4;
       const std::uint64_t stop = at + len;
@@ -213,7 +212,7 @@ ZipArchive::ZipArchive(std::vector<std::uint8_t> bytes, std::string label)
   for (std::uint64_t n = 0; n < dir.entries; ++n) {
     if (dir_end - pos < kCentralHeaderSize || r.u32(pos, "central directory") != kCentralHeader)
       throw Error(label_ + ": corrupt zip archive: central directory entry " + std::to_string(n) + " of " +
-                      std::to_string(dir.entries) + " at offset " + std::to_string(pos) + " is missing");
+                  std::to_string(dir.entries) + " at offset " + std::to_string(pos) + " is missing");
     ZipEntry e;
     e.flags = r.u16(pos + 8, "central directory");
     e.method = r.u16(pos + 10, "central directory");
@@ -228,7 +227,7 @@ ZipArchive::ZipArchive(std::vector<std::uint8_t> bytes, std::string label)
     const std::uint64_t header_len = kCentralHeaderSize + name_len + extra_len + comment_len;
     if (dir_end - pos < header_len)
       throw Error(label_ + ": corrupt zip archive: central directory entry " + std::to_string(n) +
-                      " runs past the end of the central directory");
+                  " runs past the end of the central directory");
     e.name = r.text(pos + kCentralHeaderSize, name_len, "entry name");
     if (disk != 0) throw Error(label_ + ": multi-disk zip archives are not supported");
     apply_zip64_extra(r, pos + kCentralHeaderSize + name_len, extra_len, e, local, e.size == 0xffffffffu,
@@ -238,28 +237,26 @@ ZipArchive::ZipArchive(std::vector<std::uint8_t> bytes, std::string label)
     // The local header repeats the name; its own extra field decides where the data starts.
     if (r.u32(local, "local header") != kLocalHeader)
       throw Error(label_ + ": corrupt zip archive: entry '" + e.name + "' has no local header at offset " +
-                      std::to_string(local));
+                  std::to_string(local));
     const std::uint64_t local_name_len = r.u16(local + 26, "local header");
     const std::uint64_t local_extra_len = r.u16(local + 28, "local header");
     if (r.text(local + kLocalHeaderSize, local_name_len, "local header name") != e.name)
-      throw Error(label_ + ": corrupt zip archive: entry '" + e.name +
-                      "' has a different name in its local header");
+      throw Error(label_ + ": corrupt zip archive: entry '" + e.name + "' has a different name in its local header");
     e.data_offset = local + kLocalHeaderSize + local_name_len + local_extra_len;
     if (e.data_offset > dir.offset || e.stored_size > dir.offset - e.data_offset)
       throw Error(label_ + ": corrupt zip archive: entry '" + e.name + "' (" + std::to_string(e.stored_size) +
-                      " bytes at offset " + std::to_string(e.data_offset) + ") runs into the central directory at " +
-                      std::to_string(dir.offset));
+                  " bytes at offset " + std::to_string(e.data_offset) + ") runs into the central directory at " +
+                  std::to_string(dir.offset));
     if (e.method == 0 && e.stored_size != e.size)
-      throw Error(label_ + ": corrupt zip archive: stored entry '" + e.name + "' has size " +
-                      std::to_string(e.size) + " but occupies " + std::to_string(e.stored_size) + " bytes");
+      throw Error(label_ + ": corrupt zip archive: stored entry '" + e.name + "' has size " + std::to_string(e.size) +
+                  " but occupies " + std::to_string(e.stored_size) + " bytes");
     if (!index_.emplace(e.name, entries_.size()).second)
       throw Error(label_ + ": corrupt zip archive: entry '" + e.name + "' appears twice");
     entries_.push_back(std::move(e));
   }
   if (pos != dir_end)
     throw Error(label_ + ": corrupt zip archive: the central directory is " + std::to_string(dir.size) +
-                    " bytes but its " + std::to_string(dir.entries) + " entries take " +
-                    std::to_string(pos - dir.offset));
+                " bytes but its " + std::to_string(dir.entries) + " entries take " + std::to_string(pos - dir.offset));
 }
 
 const ZipEntry* ZipArchive::find(std::string_view name) const {
@@ -271,15 +268,15 @@ std::span<const std::uint8_t> ZipArchive::read(const ZipEntry& e) const {
   if (e.flags & 1u) throw Error(label_ + ": entry '" + e.name + "' is encrypted, which is not supported");
   if (e.method != 0)
     throw Error(label_ + ": entry '" + e.name + "' is compressed with method " + std::to_string(e.method) + " (" +
-                    method_name(e.method) + "); only stored (uncompressed) entries are supported");
+                method_name(e.method) + "); only stored (uncompressed) entries are supported");
   if (e.data_offset > bytes_.size() || e.size > bytes_.size() - e.data_offset)
     throw Error(label_ + ": entry '" + e.name + "' lies outside the archive");
   const auto data = std::span<const std::uint8_t>(bytes_).subspan(static_cast<std::size_t>(e.data_offset),
                                                                   static_cast<std::size_t>(e.size));
   const std::uint32_t crc = crc32(data);
   if (crc != e.crc32)
-    throw Error(label_ + ": entry '" + e.name + "' is corrupt: its CRC-32 is " + hex32(crc) +
-                    ", the archive records " + hex32(e.crc32));
+    throw Error(label_ + ": entry '" + e.name + "' is corrupt: its CRC-32 is " + hex32(crc) + ", the archive records " +
+                hex32(e.crc32));
   return data;
 }
 

@@ -35,7 +35,8 @@ std::vector<int> Tracker::step(const FrameInput& in) {
       out[kept[k]] = track;
     } else if (track == -1) {
       out[kept[k]] = int(store_.start(world[k]));
-      if (by_instance_ && in.instances[kept[k]] != kNoInstance) instance_track_[in.instances[kept[k]]] = size_t(out[kept[k]]);
+      if (by_instance_ && in.instances[kept[k]] != kNoInstance)
+        instance_track_[in.instances[kept[k]]] = size_t(out[kept[k]]);
     }
   }
   return out;
@@ -53,7 +54,9 @@ std::vector<int> Tracker::associate_gnn(const FrameInput& in, std::span<const si
   const std::vector<Decision> decisions = decide(gnn_(tracks, dets), decide_);
   std::vector<int> matches(kept.size());
   for (size_t k = 0; k < kept.size(); ++k)
-    matches[k] = decisions[k].fate == Fate::Attach ? decisions[k].track : decisions[k].fate == Fate::NewTrack ? -1 : kDropped;
+    matches[k] = decisions[k].fate == Fate::Attach     ? decisions[k].track
+                 : decisions[k].fate == Fate::NewTrack ? -1
+                                                       : kDropped;
   return matches;
 }
 

@@ -20,7 +20,7 @@ namespace odam::mapping {
 
 struct FrameInput {
   uint32_t frame = 0;
-  std::span<const Detection> detections;  // camera frame
+  std::span<const Detection> detections;               // camera frame
   Eigen::Matrix4d t_wc = Eigen::Matrix4d::Identity();  // camera-to-world
   CameraModel camera;
   // One ground-truth instance per detection (kNoInstance: none); read only by

@@ -13,8 +13,8 @@ namespace odam::mapping {
 namespace {
 
 constexpr int kRings = 24, kSegments = 48;  // the equal-distance grid, symmetric about the object's axes
-constexpr double kMinAxis = 1e-3;     // m: a degenerate size still samples
-constexpr double kMinDepth = 1e-3;    // points closer than this (or behind) are not projected
+constexpr double kMinAxis = 1e-3;           // m: a degenerate size still samples
+constexpr double kMinDepth = 1e-3;          // points closer than this (or behind) are not projected
 
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 

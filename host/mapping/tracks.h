@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "host/associator/observations.h"
-#include "host/detector/postprocess.h"
 #include "host/core/box3d.h"
 #include "host/core/camera.h"
+#include "host/detector/postprocess.h"
 
 namespace odam::mapping {
 
@@ -69,7 +69,6 @@ associator::Track reexpress(const MapTrack& track, const Eigen::Matrix4d& t_wc, 
                             size_t max_rows = associator::kWindow);
 associator::Track reexpress(const MapTrack& track, const TrackEstimate& estimate, const Eigen::Matrix4d& t_wc,
                             const CameraModel& cam, size_t max_rows = associator::kWindow);
-
 
 // A detection of the current frame as an observation: its own box normalised by W, H.
 associator::Observation detection_observation(const Detection& det, uint32_t frame, const CameraModel& cam);

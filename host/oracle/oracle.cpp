@@ -7,15 +7,15 @@
 #include <utility>
 
 #include "host/core/camera.h"
-#include "host/eval/association.h"
 #include "host/core/classes.h"
-#include "host/eval/files.h"
-#include "host/oracle/amodal_box.h"
-#include "host/io/box_yaw.h"
-#include "host/oracle/instance_boxes.h"
-#include "host/io/json_fields.h"
-#include "host/oracle/noise_stream.h"
 #include "host/core/error.h"
+#include "host/eval/association.h"
+#include "host/eval/files.h"
+#include "host/io/box_yaw.h"
+#include "host/io/json_fields.h"
+#include "host/oracle/amodal_box.h"
+#include "host/oracle/instance_boxes.h"
+#include "host/oracle/noise_stream.h"
 
 namespace odam::oracle {
 namespace {
@@ -28,8 +28,8 @@ enum Kind : uint64_t { kDrop = 1, kBox, kDepth, kSize, kYaw, kFlip, kSpurious };
 // A factor 1 + sigma * N(0, 1), kept above 0.1 so a box never collapses or turns inside out.
 double relative(NoiseStream& s, double sigma) { return std::max(0.1, 1 + sigma * s.normal()); }
 
-void perturb(Detection& d, const OracleNoise& n, const CameraModel& cam, uint64_t frame,
-             int instance, OracleStats& stats) {
+void perturb(Detection& d, const OracleNoise& n, const CameraModel& cam, uint64_t frame, int instance,
+             OracleStats& stats) {
   const auto stream = [&](Kind kind) { return NoiseStream({n.seed, frame, uint64_t(instance), kind}); };
   if (n.box_px > 0) {
     NoiseStream s = stream(kBox);
@@ -160,7 +160,7 @@ io::DetectionsFile oracle_detections(const io::Sequence& sequence, const OracleO
     throw Error(sequence.gt_objects_path().string() + ": no such file (oracle detections need the ground truth)");
   if (!sequence.has_instances())
     throw Error((sequence.dir() / "gt" / "instances").string() +
-                    ": no such directory (oracle detections need the instance images gt/instances/<i>.png)");
+                ": no such directory (oracle detections need the instance images gt/instances/<i>.png)");
   CameraModel camera;
   camera.k = sequence.k();
   camera.width = sequence.width();

@@ -41,7 +41,7 @@ struct OracleOptions {
 
 struct OracleObject {
   int class_id = 0;  // an evaluation class
-  Box3D box;   // world frame
+  Box3D box;         // world frame
 };
 
 // gt/objects.json's objects of the 8 evaluation classes that have an "instance" id (>= 1), by
@@ -73,6 +73,7 @@ class Oracle {
 
 // Every frame of the sequence (as selected by its options). Throws Error when the sequence
 // has no gt/objects.json or gt/instances/, or an instance image is missing or malformed.
-io::DetectionsFile oracle_detections(const io::Sequence& sequence, const OracleOptions& options, OracleStats* stats = nullptr);
+io::DetectionsFile oracle_detections(const io::Sequence& sequence, const OracleOptions& options,
+                                     OracleStats* stats = nullptr);
 
 }  // namespace odam::oracle

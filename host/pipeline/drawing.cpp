@@ -9,10 +9,10 @@
 #include <string>
 
 #include "host/core/box_corners.h"
-#include "host/core/classes.h"
-#include "host/io/atomic_file.h"
 #include "host/core/class_colors.h"
+#include "host/core/classes.h"
 #include "host/core/error.h"
+#include "host/io/atomic_file.h"
 #include "host/io/image.h"
 
 namespace odam::pipeline {
@@ -23,9 +23,7 @@ constexpr double kNearPlane = 0.05;
 
 cv::Scalar scalar(const Rgb& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
 
-cv::Mat as_mat(io::RgbImage& image) {
-  return cv::Mat(int(image.height), int(image.width), CV_8UC3, image.rgb.data());
-}
+cv::Mat as_mat(io::RgbImage& image) { return cv::Mat(int(image.height), int(image.width), CV_8UC3, image.rgb.data()); }
 
 void label(cv::Mat& m, const std::string& text, cv::Point at, const cv::Scalar& color) {
   const double scale = std::max(0.35, m.cols / 900.0);
@@ -35,7 +33,7 @@ void label(cv::Mat& m, const std::string& text, cv::Point at, const cv::Scalar& 
 
 std::string class_label(int class_id) {
   return class_id >= 0 && class_id < kNumClasses ? std::string(kClassNames[size_t(class_id)])
-                                                         : "class " + std::to_string(class_id);
+                                                 : "class " + std::to_string(class_id);
 }
 
 }  // namespace

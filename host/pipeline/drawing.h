@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
-#include "host/detector/preprocess.h"
 #include "host/core/box3d.h"
+#include "host/detector/preprocess.h"
 #include "host/io/image.h"
 
 namespace odam::pipeline {
@@ -27,8 +27,8 @@ void draw_boxes(io::RgbImage& frame, std::span<const ObjectView> objects, const 
                 const Eigen::Matrix4d& t_wc);
 
 struct TopdownInput {
-  std::span<const ObjectView> objects;       // filled footprints in class colours, with ids
-  std::span<const ObjectView> ground_truth;  // outlines in grey (class_id ignored)
+  std::span<const ObjectView> objects;           // filled footprints in class colours, with ids
+  std::span<const ObjectView> ground_truth;      // outlines in grey (class_id ignored)
   std::span<const Eigen::Vector3d> camera_path;  // world positions, drawn as a polyline
 };
 // North-up plot of the xy plane, a class legend; `size` px on the longer side. The grid is 1 m,

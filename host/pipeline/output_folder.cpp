@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <ctime>
 
-#include "host/io/interrupt_cleanup.h"
 #include "host/core/error.h"
+#include "host/io/interrupt_cleanup.h"
 
 namespace odam::pipeline {
 namespace fs = std::filesystem;

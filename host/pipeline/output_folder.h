@@ -18,7 +18,7 @@ class RemoveOnInterrupt;
 namespace odam::pipeline {
 
 // Every name odam run writes into DIR; a new output adds its name here.
-inline constexpr std::string_view kRunOutputs[] = {"map.json",        "objects.ply", "objects.glb",   "map.html",
+inline constexpr std::string_view kRunOutputs[] = {"map.json",        "objects.ply",      "objects.glb", "map.html",
                                                    "detections.json", "assignments.json", "topdown.png", "eval.json",
                                                    "profile.json",    "overlays"};
 

@@ -34,9 +34,9 @@ struct PipelineSettings {
   Association association = Association::Iou;
   TrackBox track_box = TrackBox::Fit;
   bool online_refits = true;  // refit every 50 new observations while the sequence runs (the paper)
-  backend::FitOptions fit;    // representation, prior, loss, anchor, minimum views, ...; `iterations`: the final solve's
-  bool optimise = true;       // false: no back-end fit at all, every object keeps its detector average
-  size_t min_frames = 1;      // objects seen in fewer frames are left out of the map
+  backend::FitOptions fit;  // representation, prior, loss, anchor, minimum views, ...; `iterations`: the final solve's
+  bool optimise = true;     // false: no back-end fit at all, every object keeps its detector average
+  size_t min_frames = 1;    // objects seen in fewer frames are left out of the map
   backend::FloorOptions floor;
 };
 

@@ -5,7 +5,10 @@
 namespace odam::pipeline {
 
 Progress::Progress(std::string label, size_t total, std::FILE* out)
-    : label_(std::move(label)), total_(total), out_(out), tty_(isatty(fileno(out)) != 0),
+    : label_(std::move(label)),
+      total_(total),
+      out_(out),
+      tty_(isatty(fileno(out)) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
 double Progress::frames_per_second() const {

@@ -38,7 +38,8 @@ nlohmann::ordered_json RunProfile::to_json() const {
     nlohmann::ordered_json layers = nlohmann::ordered_json::array();
     for (const auto& l : n.order) {
       const Total& t = n.layers.at(l);
-      layers.push_back({{"name", l}, {"calls", t.calls}, {"total_gpu_ms", t.ms}, {"mean_gpu_ms", t.ms / double(t.calls)}});
+      layers.push_back(
+          {{"name", l}, {"calls", t.calls}, {"total_gpu_ms", t.ms}, {"mean_gpu_ms", t.ms / double(t.calls)}});
     }
     j["networks"][name] = {{"runs", n.runs}, {"layers", std::move(layers)}};
   }

@@ -3,9 +3,9 @@
 #include <optional>
 #include <string>
 
+#include "host/core/error.h"
 #include "host/detector/preprocess.h"
 #include "host/eval/association.h"
-#include "host/core/error.h"
 #include "host/io/image.h"
 
 namespace odam::pipeline {
@@ -30,8 +30,8 @@ DetectionSource detector_source(const io::Sequence& sequence, const DetectorRun&
 DetectionSource file_source(const io::Sequence& sequence, const io::DetectionsFile& file, const std::string& name) {
   if (file.width != sequence.width() || file.height != sequence.height())
     throw Error(name + ": boxes are for " + std::to_string(file.width) + "x" + std::to_string(file.height) +
-                    " images, the sequence's frames are " + std::to_string(sequence.width()) + "x" +
-                    std::to_string(sequence.height()));
+                " images, the sequence's frames are " + std::to_string(sequence.width()) + "x" +
+                std::to_string(sequence.height()));
   if (!file.has_3d && !file.frames.empty())
     throw Error(name + ": detections without center/size/yaw; odam run needs the 3D attributes to place objects");
   return [&sequence, &file](size_t k) {

@@ -19,8 +19,8 @@ backend::FitOptions without_optimisation(backend::FitOptions o) {
 
 }  // namespace
 
-SequenceMapper::SequenceMapper(const CameraModel& camera, const backend::ScalePrior* prior,
-                               MapperOptions options, RunProfile* profile)
+SequenceMapper::SequenceMapper(const CameraModel& camera, const backend::ScalePrior* prior, MapperOptions options,
+                               RunProfile* profile)
     : camera_(camera), prior_(prior), options_(options), profile_(profile) {
   const PipelineSettings& s = options_.settings;
   if (options_.by_instance) {
@@ -29,7 +29,9 @@ SequenceMapper::SequenceMapper(const CameraModel& camera, const backend::ScalePr
     associator::Associator* gnn = options_.gnn;
     if (!gnn) throw std::invalid_argument("SequenceMapper: GNN association without an associator");
     tracker_ = std::make_unique<mapping::Tracker>(
-        [gnn](std::span<const associator::Track> t, std::span<const associator::Observation> d) { return gnn->run(t, d); });
+        [gnn](std::span<const associator::Track> t, std::span<const associator::Observation> d) {
+          return gnn->run(t, d);
+        });
   } else {
     tracker_ = std::make_unique<mapping::Tracker>();
   }
@@ -52,15 +54,15 @@ SequenceMapper::~SequenceMapper() = default;
 
 size_t SequenceMapper::tracks() const { return tracker_->store().size(); }
 
-void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc,
-                               std::span<const Detection> detections, std::span<const int> instances) {
+void SequenceMapper::add_frame(uint32_t frame, const Eigen::Matrix4d& t_wc, std::span<const Detection> detections,
+                               std::span<const int> instances) {
   FrameAssignment a{frame, {}, {}};
   {
     std::optional<RunProfile::Scope> scope;
     if (profile_)
       scope.emplace(*profile_, options_.by_instance                                ? "association: ground truth"
-                             : options_.settings.association == Association::Gnn ? "association: GNN"
-                                                                                 : "association: 3D IoU");
+                               : options_.settings.association == Association::Gnn ? "association: GNN"
+                                                                                   : "association: 3D IoU");
     a.tracks = tracker_->step({frame, detections, t_wc, camera_, instances});
   }
   a.instances.assign(instances.begin(), instances.end());

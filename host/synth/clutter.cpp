@@ -60,8 +60,8 @@ Mesh picture(const V& s, Rng& rng) {
 
 Mesh door(const V& s, Rng& rng) {
   Mesh m;
-  const Surface leaf = rng.chance(0.6) ? make_surface(m, wood_colour(rng), Pattern::Wood, 0.4f)
-                                       : make_surface(m, paint_colour(rng));
+  const Surface leaf =
+      rng.chance(0.6) ? make_surface(m, wood_colour(rng), Pattern::Wood, 0.4f) : make_surface(m, paint_colour(rng));
   const Surface trim = make_surface(m, paint_colour(rng));
   const Surface handle = make_surface(m, metal_colour(rng));
   const float t = 0.05f;
@@ -94,17 +94,20 @@ Mesh table_item(const V& s, Rng& rng) {
         cover.colour = bright_colour(rng);
         const float h = float(rng.uniform(0.015, 0.05));
         const float shrink = float(rng.uniform(0.75, 1.0));
-        add_box(m, V(-s.x() / 2 * shrink, -s.y() / 2 * shrink, z), V(s.x() / 2 * shrink, s.y() / 2 * shrink, z + h), cover);
+        add_box(m, V(-s.x() / 2 * shrink, -s.y() / 2 * shrink, z), V(s.x() / 2 * shrink, s.y() / 2 * shrink, z + h),
+                cover);
         z += h;
       }
       break;
     }
     case 1:
       add_cylinder(m, std::min({s.x(), s.y(), 0.12f}) / 2, std::min(s.z(), 0.2f) + 0.05f,
-                   make_surface(m, rng.chance(0.5) ? paint_colour(rng) : bright_colour(rng)), Eigen::Isometry3f::Identity(), 12);
+                   make_surface(m, rng.chance(0.5) ? paint_colour(rng) : bright_colour(rng)),
+                   Eigen::Isometry3f::Identity(), 12);
       break;
     case 2:
-      add_box(m, -V(s.x(), s.y(), 0) / 2, V(s.x(), s.y(), 2 * s.z()) / 2, make_surface(m, rng.chance(0.5) ? srgb(180, 140, 95) : bright_colour(rng)));
+      add_box(m, -V(s.x(), s.y(), 0) / 2, V(s.x(), s.y(), 2 * s.z()) / 2,
+              make_surface(m, rng.chance(0.5) ? srgb(180, 140, 95) : bright_colour(rng)));
       break;
     case 3:
       add_superquadric(m, V(s.x(), s.y(), std::min(s.z(), 0.08f)) / 2, 0.6f, 1.f, make_surface(m, paint_colour(rng)),

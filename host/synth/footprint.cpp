@@ -35,7 +35,8 @@ bool Footprint::near(const Eigen::Vector2f& p, float margin) const {
 
 bool overlaps(const Footprint& a, const Footprint& b, float margin) {
   const Eigen::Vector2f d = b.centre - a.centre;
-  const std::array<Eigen::Vector2f, 4> axes{axis(a.yaw), axis(a.yaw + 1.5707963f), axis(b.yaw), axis(b.yaw + 1.5707963f)};
+  const std::array<Eigen::Vector2f, 4> axes{axis(a.yaw), axis(a.yaw + 1.5707963f), axis(b.yaw),
+                                            axis(b.yaw + 1.5707963f)};
   for (const auto& n : axes)
     if (std::abs(d.dot(n)) > radius_along(a, n) + radius_along(b, n) + 2 * margin) return false;
   return true;

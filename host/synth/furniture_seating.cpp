@@ -25,7 +25,8 @@ void add_legs(Mesh& m, float hx, float hy, float top, float thick, bool round, c
 void framed_chair(Mesh& m, const V& size, float seat_h, Rng& rng) {
   const float hx = size.x() / 2, hy = size.y() / 2, top = size.z();
   const bool metal = rng.chance(0.3);
-  const Surface frame = metal ? make_surface(m, metal_colour(rng)) : make_surface(m, wood_colour(rng), Pattern::Wood, 0.3f);
+  const Surface frame =
+      metal ? make_surface(m, metal_colour(rng)) : make_surface(m, wood_colour(rng), Pattern::Wood, 0.3f);
   const float leg = float(rng.uniform(0.03, 0.045)), seat_t = float(rng.uniform(0.025, 0.05));
   const Surface seat = rng.chance(0.5) ? frame : make_surface(m, fabric_colour(rng), Pattern::Fabric);
   add_box(m, V(-hx, -hy, seat_h - seat_t), V(hx, hy, seat_h), seat);
@@ -45,7 +46,8 @@ void framed_chair(Mesh& m, const V& size, float seat_h, Rng& rng) {
 void upholstered_chair(Mesh& m, const V& size, float seat_h, Rng& rng) {
   const float hx = size.x() / 2, hy = size.y() / 2, top = size.z();
   const Surface cloth = make_surface(m, fabric_colour(rng), Pattern::Fabric);
-  const Surface legs = rng.chance(0.5) ? make_surface(m, metal_colour(rng)) : make_surface(m, wood_colour(rng), Pattern::Wood, 0.3f);
+  const Surface legs =
+      rng.chance(0.5) ? make_surface(m, metal_colour(rng)) : make_surface(m, wood_colour(rng), Pattern::Wood, 0.3f);
   const float cushion = float(rng.uniform(0.07, 0.12)), back_t = float(rng.uniform(0.06, 0.1));
   add_superquadric(m, V(hx, hy, cushion / 2), 0.3f, 0.3f, cloth, at(0, 0, seat_h - cushion / 2));
   add_legs(m, hx * 0.92f, hy * 0.92f, seat_h - cushion * 0.8f, float(rng.uniform(0.025, 0.04)), true, legs);
@@ -69,7 +71,8 @@ void office_chair(Mesh& m, const V& size, float seat_h, Rng& rng) {
   const float cushion = float(rng.uniform(0.07, 0.11));
   const bool arms = rng.chance(0.6);
   add_cylinder(m, 0.028f, seat_h - cushion, base, at(0, 0, 2 * caster), 12);
-  add_superquadric(m, V(hx, hy * (arms ? 0.85f : 1.f), cushion / 2), 0.35f, 0.4f, cloth, at(0, 0, seat_h - cushion / 2));
+  add_superquadric(m, V(hx, hy * (arms ? 0.85f : 1.f), cushion / 2), 0.35f, 0.4f, cloth,
+                   at(0, 0, seat_h - cushion / 2));
   const float back_lo = seat_h + 0.08f, back_t = 0.07f;
   add_superquadric(m, V(back_t / 2, hy * 0.85f, (top - back_lo) / 2), 0.3f, 0.45f, cloth,
                    at(-hx + back_t / 2, 0, (top + back_lo) / 2));

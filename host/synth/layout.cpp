@@ -16,7 +16,7 @@ constexpr float kPi = std::numbers::pi_v<float>;
 constexpr int kDisplay = 0, kTable = 1, kBathtub = 2, kTrashbin = 3, kSofa = 4, kChair = 5, kCabinet = 6,
               kBookshelf = 7;
 constexpr int kMaxObjects = 12;
-constexpr float kClearance = 0.04f;  // between footprints of neighbouring objects
+constexpr float kClearance = 0.04f;   // between footprints of neighbouring objects
 constexpr float kWallSlack = 0.002f;  // how close to a wall a footprint may come
 
 // Places objects one by one, each only where it fits in the room and clears everything else.
@@ -43,7 +43,8 @@ class Placer {
     }
     if (o.base.z() == 0)
       for (const auto& c : room_.clutter)
-        if (c.kind != ClutterKind::Rug && c.base.z() == 0 && overlaps(f, c.footprint(), kClearance / 2)) return std::nullopt;
+        if (c.kind != ClutterKind::Rug && c.base.z() == 0 && overlaps(f, c.footprint(), kClearance / 2))
+          return std::nullopt;
     o.instance = int(room_.objects.size()) + 1;
     room_.objects.push_back(o);
     return o;
@@ -138,7 +139,8 @@ std::optional<PlacedObject> try_place(Placer& p, Make make, int tries = 25) {
 }
 
 PlacedObject wall_pose(Placer& p, int class_id, const Eigen::Vector3f& size) {
-  return p.against_wall(class_id, size, p.rng().integer(0, 3), float(p.rng().uniform()), float(p.rng().uniform(0.01, 0.06)));
+  return p.against_wall(class_id, size, p.rng().integer(0, 3), float(p.rng().uniform()),
+                        float(p.rng().uniform(0.01, 0.06)));
 }
 
 // Chairs around a table, identical, facing it.
@@ -203,8 +205,9 @@ void desk_set(Placer& p) {
   }
   if (rng.chance(0.7)) {
     const Eigen::Vector3f chair = p.size_of(kChair);
-    auto o = Placer::relative(*desk, kChair, chair, {desk_size.x() / 2 + chair.x() / 2 + float(rng.uniform(0.05, 0.3)), 0},
-                              kPi + float(rng.normal(0, 0.3)));
+    auto o =
+        Placer::relative(*desk, kChair, chair, {desk_size.x() / 2 + chair.x() / 2 + float(rng.uniform(0.05, 0.3)), 0},
+                         kPi + float(rng.normal(0, 0.3)));
     o.style = rng.next();
     p.add(o);
   }
@@ -233,10 +236,10 @@ void lounge(Placer& p) {
   if (rng.chance(0.4)) {
     // Facing the first across the table, or at a right angle to it at one end (an L).
     const float side = rng.chance(0.5) ? 1.f : -1.f;
-    auto o = rng.chance(0.5)
-                 ? Placer::relative(*first, kSofa, sofa, {reach + sofa.x() / 2, 0}, kPi)
-                 : Placer::relative(*first, kSofa, sofa, {sofa.x() / 2 + 0.2f + sofa.y() / 2, side * (sofa.y() - sofa.x()) / 2},
-                                    -side * kPi / 2);
+    auto o = rng.chance(0.5) ? Placer::relative(*first, kSofa, sofa, {reach + sofa.x() / 2, 0}, kPi)
+                             : Placer::relative(*first, kSofa, sofa,
+                                                {sofa.x() / 2 + 0.2f + sofa.y() / 2, side * (sofa.y() - sofa.x()) / 2},
+                                                -side * kPi / 2);
     o.style = style;
     p.add(o);
   }
@@ -365,7 +368,8 @@ void dress_floor(Placer& p) {
     for (int t = 0; t < 15; ++t) {
       const float r = lamp ? 0.35f : float(rng.uniform(0.25, 0.5));
       const Eigen::Vector3f size(r, r, lamp ? float(rng.uniform(1.4, 1.8)) : float(rng.uniform(0.5, 1.4)));
-      const PlacedObject pose = p.against_wall(0, size, rng.integer(0, 3), float(rng.uniform()), float(rng.uniform(0.05, 0.3)));
+      const PlacedObject pose =
+          p.against_wall(0, size, rng.integer(0, 3), float(rng.uniform()), float(rng.uniform(0.05, 0.3)));
       if (p.add_clutter({lamp ? ClutterKind::FloorLamp : ClutterKind::Plant, size, pose.base, pose.yaw, rng.next()}))
         break;
     }
@@ -382,24 +386,30 @@ void dress_tables(Placer& p) {
     const int n = rng.integer(0, 4);
     std::vector<Footprint> taken;
     for (const auto& o : objects)
-      if (o.base.z() > 0 && std::abs(o.base.z() - table.size.z()) < 1e-4f && overlaps(o.footprint(), table.footprint(), 0))
+      if (o.base.z() > 0 && std::abs(o.base.z() - table.size.z()) < 1e-4f &&
+          overlaps(o.footprint(), table.footprint(), 0))
         taken.push_back(o.footprint());
     for (int k = 0; k < n; ++k)
       for (int t = 0; t < 10; ++t) {
-        const Eigen::Vector3f size(float(rng.uniform(0.08, 0.35)), float(rng.uniform(0.08, 0.35)), float(rng.uniform(0.03, 0.25)));
+        const Eigen::Vector3f size(float(rng.uniform(0.08, 0.35)), float(rng.uniform(0.08, 0.35)),
+                                   float(rng.uniform(0.03, 0.25)));
         const Eigen::Vector2f half = table.size.head<2>() / 2 - size.head<2>() / 2 - Eigen::Vector2f(0.03f, 0.03f);
         if (half.minCoeff() <= 0) break;
-        const Eigen::Vector2f at = table.footprint().world(
-            {float(rng.uniform(-half.x(), half.x())), float(rng.uniform(-half.y(), half.y()))});
-        const Clutter item{ClutterKind::TableItem, size, {at.x(), at.y(), table.size.z()},
-                           table.yaw + float(rng.uniform(-0.5, 0.5)), rng.next()};
+        const Eigen::Vector2f at =
+            table.footprint().world({float(rng.uniform(-half.x(), half.x())), float(rng.uniform(-half.y(), half.y()))});
+        const Clutter item{ClutterKind::TableItem,
+                           size,
+                           {at.x(), at.y(), table.size.z()},
+                           table.yaw + float(rng.uniform(-0.5, 0.5)),
+                           rng.next()};
         // All of it on the table top (it may be turned against the table).
         bool on_top = true;
         for (int c = 0; c < 4; ++c) {
-          const Eigen::Vector2f corner = item.footprint().world(
-              {(c & 1 ? 0.5f : -0.5f) * size.x(), (c & 2 ? 0.5f : -0.5f) * size.y()});
+          const Eigen::Vector2f corner =
+              item.footprint().world({(c & 1 ? 0.5f : -0.5f) * size.x(), (c & 2 ? 0.5f : -0.5f) * size.y()});
           const Eigen::Vector2f q = table.footprint().local(corner);
-          on_top = on_top && std::abs(q.x()) < table.size.x() / 2 - 0.01f && std::abs(q.y()) < table.size.y() / 2 - 0.01f;
+          on_top =
+              on_top && std::abs(q.x()) < table.size.x() / 2 - 0.01f && std::abs(q.y()) < table.size.y() / 2 - 0.01f;
         }
         if (!on_top) continue;
         bool clear = true;

@@ -26,7 +26,7 @@ enum class Pattern : uint8_t {
 
 struct Material {
   Pattern pattern = Pattern::Plain;
-  float scale = 1;                        // metres per pattern period (boards, tiles, grain)
+  float scale = 1;                            // metres per pattern period (boards, tiles, grain)
   Eigen::Vector3f colour2{0.5f, 0.5f, 0.5f};  // grout, joints, secondary tone
 };
 

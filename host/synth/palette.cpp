@@ -53,14 +53,24 @@ Eigen::Vector3f metal_colour(Rng& rng) {
 }
 
 Eigen::Vector3f paint_colour(Rng& rng) {
-  static constexpr std::array<std::array<float, 3>, 7> tones{
-      {{235, 235, 230}, {245, 240, 225}, {200, 205, 210}, {60, 62, 66}, {150, 170, 185}, {190, 200, 180}, {120, 40, 40}}};
+  static constexpr std::array<std::array<float, 3>, 7> tones{{{235, 235, 230},
+                                                              {245, 240, 225},
+                                                              {200, 205, 210},
+                                                              {60, 62, 66},
+                                                              {150, 170, 185},
+                                                              {190, 200, 180},
+                                                              {120, 40, 40}}};
   return pick(rng, tones, 0.08f);
 }
 
 Eigen::Vector3f wall_colour(Rng& rng) {
-  static constexpr std::array<std::array<float, 3>, 7> tones{
-      {{236, 232, 222}, {225, 225, 225}, {240, 228, 205}, {210, 220, 225}, {215, 225, 205}, {235, 215, 205}, {200, 195, 190}}};
+  static constexpr std::array<std::array<float, 3>, 7> tones{{{236, 232, 222},
+                                                              {225, 225, 225},
+                                                              {240, 228, 205},
+                                                              {210, 220, 225},
+                                                              {215, 225, 205},
+                                                              {235, 215, 205},
+                                                              {200, 195, 190}}};
   return pick(rng, tones, 0.05f);
 }
 

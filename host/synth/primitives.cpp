@@ -50,7 +50,8 @@ void add_box(Mesh& mesh, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, c
   }
 }
 
-void add_quad(Mesh& mesh, const std::array<Eigen::Vector3f, 4>& corners, const Eigen::Vector3f& normal, const Surface& s) {
+void add_quad(Mesh& mesh, const std::array<Eigen::Vector3f, 4>& corners, const Eigen::Vector3f& normal,
+              const Surface& s) {
   uint32_t id[4];
   for (int k = 0; k < 4; ++k) id[k] = push(mesh, corners[size_t(k)], normal, s, Eigen::Isometry3f::Identity());
   quad(mesh, id[0], id[1], id[2], id[3], s.material);
@@ -81,8 +82,8 @@ void add_cylinder(Mesh& mesh, float radius, float height, const Surface& s, cons
     }
     for (int i = 0; i < segments; ++i) {
       const uint32_t p = ring + uint32_t(i), q = ring + uint32_t((i + 1) % segments);
-      mesh.triangles.push_back({cap ? std::array<uint32_t, 3>{centre, p, q} : std::array<uint32_t, 3>{centre, q, p},
-                                s.material, 0});
+      mesh.triangles.push_back(
+          {cap ? std::array<uint32_t, 3>{centre, p, q} : std::array<uint32_t, 3>{centre, q, p}, s.material, 0});
     }
   }
 }

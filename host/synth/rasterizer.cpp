@@ -30,10 +30,8 @@ struct Plane {
 std::array<Plane, 5> clip_planes(const Pinhole& c) {
   const double gx = kGuardBand * c.width, gy = kGuardBand * c.height;
   // u >= -gx:  fx x + (cx + gx) z >= 0, and so on for the other three sides.
-  return {Plane{{0, 0, 1}, -kNearPlane},
-          Plane{{float(c.fx), 0, float(c.cx + gx)}, 0},
-          Plane{{float(-c.fx), 0, float(c.width - 1 + gx - c.cx)}, 0},
-          Plane{{0, float(c.fy), float(c.cy + gy)}, 0},
+  return {Plane{{0, 0, 1}, -kNearPlane}, Plane{{float(c.fx), 0, float(c.cx + gx)}, 0},
+          Plane{{float(-c.fx), 0, float(c.width - 1 + gx - c.cx)}, 0}, Plane{{0, float(c.fy), float(c.cy + gy)}, 0},
           Plane{{0, float(-c.fy), float(c.height - 1 + gy - c.cy)}, 0}};
 }
 
@@ -54,7 +52,7 @@ int clip(const ClipVertex* in, int n, const Plane& plane, ClipVertex* out) {
 }
 
 struct ScreenVertex {
-  int64_t x, y;      // pixel coordinates in 1/256 pixel
+  int64_t x, y;  // pixel coordinates in 1/256 pixel
   float inv_z;
   Eigen::Vector3f b;  // barycentric coordinates in the original triangle
 };
@@ -135,7 +133,8 @@ void draw(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, int32_t triangle, G
       g.inv_depth[i] = inv_z;
       g.triangle[i] = triangle;
       // Perspective-correct weights: the screen-space ones divided by z, normalised.
-      const double q0 = double(row0 + t * dx0) * iz0, q1 = double(row1 + t * dx1) * iz1, q2 = double(row2 + t * dx2) * iz2;
+      const double q0 = double(row0 + t * dx0) * iz0, q1 = double(row1 + t * dx1) * iz1,
+                   q2 = double(row2 + t * dx2) * iz2;
       const double sum = q0 + q1 + q2;
       const Eigen::Vector3d b = (q0 * v0.b.cast<double>() + q1 * v1.b.cast<double>() + q2 * v2.b.cast<double>()) / sum;
       g.barycentric[i] = {float(b.y()), float(b.z())};

@@ -19,8 +19,8 @@ inline constexpr float kNearPlane = 0.05f;  // metres
 
 struct GBuffer {
   int width = 0, height = 0;
-  std::vector<float> inv_depth;            // 1/z of the nearest surface, 0 where none
-  std::vector<int32_t> triangle;           // its index in the mesh, -1 where none
+  std::vector<float> inv_depth;              // 1/z of the nearest surface, 0 where none
+  std::vector<int32_t> triangle;             // its index in the mesh, -1 where none
   std::vector<Eigen::Vector2f> barycentric;  // weights of its vertices 1 and 2 (vertex 0: the rest)
 
   void reset(int w, int h);

@@ -12,8 +12,7 @@ Pinhole supersampled(const Pinhole& c, int s) {
   return {c.fx * s, c.fy * s, c.cx * s + shift, c.cy * s + shift, c.width * s, c.height * s};
 }
 
-Frame render_frame(const Scene& scene, const Eigen::Matrix4d& t_wc, const Pinhole& camera, int supersample,
-                   int frame) {
+Frame render_frame(const Scene& scene, const Eigen::Matrix4d& t_wc, const Pinhole& camera, int supersample, int frame) {
   thread_local GBuffer g;
   Frame f;
   const Eigen::Vector3f eye = t_wc.block<3, 1>(0, 3).cast<float>();

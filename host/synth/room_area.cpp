@@ -19,7 +19,7 @@ ScanArea room_scan_area(const RoomLayout& room, uint64_t seed) {
   for (int i = 0; i < 16; ++i) {
     const float t = float(rng.uniform()), z = float(rng.uniform(0.5, 1.3));  // a little below the eye
     const int w = i % 4;
-    const Eigen::Vector2f p = w == 0 ? Eigen::Vector2f(t * extent.x(), 0)
+    const Eigen::Vector2f p = w == 0   ? Eigen::Vector2f(t * extent.x(), 0)
                               : w == 1 ? Eigen::Vector2f(extent.x(), t * extent.y())
                               : w == 2 ? Eigen::Vector2f(t * extent.x(), extent.y())
                                        : Eigen::Vector2f(0, t * extent.y());

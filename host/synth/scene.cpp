@@ -68,7 +68,8 @@ void add_lights(Mesh& m, Lighting& lighting, const RoomLayout& room, Rng& rng) {
     const V p(e.x() * (e.x() >= e.y() ? fx : 0.5f) + float(rng.normal(0, 0.2)),
               e.y() * (e.x() >= e.y() ? 0.5f : fx) + float(rng.normal(0, 0.2)), e.z());
     const float r = float(rng.uniform(0.12, 0.3));
-    add_superquadric(m, V(r, r, 0.03f), 0.3f, rng.chance(0.7) ? 1.f : 0.2f, lamp, at(p.x(), p.y(), e.z() - 0.03f), 4, 20);
+    add_superquadric(m, V(r, r, 0.03f), 0.3f, rng.chance(0.7) ? 1.f : 0.2f, lamp, at(p.x(), p.y(), e.z() - 0.03f), 4,
+                     20);
     lighting.lights.push_back({p - V(0, 0, 0.4f), tint * strength, float(rng.uniform(2.2, 3.2))});
   }
   for (const auto& c : room.clutter)
@@ -102,7 +103,8 @@ Scene build_room_scene(const RoomLayout& room) {
   // drawn first spare it writing pixels that would be covered again.
   for (const auto& c : room.clutter) {
     scene.mesh.append(build_clutter(c), placement(c.base, c.yaw), 0);
-    if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp) scene.lighting.contact.push_back(c.footprint());
+    if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp)
+      scene.lighting.contact.push_back(c.footprint());
   }
   for (const auto& o : room.objects) {
     scene.mesh.append(build_furniture(o.class_id, o.size, o.style), placement(o.base, o.yaw), o.instance);
@@ -119,14 +121,17 @@ Scene build_room_scene(const RoomLayout& room) {
   add_shell(scene.mesh, room, rng);
   add_lights(scene.mesh, scene.lighting, room, rng);
   scene.sensor = random_sensor(rng);
-  for (const auto& l : scene.lighting.lights) scene.lighting.shadows.push_back(render_shadow_cube(scene.mesh, l.position));
+  for (const auto& l : scene.lighting.lights)
+    scene.lighting.shadows.push_back(render_shadow_cube(scene.mesh, l.position));
   return scene;
 }
 
 std::string ground_truth_json(const std::string& scene_name, const std::vector<GtObject>& objects) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& o : objects) {
-    auto vec = [](const std::array<double, 3>& v) { return nlohmann::json{rounded(v[0]), rounded(v[1]), rounded(v[2])}; };
+    auto vec = [](const std::array<double, 3>& v) {
+      return nlohmann::json{rounded(v[0]), rounded(v[1]), rounded(v[2])};
+    };
     list.push_back({{"class", std::string(kClassNames[size_t(o.class_id)])},
                     {"class_id", o.class_id},
                     {"instance", o.instance},

@@ -11,14 +11,15 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "host/core/error.h"
 #include "host/io/atomic_file.h"
 #include "host/synth/render.h"
-#include "host/core/error.h"
 
 namespace odam::synth {
 namespace {
 
-std::string encode(const std::string& ext, const cv::Mat& image, const std::vector<int>& params, const std::filesystem::path& path) {
+std::string encode(const std::string& ext, const cv::Mat& image, const std::vector<int>& params,
+                   const std::filesystem::path& path) {
   std::vector<uchar> bytes;
   if (!cv::imencode(ext, image, bytes, params)) throw Error(path.string() + ": image encoding failed");
   return {bytes.begin(), bytes.end()};
@@ -37,8 +38,9 @@ void write_frame(const std::filesystem::path& dir, int i, const Scene& scene, co
     d[2] = f.rgb[size_t(3 * p)];
   }
   const auto colour = dir / "color" / (id + (o.png_colour ? ".png" : ".jpg"));
-  io::write_file_atomically(colour, o.png_colour ? encode(".png", bgr, {cv::IMWRITE_PNG_COMPRESSION, 3}, colour)
-                                                 : encode(".jpg", bgr, {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality}, colour));
+  io::write_file_atomically(colour, o.png_colour
+                                        ? encode(".png", bgr, {cv::IMWRITE_PNG_COMPRESSION, 3}, colour)
+                                        : encode(".jpg", bgr, {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality}, colour));
   if (o.instances) {
     const cv::Mat ids(h, w, CV_16UC1, const_cast<uint16_t*>(f.instance.data()));
     const auto path = dir / "gt" / "instances" / (id + ".png");

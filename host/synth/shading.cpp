@@ -72,8 +72,9 @@ std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, 
                                 const Sensor& sensor, int frame, const Eigen::Vector3f& eye) {
   static const std::array<uint8_t, 4096> table = srgb_table();
   const int w = g.width / factor, h = g.height / factor, n = factor * factor;
-  const float exposure = sensor.exposure * (1 + sensor.drift * std::sin(6.2831853f * float(frame) / sensor.drift_period +
-                                                                          sensor.drift_phase));
+  const float exposure =
+      sensor.exposure *
+      (1 + sensor.drift * std::sin(6.2831853f * float(frame) / sensor.drift_period + sensor.drift_phase));
   const Eigen::Vector3f gain = sensor.white_balance * (exposure * 4095.f / float(n));
   const float cx = 0.5f * float(w - 1), cy = 0.5f * float(h - 1), corner2 = cx * cx + cy * cy;
   std::vector<uint8_t> out(size_t(w) * size_t(h) * 3);
@@ -97,7 +98,8 @@ std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, 
       } else {
         // An edge: every sample, averaged (anti-aliasing).
         for (size_t s : samples)
-          if (g.triangle[s] >= 0) sum += shade_point(mesh, lighting, eye, g.triangle[s], g.barycentric[s].x(), g.barycentric[s].y());
+          if (g.triangle[s] >= 0)
+            sum += shade_point(mesh, lighting, eye, g.triangle[s], g.barycentric[s].x(), g.barycentric[s].y());
       }
       const float r2 = ((float(x) - cx) * (float(x) - cx) + (float(y) - cy) * (float(y) - cy)) / corner2;
       const float falloff = 1 - sensor.vignetting * r2 * r2;

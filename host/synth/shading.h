@@ -22,19 +22,19 @@ struct Lighting {
   Eigen::Vector3f ambient{0.3f, 0.3f, 0.3f};
   std::vector<PointLight> lights;
   std::vector<ShadowCube> shadows;  // one per light, or none (no shadows)
-  std::vector<Footprint> contact;  // the floor darkens under and around these (contact shadows)
+  std::vector<Footprint> contact;   // the floor darkens under and around these (contact shadows)
 };
 
 // The camera's own look: an exposure that drifts slowly over the scan (auto exposure), a white
 // balance, darker image corners, and sensor noise that differs from frame to frame.
 struct Sensor {
   float exposure = 1;
-  float drift = 0;            // relative amplitude of the exposure drift
-  float drift_period = 200;   // frames
-  float drift_phase = 0;      // radians
+  float drift = 0;           // relative amplitude of the exposure drift
+  float drift_period = 200;  // frames
+  float drift_phase = 0;     // radians
   Eigen::Vector3f white_balance{1, 1, 1};
-  float vignetting = 0;       // relative darkening in the image corners
-  float noise = 0;            // amplitude of the per-pixel noise, in 8-bit levels
+  float vignetting = 0;  // relative darkening in the image corners
+  float noise = 0;       // amplitude of the per-pixel noise, in 8-bit levels
 };
 
 // 8-bit sRGB of frame `frame` (width / factor x height / factor): each pixel from its factor x

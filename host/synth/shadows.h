@@ -11,7 +11,7 @@ namespace odam::synth {
 
 struct ShadowCube {
   Eigen::Vector3f centre{0, 0, 0};
-  int size = 0;                              // pixels per face side
+  int size = 0;                             // pixels per face side
   std::array<std::vector<float>, 6> depth;  // per face (+x, -x, +y, -y, +z, -z): distance along its axis
 
   // How much of the light reaches p (0..1); `normal` pushes the test point off the surface.

@@ -5,16 +5,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "host/core/error.h"
 #include "host/io/file.h"
 #include "host/io/json_fields.h"
 #include "host/synth/layout.h"
 #include "host/synth/mesh_area.h"
-#include "host/synth/scan_mesh.h"
 #include "host/synth/random.h"
 #include "host/synth/room_area.h"
+#include "host/synth/scan_mesh.h"
 #include "host/synth/scene.h"
 #include "host/synth/trajectory.h"
-#include "host/core/error.h"
 
 namespace odam::synth {
 namespace {

@@ -49,22 +49,16 @@ Eigen::Vector3f albedo(const Material& m, const Eigen::Vector3f& c, const Eigen:
   switch (m.pattern) {
     case Pattern::Plain:
     case Pattern::Emissive:
-    case Pattern::Unlit:
-      return c;
-    case Pattern::Wood:
-      return wood(c, p, m.scale);
+    case Pattern::Unlit: return c;
+    case Pattern::Wood: return wood(c, p, m.scale);
     case Pattern::Fabric:
       return c * (0.88f + 0.12f * fractal_noise(p * 40.0f, 2, 3)) * (0.95f + 0.05f * value_noise(p * 4.0f, 4));
-    case Pattern::Planks:
-      return planks(c, m.colour2, p, m.scale);
-    case Pattern::Tiles:
-      return tiles(c, m.colour2, p, m.scale);
-    case Pattern::Plaster:
-      return c * (0.93f + 0.09f * fractal_noise(p * 2.5f, 3, 5));
+    case Pattern::Planks: return planks(c, m.colour2, p, m.scale);
+    case Pattern::Tiles: return tiles(c, m.colour2, p, m.scale);
+    case Pattern::Plaster: return c * (0.93f + 0.09f * fractal_noise(p * 2.5f, 3, 5));
     case Pattern::Carpet:
       return c * (0.82f + 0.18f * fractal_noise(p * 30.0f, 2, 6)) * (0.9f + 0.1f * value_noise(p * 1.5f, 8));
-    case Pattern::Screen:
-      return c * (0.8f + 0.4f * std::clamp(p.z() * 0.5f + 0.5f, 0.f, 1.f));
+    case Pattern::Screen: return c * (0.8f + 0.4f * std::clamp(p.z() * 0.5f + 0.5f, 0.f, 1.f));
   }
   return c;
 }

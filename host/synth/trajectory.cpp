@@ -76,9 +76,9 @@ std::vector<Knot> waypoints(const ScanArea& a, int count, Rng& rng) {
     bool found = false;
     for (int t = 0; t < 40 && !found; ++t) {
       const float f = float(rng.uniform(0.15, 0.85));
-      const Eigen::Vector2f q = centre + Eigen::Vector2f(float(std::cos(angle)) * half.x() * f,
-                                                         float(std::sin(angle)) * half.y() * f) +
-                                Eigen::Vector2f(float(rng.normal(0, 0.15)), float(rng.normal(0, 0.15)));
+      const Eigen::Vector2f q =
+          centre + Eigen::Vector2f(float(std::cos(angle)) * half.x() * f, float(std::sin(angle)) * half.y() * f) +
+          Eigen::Vector2f(float(rng.normal(0, 0.15)), float(rng.normal(0, 0.15)));
       // Rather a step back from the furniture (more of the room in view), else just clear of it.
       if (!a.free(q, t < 25 ? kRoomyMargin : kWaypointMargin)) continue;
       if (k > 0 && !segment_free(a, prev, q, kWaypointMargin)) continue;
@@ -89,7 +89,8 @@ std::vector<Knot> waypoints(const ScanArea& a, int count, Rng& rng) {
     // reachable instead of standing still (a scan without baseline cannot be mapped).
     for (int t = 0; t < 200 && !found && k > 0; ++t) {
       const Eigen::Vector2f q(float(rng.uniform(a.lo.x(), a.hi.x())), float(rng.uniform(a.lo.y(), a.hi.y())));
-      if ((q - prev).norm() < 0.6f || !a.free(q, kWaypointMargin) || !segment_free(a, prev, q, kWaypointMargin)) continue;
+      if ((q - prev).norm() < 0.6f || !a.free(q, kWaypointMargin) || !segment_free(a, prev, q, kWaypointMargin))
+        continue;
       p = q;
       found = true;
     }
@@ -132,8 +133,7 @@ std::vector<Knot> waypoints(const ScanArea& a, int count, Rng& rng) {
 // The poses along the knots: a Catmull-Rom spline (or straight segments) with hand shake.
 std::vector<Eigen::Matrix4d> follow(const ScanArea& a, const std::vector<Knot>& knots, int frames, Rng& rng,
                                     bool straight, bool& collided) {
-  const Shake sx(rng, 0.012), sy(rng, 0.012), sz(rng, 0.01), syaw(rng, 0.025), spitch(rng, 0.02),
-      sroll(rng, 0.03);
+  const Shake sx(rng, 0.012), sy(rng, 0.012), sz(rng, 0.01), syaw(rng, 0.025), spitch(rng, 0.02), sroll(rng, 0.03);
   const int n = int(knots.size());
   std::vector<Eigen::Matrix4d> poses;
   collided = false;

@@ -12,8 +12,8 @@ struct ScanArea {
   float floor_z = 0;
   // Whether the camera may be at this floor-plan point, keeping `margin` metres from everything.
   std::function<bool(const Eigen::Vector2f&, float margin)> free;
-  std::vector<Eigen::Vector3f> targets;     // what it looks at, mostly (object centres)
-  std::vector<Eigen::Vector3f> backdrops;   // what it looks at otherwise (walls, far points)
+  std::vector<Eigen::Vector3f> targets;    // what it looks at, mostly (object centres)
+  std::vector<Eigen::Vector3f> backdrops;  // what it looks at otherwise (walls, far points)
 };
 
 // `frames` camera-to-world poses (OpenCV camera). Throws std::invalid_argument when the area

@@ -33,7 +33,10 @@ std::vector<ViewerFrame> sequence_frames(const io::Sequence& sequence, const std
     // A frame inside a .sens file has no picture of its own to point at.
     const bool own_picture = f.color.extension() != ".sens";
     out.push_back({f.id, f.stem, f.t_wc,
-                   has_overlay ? relative_url(overlay, page_dir) : own_picture ? relative_url(f.color, page_dir) : "", false});
+                   has_overlay   ? relative_url(overlay, page_dir)
+                   : own_picture ? relative_url(f.color, page_dir)
+                                 : "",
+                   false});
   }
   if (with_overlay.empty())
     for (size_t k = 0; k < out.size(); ++k) with_overlay.push_back(k);

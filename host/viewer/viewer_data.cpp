@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "host/backend/mesh.h"
-#include "host/core/classes.h"
-#include "host/detector/output_files.h"
 #include "host/core/box_corners.h"
 #include "host/core/class_colors.h"
+#include "host/core/classes.h"
+#include "host/detector/output_files.h"
 #include "host/eval/files.h"
 #include "host/eval/map_boxes.h"
 
@@ -88,7 +88,8 @@ json objects_json(const ViewerInput& in, const std::optional<Scores>& s, json& t
       for (const eval::Evaluation& e : s->evaluations) {
         json taken = json::array();
         for (size_t g = 0; g < e.taken_by.size(); ++g)
-          if (e.taken_by[g] == int(i)) taken.push_back({{"gt", g}, {"iou", odam::iou(s->predictions[i].box, s->truth[g].box)}});
+          if (e.taken_by[g] == int(i))
+            taken.push_back({{"gt", g}, {"iou", odam::iou(s->predictions[i].box, s->truth[g].box)}});
         matches[eval::threshold_name(e.threshold)] = taken;
       }
       j["matches"] = matches;
@@ -144,7 +145,7 @@ json viewer_data(const ViewerInput& in) {
   data["evaluation"] = s ? json(eval::results_json(s->evaluations)) : json(nullptr);
   data["frames"] = frames_json(in.frames);
   if (in.camera)
-    data["camera"] = {{"fx", in.camera->k(0, 0)}, {"fy", in.camera->k(1, 1)}, {"cx", in.camera->k(0, 2)},
+    data["camera"] = {{"fx", in.camera->k(0, 0)}, {"fy", in.camera->k(1, 1)},  {"cx", in.camera->k(0, 2)},
                       {"cy", in.camera->k(1, 2)}, {"width", in.camera->width}, {"height", in.camera->height}};
   else
     data["camera"] = nullptr;

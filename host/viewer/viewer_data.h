@@ -19,7 +19,7 @@ struct ViewerFrame {
   uint32_t id = 0;
   std::string stem;
   Eigen::Matrix4d t_wc = Eigen::Matrix4d::Identity();  // camera-to-world
-  std::string image;    // the frame's picture as a URL relative to the page; "" when none
+  std::string image;     // the frame's picture as a URL relative to the page; "" when none
   bool frustum = false;  // drawn as a clickable frustum (the others only make up the path)
 };
 

@@ -38,7 +38,8 @@ std::string script_safe_json(const nlohmann::ordered_json& data) {
   return out;
 }
 
-std::string_view slot_value(std::string_view name, const nlohmann::ordered_json& data, std::string& title, std::string& json) {
+std::string_view slot_value(std::string_view name, const nlohmann::ordered_json& data, std::string& title,
+                            std::string& json) {
   if (name == "title") return title = html_escaped(data.value("title", std::string("odam map")));
   if (name == "style") return assets::viewer_css;
   if (name == "three") return assets::three_js;

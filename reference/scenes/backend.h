@@ -42,7 +42,9 @@ inline CameraModel camera() {
 
 inline Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
-inline Eigen::Matrix3d yaw_rotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+inline Eigen::Matrix3d yaw_rotation(double yaw) {
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
 // Plausible true objects per class id: box size (depth, width, height; metres), height of the
 // centre, and the super-quadric exponents of the true shape (box-like furniture has slightly
@@ -78,7 +80,8 @@ inline std::vector<Eigen::Vector3d> cylinder_points(const Eigen::Vector3d& cente
   std::vector<Eigen::Vector3d> p;
   for (int i = 0; i < 3600; ++i) {
     const double t = 2 * kPi * i / 3600;
-    for (const double z : {-height / 2, height / 2}) p.push_back(center + Eigen::Vector3d(radius * std::cos(t), radius * std::sin(t), z));
+    for (const double z : {-height / 2, height / 2})
+      p.push_back(center + Eigen::Vector3d(radius * std::cos(t), radius * std::sin(t), z));
   }
   return p;
 }
@@ -93,8 +96,9 @@ inline std::vector<Eigen::Vector3d> implicit_surface_points(const Eigen::Vector3
   for (int i = 0; i < n; ++i) {  // Fibonacci sphere directions
     const double z = 1 - 2 * (i + 0.5) / n, r = std::sqrt(1 - z * z);
     const Eigen::Vector3d d(r * std::cos(golden * i), r * std::sin(golden * i), z);
-    const double f = std::pow(std::pow(std::abs(d.x() / a.x()), 2 / e2) + std::pow(std::abs(d.y() / a.y()), 2 / e2), e2 / e1) +
-                     std::pow(std::abs(d.z() / a.z()), 2 / e1);
+    const double f =
+        std::pow(std::pow(std::abs(d.x() / a.x()), 2 / e2) + std::pow(std::abs(d.y() / a.y()), 2 / e2), e2 / e1) +
+        std::pow(std::abs(d.z() / a.z()), 2 / e1);
     p.push_back(center + r_wo * (d * std::pow(f, -e1 / 2)));
   }
   return p;
@@ -143,7 +147,8 @@ inline std::vector<Eigen::Matrix4d> scan(const Eigen::Vector3d& target, int n, d
 inline std::vector<View> views_of(const std::vector<Eigen::Vector3d>& object, const std::vector<Eigen::Matrix4d>& poses,
                                   const CameraModel& cam) {
   std::vector<View> views;
-  for (size_t i = 0; i < poses.size(); ++i) views.push_back({poses[i], project_box(object, poses[i], cam), uint32_t(i)});
+  for (size_t i = 0; i < poses.size(); ++i)
+    views.push_back({poses[i], project_box(object, poses[i], cam), uint32_t(i)});
   return views;
 }
 
@@ -188,8 +193,8 @@ inline mapping::TrackEstimate perturbed(const Box3D& truth, double size_error, d
 }
 
 // One object of class `class_id` (kClassObjects) at (0.4, -0.2) with yaw 0.4, seen in `n_views`
-// exact boxes along a scan sweeping `sweep` radians (150 degrees by default), and a detector average 20% off in size, 0.3 m
-// off in position and 30 degrees off in yaw.
+// exact boxes along a scan sweeping `sweep` radians (150 degrees by default), and a detector average 20% off in size,
+// 0.3 m off in position and 30 degrees off in yaw.
 struct Simulated {
   Box3D truth;
   std::vector<View> views;
@@ -201,16 +206,16 @@ inline Simulated simulate_class(int class_id, int n_views, uint32_t seed, double
   Simulated s;
   s.truth = {{0.4, -0.2, o.center_z}, o.size, 0.4};
   const auto poses = scan(vec(s.truth.center), n_views, -0.3 + 0.5 * class_id, sweep, seed);
-  s.views = views_of(implicit_surface_points(vec(s.truth.center), s.truth.yaw, vec(s.truth.size) / 2, o.e1, o.e2), poses,
-                     camera());
+  s.views = views_of(implicit_surface_points(vec(s.truth.center), s.truth.yaw, vec(s.truth.size) / 2, o.e1, o.e2),
+                     poses, camera());
   s.average = perturbed(s.truth, 0.2, 0.3, kPi / 6);
   return s;
 }
 
 // A track of the views as the tracker would hold it: every observation carries the view's box and
 // frame and the detector's estimate (the average with a little per-frame jitter, seeded).
-inline mapping::MapTrack track_of(const std::vector<View>& views, const mapping::TrackEstimate& average, uint32_t class_id,
-                                  uint32_t id, uint32_t seed) {
+inline mapping::MapTrack track_of(const std::vector<View>& views, const mapping::TrackEstimate& average,
+                                  uint32_t class_id, uint32_t id, uint32_t seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> jitter(0, 0.02);
   mapping::MapTrack track;

@@ -56,12 +56,18 @@ void attention(Stream& s, AttnInput q, AttnInput k, AttnInput v, const Tensor* k
   const bool cpu = s.device().tier() == Tier::CpuDriver;
   const bool interleaved = sh.layout == HeadLayout::Interleaved;
   const float scale = sh.scale != 0 ? sh.scale : 1.0f / std::sqrt(float(sh.head_dim));
-  std::vector<uint32_t> constants{shape_constant(s, sh.q_len),  shape_constant(s, sh.kv_len),
-                                  shape_constant(s, sh.heads),  shape_constant(s, oq.offset),
-                                  shape_constant(s, oq.stride), shape_constant(s, ok.offset),
-                                  shape_constant(s, ok.stride), shape_constant(s, ov.offset),
-                                  shape_constant(s, ov.stride), sh.head_dim,
-                                  interleaved ? 1u : 0u,        key_padding_mask ? 1u : 0u,
+  std::vector<uint32_t> constants{shape_constant(s, sh.q_len),
+                                  shape_constant(s, sh.kv_len),
+                                  shape_constant(s, sh.heads),
+                                  shape_constant(s, oq.offset),
+                                  shape_constant(s, oq.stride),
+                                  shape_constant(s, ok.offset),
+                                  shape_constant(s, ok.stride),
+                                  shape_constant(s, ov.offset),
+                                  shape_constant(s, ov.stride),
+                                  sh.head_dim,
+                                  interleaved ? 1u : 0u,
+                                  key_padding_mask ? 1u : 0u,
                                   spec_float(scale)};
   struct {
     uint32_t q_len, kv_len, heads, q_off, q_stride, k_off, k_stride, v_off, v_stride;
@@ -84,8 +90,8 @@ void attention(Stream& s, AttnInput q, AttnInput k, AttnInput v, const Tensor* k
     const Kernel& kern = s.device().pipelines().get(
         {variant(s, "attention"), {r, r, r, k4, k4, r, BindingKind::Storage}, sizeof(push), {local, 1, 1}, constants});
     s.dispatch(kern,
-               {Arg(*oq.t, Access::Read), Arg(*ok.t, Access::Read), Arg(*ov.t, Access::Read),
-                Arg(*ok.t, Access::Read), Arg(*ov.t, Access::Read), Arg(mask, Access::Read), Arg(out, Access::Write)},
+               {Arg(*oq.t, Access::Read), Arg(*ok.t, Access::Read), Arg(*ov.t, Access::Read), Arg(*ok.t, Access::Read),
+                Arg(*ov.t, Access::Read), Arg(mask, Access::Read), Arg(out, Access::Write)},
                push, {ceil_div(sh.q_len, local), sh.heads, sh.batch}, name);
     return;
   }

@@ -26,9 +26,26 @@ void conv2d(Stream& s, const Tensor& input, const Tensor& weight, Tensor& out, c
   detail::MatmulCall call;
   call.conv = true;
   call.b_layout = weight_layout;
-  call.p = {c.batch * oh * ow, c.out_channels, K, 0, packed ? 4 : K, c.out_channels, 0, 0, 0,
-            c.height, c.width, c.in_channels, oh, ow, c.kernel_h, c.kernel_w, c.stride, c.pad,
-            packed ? 4 * K : 4, c.dilation};
+  call.p = {c.batch * oh * ow,
+            c.out_channels,
+            K,
+            0,
+            packed ? 4 : K,
+            c.out_channels,
+            0,
+            0,
+            0,
+            c.height,
+            c.width,
+            c.in_channels,
+            oh,
+            ow,
+            c.kernel_h,
+            c.kernel_w,
+            c.stride,
+            c.pad,
+            packed ? 4 * K : 4,
+            c.dilation};
   call.vec_a = c.in_channels % 4 == 0;
   call.vec_b = packed || K % 4 == 0;
   detail::dispatch_matmul(s, call, input, weight, out, epi, name);
@@ -40,8 +57,8 @@ FoldedConv fold_batchnorm(std::span<const float> oihw, uint32_t out_c, uint32_t 
     throw Error("fold_batchnorm: weight has " + std::to_string(oihw.size()) + " values, expected " +
                 std::to_string(size_t(out_c) * in_c * kh * kw));
   if (!conv_bias.empty() && conv_bias.size() != out_c) throw Error("fold_batchnorm: conv bias size differs from out_c");
-  if (bn && (bn->gamma.size() != out_c || bn->beta.size() != out_c || bn->mean.size() != out_c ||
-             bn->var.size() != out_c))
+  if (bn &&
+      (bn->gamma.size() != out_c || bn->beta.size() != out_c || bn->mean.size() != out_c || bn->var.size() != out_c))
     throw Error("fold_batchnorm: batch-norm parameters must have out_c = " + std::to_string(out_c) + " values");
   pad_to = std::max(pad_to, 1u);
   FoldedConv f;

@@ -19,7 +19,10 @@ void eltwise(Stream& s, EltOp op, const Tensor& a, const Tensor* b, Tensor& out,
   const uint32_t local = 256;
   const BindingKind in = input_kind(s);
   const Kernel& k = s.device().pipelines().get(
-      {variant(s, "eltwise", true), {in, in, BindingKind::Storage}, 8, {local, 1, 1},
+      {variant(s, "eltwise", true),
+       {in, in, BindingKind::Storage},
+       8,
+       {local, 1, 1},
        {static_cast<uint32_t>(op), shape_constant(s, a.numel()), shape_constant(s, rhs.numel())}});
   struct {
     uint32_t n, nb;

@@ -43,8 +43,8 @@ void gemm(Stream& s, const Tensor& a, const Tensor& b, Tensor& c, const GemmShap
   call.trans_a = g.trans_a;
   call.b_layout = g.b_layout;
   call.batch = g.batch;
-  call.p = {g.M, g.N, g.K, lda, ldb, ldc, to_u32(sa, name), to_u32(sb, name), to_u32(sc, name), 0, 0, 0, 0, 0, 0, 0, 0, 0,
-            packed ? 4 * g.K : 4};
+  call.p = {g.M, g.N, g.K, lda, ldb, ldc, to_u32(sa, name),    to_u32(sb, name), to_u32(sc, name), 0, 0, 0,
+            0,   0,   0,   0,   0,   0,   packed ? 4 * g.K : 4};
   call.vec_a = !g.trans_a && g.K % 4 == 0 && lda % 4 == 0 && sa % 4 == 0;
   call.vec_b = packed || ((nk ? g.K % 4 == 0 : g.N % 4 == 0) && ldb % 4 == 0 && sb % 4 == 0);
   detail::dispatch_matmul(s, call, a, b, c, epi, name);

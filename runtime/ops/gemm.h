@@ -11,9 +11,9 @@ namespace odam::rt::ops {
 struct GemmShape {
   uint32_t M = 0, N = 0, K = 0;
   uint32_t batch = 1;
-  bool trans_a = false;  // A stored K x M instead of M x K
-  BLayout b_layout = BLayout::NK;  // N x K is nn.Linear's weight
-  uint32_t lda = 0, ldb = 0, ldc = 0;  // row strides in elements; 0 = dense (ldb: NK and KN only)
+  bool trans_a = false;                                 // A stored K x M instead of M x K
+  BLayout b_layout = BLayout::NK;                       // N x K is nn.Linear's weight
+  uint32_t lda = 0, ldb = 0, ldc = 0;                   // row strides in elements; 0 = dense (ldb: NK and KN only)
   int64_t stride_a = -1, stride_b = -1, stride_c = -1;  // batch strides; -1 = dense, 0 = shared
 };
 

@@ -48,19 +48,38 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
     throw Error(name + ": residual '" + epi.residual->name() + "' is smaller than the output");
 
   const bool cpu = s.device().tier() == Tier::CpuDriver;
-  uint32_t flags = (call.trans_a ? F_TRANS_A : 0) | (call.b_layout == BLayout::NK ? F_TRANS_B : 0) | (epi.bias ? F_BIAS : 0) |
-                   (epi.residual ? F_RESIDUAL : 0) | (epi.relu ? F_RELU : 0);
+  uint32_t flags = (call.trans_a ? F_TRANS_A : 0) | (call.b_layout == BLayout::NK ? F_TRANS_B : 0) |
+                   (epi.bias ? F_BIAS : 0) | (epi.residual ? F_RESIDUAL : 0) | (epi.relu ? F_RELU : 0);
   if (cpu) flags |= (call.vec_a ? F_VEC_A : 0) | (call.vec_b ? F_VEC_B : 0);
 
   const uint32_t sg = s.device().caps().subgroup_size;
   const uint32_t tile = cpu ? std::min(kCpuRows, sg) : kPortableK;
-  const std::array<uint32_t, 3> local = cpu ? std::array<uint32_t, 3>{sg, 1, 1}
-                                            : std::array<uint32_t, 3>{kPortableLocal, kPortableLocal, 1};
+  const std::array<uint32_t, 3> local =
+      cpu ? std::array<uint32_t, 3>{sg, 1, 1} : std::array<uint32_t, 3>{kPortableLocal, kPortableLocal, 1};
   auto sc = [&](uint32_t v) { return shape_constant(s, v); };
-  std::vector<uint32_t> constants = {sc(p.M),  sc(p.N),   sc(p.K),  sc(p.lda), sc(p.ldb),  sc(p.ldc),
-                                     sc(p.sa), sc(p.sb),  sc(p.sc), flags,     spec_float(epi.alpha), tile,
-                                     sc(p.H),  sc(p.W),   sc(p.cin), sc(p.oh), sc(p.ow),   sc(p.kh),
-                                     sc(p.kw), sc(p.stride), sc(p.pad), sc(p.bbs), sc(p.dil)};
+  std::vector<uint32_t> constants = {sc(p.M),
+                                     sc(p.N),
+                                     sc(p.K),
+                                     sc(p.lda),
+                                     sc(p.ldb),
+                                     sc(p.ldc),
+                                     sc(p.sa),
+                                     sc(p.sb),
+                                     sc(p.sc),
+                                     flags,
+                                     spec_float(epi.alpha),
+                                     tile,
+                                     sc(p.H),
+                                     sc(p.W),
+                                     sc(p.cin),
+                                     sc(p.oh),
+                                     sc(p.ow),
+                                     sc(p.kh),
+                                     sc(p.kw),
+                                     sc(p.stride),
+                                     sc(p.pad),
+                                     sc(p.bbs),
+                                     sc(p.dil)};
 
   const Tensor& bias = epi.bias ? *epi.bias : b;
   const Tensor& res = epi.residual ? *epi.residual : a;
@@ -70,21 +89,24 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
   const BindingKind b4 = w16 ? BindingKind::TexelRGBA16F : BindingKind::TexelRGBA32F;
   const BindingKind b1 = w16 ? BindingKind::TexelR16F : BindingKind::TexelR32F;
   if (cpu) {
-    const Kernel& k = s.device().pipelines().get(
-        {shader, {BindingKind::TexelRGBA32F, BindingKind::TexelR32F, b4, b1, BindingKind::TexelR32F,
-                  BindingKind::TexelR32F, BindingKind::Storage},
-         sizeof(MatmulPush), local, constants});
+    const Kernel& k =
+        s.device().pipelines().get({shader,
+                                    {BindingKind::TexelRGBA32F, BindingKind::TexelR32F, b4, b1, BindingKind::TexelR32F,
+                                     BindingKind::TexelR32F, BindingKind::Storage},
+                                    sizeof(MatmulPush),
+                                    local,
+                                    constants});
     s.dispatch(k,
                {Arg(a, Access::Read), Arg(a, Access::Read), Arg(b, Access::Read), Arg(b, Access::Read),
                 Arg(bias, Access::Read), Arg(res, Access::Read), Arg(c, c_access)},
                p, {ceil_div(p.N, 4ull * sg), ceil_div(p.M, tile), call.batch}, name);
   } else {
     const Kernel& k = s.device().pipelines().get(
-        {shader, std::vector<BindingKind>(5, BindingKind::Storage), sizeof(MatmulPush), local,
-         constants});
-    s.dispatch(k, {Arg(a, Access::Read), Arg(b, Access::Read), Arg(bias, Access::Read), Arg(res, Access::Read),
-                   Arg(c, c_access)},
-               p, {ceil_div(p.N, 4ull * kPortableLocal), ceil_div(p.M, 4ull * kPortableLocal), call.batch}, name);
+        {shader, std::vector<BindingKind>(5, BindingKind::Storage), sizeof(MatmulPush), local, constants});
+    s.dispatch(
+        k,
+        {Arg(a, Access::Read), Arg(b, Access::Read), Arg(bias, Access::Read), Arg(res, Access::Read), Arg(c, c_access)},
+        p, {ceil_div(p.N, 4ull * kPortableLocal), ceil_div(p.M, 4ull * kPortableLocal), call.batch}, name);
   }
 }
 

@@ -59,8 +59,8 @@ void softmax_rows(Stream& s, const Tensor& x, Tensor& out, uint32_t rows, uint32
              grid_1d(s, uint64_t(rows) * rl.row_threads, rl.local), name);
 }
 
-void layernorm(Stream& s, const Tensor& x, const Tensor* residual, const Tensor& gamma, const Tensor& beta,
-               Tensor& out, uint32_t rows, uint32_t cols, float eps, const std::string& name) {
+void layernorm(Stream& s, const Tensor& x, const Tensor* residual, const Tensor& gamma, const Tensor& beta, Tensor& out,
+               uint32_t rows, uint32_t cols, float eps, const std::string& name) {
   check_rows(name, rows, cols);
   const Tensor& res = residual ? *residual : x;  // unread without a residual
   expect_numel("layernorm", x, int64_t(rows) * cols);
@@ -81,11 +81,11 @@ void layernorm(Stream& s, const Tensor& x, const Tensor* residual, const Tensor&
   struct {
     uint32_t rows, cols;
   } push{rows, cols};
-  s.dispatch(k,
-             {Arg(x, input_access(name, x, out)), Arg(res, input_access(name, res, out)),
-              Arg(gamma, input_access(name, gamma, out)), Arg(beta, input_access(name, beta, out)),
-              Arg(out, Access::Write)},
-             push, grid_1d(s, uint64_t(rows) * rl.row_threads, rl.local), name);
+  s.dispatch(
+      k,
+      {Arg(x, input_access(name, x, out)), Arg(res, input_access(name, res, out)),
+       Arg(gamma, input_access(name, gamma, out)), Arg(beta, input_access(name, beta, out)), Arg(out, Access::Write)},
+      push, grid_1d(s, uint64_t(rows) * rl.row_threads, rl.local), name);
 }
 
 }  // namespace odam::rt::ops

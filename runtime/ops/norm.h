@@ -16,7 +16,7 @@ void softmax_rows(Stream& s, const Tensor& x, Tensor& out, uint32_t rows, uint32
 // out = LayerNorm(x + residual) over the last dim, PyTorch semantics (biased variance, eps
 // inside the square root); gamma and beta have cols elements; residual is optional. out may
 // alias x.
-void layernorm(Stream& s, const Tensor& x, const Tensor* residual, const Tensor& gamma, const Tensor& beta,
-               Tensor& out, uint32_t rows, uint32_t cols, float eps = 1e-5f, const std::string& name = "layernorm");
+void layernorm(Stream& s, const Tensor& x, const Tensor* residual, const Tensor& gamma, const Tensor& beta, Tensor& out,
+               uint32_t rows, uint32_t cols, float eps = 1e-5f, const std::string& name = "layernorm");
 
 }  // namespace odam::rt::ops

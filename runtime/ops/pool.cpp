@@ -36,10 +36,13 @@ void maxpool2d(Stream& s, const Tensor& in, Tensor& out, const Pool2dShape& p, c
   expect_dtype("maxpool2d", out, dt);
 
   const uint32_t local = 256;
-  const Kernel& k = s.device().pipelines().get(
-      {variant(s, "maxpool", true), {input_kind(s), BindingKind::Storage}, 16, {local, 1, 1},
-       {p.kernel, p.stride, p.pad, shape_constant(s, p.batch), shape_constant(s, p.height), shape_constant(s, p.width),
-        shape_constant(s, p.channels)}});
+  const Kernel& k =
+      s.device().pipelines().get({variant(s, "maxpool", true),
+                                  {input_kind(s), BindingKind::Storage},
+                                  16,
+                                  {local, 1, 1},
+                                  {p.kernel, p.stride, p.pad, shape_constant(s, p.batch), shape_constant(s, p.height),
+                                   shape_constant(s, p.width), shape_constant(s, p.channels)}});
   struct {
     uint32_t batch, height, width, channels;
   } push{p.batch, p.height, p.width, p.channels};
@@ -58,14 +61,16 @@ void mean_rows(Stream& s, const Tensor& in, Tensor& out, uint32_t batch, uint32_
   expect_dtype("mean_rows", out, dt);
 
   const uint32_t local = 256;
-  const Kernel& k = s.device().pipelines().get(
-      {variant(s, "meanpool", true), {input_kind(s), BindingKind::Storage}, 12, {local, 1, 1},
-       {shape_constant(s, batch), shape_constant(s, rows), shape_constant(s, cols)}});
+  const Kernel& k =
+      s.device().pipelines().get({variant(s, "meanpool", true),
+                                  {input_kind(s), BindingKind::Storage},
+                                  12,
+                                  {local, 1, 1},
+                                  {shape_constant(s, batch), shape_constant(s, rows), shape_constant(s, cols)}});
   struct {
     uint32_t batch, rows, cols;
   } push{batch, rows, cols};
-  s.dispatch(k, {Arg(in, Access::Read), Arg(out, Access::Write)}, push, grid_1d(s, int64_t(batch) * cols, local),
-             name);
+  s.dispatch(k, {Arg(in, Access::Read), Arg(out, Access::Write)}, push, grid_1d(s, int64_t(batch) * cols, local), name);
 }
 
 }  // namespace odam::rt::ops

@@ -24,11 +24,14 @@ void sine_position_2d(Stream& s, Tensor& out, const SinePosition2d& p, const std
   const uint32_t local = 256;
   // log2(temperature) in double: dim_t is then one exp2 in the shader instead of a pow.
   const float log2_t = static_cast<float>(std::log2(static_cast<double>(p.temperature)));
-  const Kernel& k = s.device().pipelines().get(
-      {variant(s, "posenc_sine2d"), {BindingKind::Storage}, 20, {local, 1, 1},
-       {p.normalize ? 1u : 0u, spec_float(log2_t), spec_float(p.scale), shape_constant(s, p.height),
-        shape_constant(s, p.width), shape_constant(s, valid_h), shape_constant(s, valid_w),
-        shape_constant(s, p.features)}});
+  const Kernel& k =
+      s.device().pipelines().get({variant(s, "posenc_sine2d"),
+                                  {BindingKind::Storage},
+                                  20,
+                                  {local, 1, 1},
+                                  {p.normalize ? 1u : 0u, spec_float(log2_t), spec_float(p.scale),
+                                   shape_constant(s, p.height), shape_constant(s, p.width), shape_constant(s, valid_h),
+                                   shape_constant(s, valid_w), shape_constant(s, p.features)}});
   struct {
     uint32_t height, width, valid_h, valid_w, features;
   } push{p.height, p.width, valid_h, valid_w, p.features};
@@ -46,8 +49,11 @@ void sinusoidal_1d(Stream& s, const Tensor& positions, Tensor& out, uint32_t cou
   expect_dtype("sinusoidal_1d", out, DType::F32);
 
   const uint32_t local = 256;
-  const Kernel& k = s.device().pipelines().get({variant(s, "posenc_1d"), {input_kind(s), BindingKind::Storage}, 8,
-                                                {local, 1, 1}, {shape_constant(s, count), shape_constant(s, dim)}});
+  const Kernel& k = s.device().pipelines().get({variant(s, "posenc_1d"),
+                                                {input_kind(s), BindingKind::Storage},
+                                                8,
+                                                {local, 1, 1},
+                                                {shape_constant(s, count), shape_constant(s, dim)}});
   struct {
     uint32_t count, dim;
   } push{count, dim};

@@ -15,7 +15,8 @@ void log_sinkhorn(Stream& s, const Tensor& scores, const Tensor& bin_score, Tens
   expect_numel("log_sinkhorn", bin_score, 1);
   expect_numel("log_sinkhorn", potentials, int64_t(batch) * (m + 1 + n + 1));
   expect_numel("log_sinkhorn", out, int64_t(batch) * (m + 1) * (n + 1));
-  for (const Tensor* t : {&scores, &bin_score, static_cast<const Tensor*>(&potentials), static_cast<const Tensor*>(&out)})
+  for (const Tensor* t :
+       {&scores, &bin_score, static_cast<const Tensor*>(&potentials), static_cast<const Tensor*>(&out)})
     expect_dtype("log_sinkhorn", *t, DType::F32);
 
   const uint32_t local = 64;
@@ -28,12 +29,18 @@ void log_sinkhorn(Stream& s, const Tensor& scores, const Tensor& bin_score, Tens
   // One pipeline per pass, looked up once: the iterations record 2 * iters dispatches of two.
   const Kernel* kernels[4];
   for (uint32_t p = 0; p < 4; ++p)
-    kernels[p] = &s.device().pipelines().get({variant(s, "sinkhorn"), {in, in, rw, rw}, sizeof(push), {local, 1, 1},
-                                              {p, shape_constant(s, m), shape_constant(s, n), shape_constant(s, batch)}});
+    kernels[p] =
+        &s.device().pipelines().get({variant(s, "sinkhorn"),
+                                     {in, in, rw, rw},
+                                     sizeof(push),
+                                     {local, 1, 1},
+                                     {p, shape_constant(s, m), shape_constant(s, n), shape_constant(s, batch)}});
   auto pass = [&](uint32_t p, const std::string& suffix) {
     s.dispatch(*kernels[p],
                {Arg(scores, Access::Read), Arg(bin_score, Access::Read),
-                Arg(potentials, p == 3 ? Access::Read : p == 0 ? Access::Write : Access::ReadWrite),
+                Arg(potentials, p == 3   ? Access::Read
+                                : p == 0 ? Access::Write
+                                         : Access::ReadWrite),
                 Arg(out, p == 3 ? Access::Write : Access::Read)},  // bound, unread, before the last pass
                push, grid_1d(s, batch * per_item[p], local), name + suffix);
   };

@@ -2,9 +2,9 @@
 // head layouts, the key-padding mask, q/k/v as column blocks of one projection output.
 #include <cstdio>
 
+#include "reference/attention.h"
 #include "runtime/error.h"
 #include "runtime/ops/attention.h"
-#include "reference/attention.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {
@@ -30,8 +30,8 @@ rt::ops::AttentionShape shape_of(const Case& c, float scale = 0) {
   return {c.batch, c.q_len, c.kv_len, c.heads, c.head_dim, c.layout, scale};
 }
 ref::AttnShape ref_shape(const Case& c, float scale = 0) {
-  return {int(c.batch), int(c.q_len), int(c.kv_len), int(c.heads), int(c.head_dim),
-          c.layout == HeadLayout::Interleaved, scale};
+  return {int(c.batch), int(c.q_len), int(c.kv_len), int(c.heads), int(c.head_dim), c.layout == HeadLayout::Interleaved,
+          scale};
 }
 
 class AttentionTest : public KernelTest {
@@ -57,7 +57,7 @@ class AttentionTest : public KernelTest {
 
 TEST_P(AttentionTest, MatchesReference) {
   // Lengths 1 and not multiples of the workgroup or key block; head_dim 4-aligned or not.
-  const Case cases[] = {{1, 1, 1, 1, 32, HeadLayout::Contiguous},  {1, 7, 33, 4, 64, HeadLayout::Interleaved},
+  const Case cases[] = {{1, 1, 1, 1, 32, HeadLayout::Contiguous},    {1, 7, 33, 4, 64, HeadLayout::Interleaved},
                         {2, 100, 33, 8, 32, HeadLayout::Contiguous}, {1, 33, 100, 1, 7, HeadLayout::Contiguous},
                         {2, 7, 1, 3, 5, HeadLayout::Interleaved},    {1, 9, 70, 2, 128, HeadLayout::Contiguous},
                         {1, 65, 17, 2, 16, HeadLayout::Contiguous}};
@@ -127,7 +127,7 @@ TEST_P(AttentionTest, RejectsBadArguments) {
   auto out = zeros({4, 64}, "out");
   rt::Stream s(device(), stream_options());
   const rt::ops::AttentionShape sh{1, 4, 4, 2, 32};
-  EXPECT_THROW(rt::ops::attention(s, {&a}, {&a}, {&a}, nullptr, a, sh), rt::Error);  // out overlaps q
+  EXPECT_THROW(rt::ops::attention(s, {&a}, {&a}, {&a}, nullptr, a, sh), rt::Error);       // out overlaps q
   EXPECT_THROW(rt::ops::attention(s, {&a, 8}, {&a}, {&a}, nullptr, out, sh), rt::Error);  // columns past the row
   EXPECT_THROW(rt::ops::attention(s, {&a}, {&a}, {&a}, nullptr, out, {1, 4, 4, 1, 64 * 3}), rt::Error);
   EXPECT_THROW(rt::ops::attention(s, {&a}, {&a}, {&a}, &a, out, sh), rt::Error);  // mask is [batch, kv_len]

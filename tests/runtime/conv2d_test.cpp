@@ -2,8 +2,8 @@
 // folding against PyTorch's conv-then-batchnorm order in NCHW.
 #include <cmath>
 
-#include "runtime/ops/conv2d.h"
 #include "reference/matmul.h"
+#include "runtime/ops/conv2d.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {
@@ -36,16 +36,15 @@ class Conv2dTest : public KernelTest {
                     packed ? rt::ops::BLayout::Packed4 : rt::ops::BLayout::NK);
     s.run();
     expect_close(out.download(), ref::conv2d_nhwc(p, x, w, bv, rv), tol(),
-                 "conv " + std::to_string(p.kh) + "x" + std::to_string(p.kw) + " s" + std::to_string(p.stride) +
-                     " d" + std::to_string(p.dilation) +
-                     " cin " + std::to_string(p.cin) + " cout " + std::to_string(p.cout));
+                 "conv " + std::to_string(p.kh) + "x" + std::to_string(p.kw) + " s" + std::to_string(p.stride) + " d" +
+                     std::to_string(p.dilation) + " cin " + std::to_string(p.cin) + " cout " + std::to_string(p.cout));
   }
 };
 
 TEST_P(Conv2dTest, KernelsStridesAndPadding) {
   // {h, w, cin, cout, k, stride, pad}: 1x1, ResNet 3x3 s1/s2, the 7x7 s2 stem on RGB (cin 3,
   // not a multiple of 4), the 1x1 s2 downsample, and odd sizes everywhere.
-  const uint32_t cases[][7] = {{1, 1, 1, 1, 1, 1, 0},  {5, 7, 8, 12, 1, 1, 0}, {9, 6, 8, 13, 3, 1, 1},
+  const uint32_t cases[][7] = {{1, 1, 1, 1, 1, 1, 0},   {5, 7, 8, 12, 1, 1, 0},  {9, 6, 8, 13, 3, 1, 1},
                                {9, 11, 4, 16, 3, 2, 1}, {13, 10, 3, 8, 7, 2, 3}, {7, 9, 12, 20, 1, 2, 0},
                                {6, 5, 5, 6, 3, 1, 0}};
   uint32_t seed = 1;
@@ -59,8 +58,11 @@ TEST_P(Conv2dTest, KernelsStridesAndPadding) {
 TEST_P(Conv2dTest, Dilation) {
   // {h, w, cin, cout, k, stride, pad, dilation}: DC5's 3x3 d2 p2 (vec4 and scalar channels), a
   // window wider than the padding on one side, a strided dilated tap, and a dilated 7x7 on RGB.
-  const uint32_t cases[][8] = {{9, 7, 8, 12, 3, 1, 2, 2}, {8, 11, 5, 6, 3, 1, 2, 2}, {10, 9, 4, 8, 3, 1, 1, 3},
-                               {13, 12, 8, 5, 3, 2, 2, 2}, {15, 14, 3, 4, 7, 1, 3, 2}};
+  const uint32_t cases[][8] = {{9, 7, 8, 12, 3, 1, 2, 2},
+                               {8, 11, 5, 6, 3, 1, 2, 2},
+                               {10, 9, 4, 8, 3, 1, 1, 3},
+                               {13, 12, 8, 5, 3, 2, 2, 2},
+                               {15, 14, 3, 4, 7, 1, 3, 2}};
   uint32_t seed = 200;
   for (const auto& c : cases) {
     ref::ConvProblem p;

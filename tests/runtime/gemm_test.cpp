@@ -1,8 +1,8 @@
 // gemm against the double-precision Eigen reference: transposes, bias, residual, relu, alpha,
 // batches with shared B, padded row strides, shapes off the tile grid, and K = 2048.
-#include "runtime/error.h"
 #include "runtime/ops/gemm.h"
 #include "reference/matmul.h"
+#include "runtime/error.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {
@@ -30,8 +30,10 @@ class GemmTest : public KernelTest {
     auto tbias = tensor(bias ? bv : std::vector<float>{0}, {bias ? int64_t(p.N) : 1}, "bias");
     auto tres = tensor(residual ? rv : std::vector<float>{0}, {residual ? int64_t(nc) : 1}, "residual");
     auto tc = zeros({int64_t(nc)}, "C");
-    rt::ops::GemmShape g{p.M, p.N, p.K, p.batch, p.trans_a,
-                         packed ? rt::ops::BLayout::Packed4 : p.trans_b ? rt::ops::BLayout::NK : rt::ops::BLayout::KN};
+    rt::ops::GemmShape g{
+        p.M,       p.N,
+        p.K,       p.batch,
+        p.trans_a, packed ? rt::ops::BLayout::Packed4 : p.trans_b ? rt::ops::BLayout::NK : rt::ops::BLayout::KN};
     if (p.shared_b) g.stride_b = 0;
     rt::ops::Epilogue e{bias ? &tbias : nullptr, residual ? &tres : nullptr, p.relu, p.alpha};
     rt::Stream s(device(), stream_options());
@@ -39,7 +41,8 @@ class GemmTest : public KernelTest {
     s.run();
     expect_close(tc.download(), ref::gemm(p, a, b, bv, rv), tol(),
                  "gemm " + std::to_string(p.batch) + "x" + std::to_string(p.M) + "x" + std::to_string(p.N) + "x" +
-                     std::to_string(p.K) + (p.trans_a ? " tA" : "") + (p.trans_b ? " tB" : "") + (packed ? " packed" : ""));
+                     std::to_string(p.K) + (p.trans_a ? " tA" : "") + (p.trans_b ? " tB" : "") +
+                     (packed ? " packed" : ""));
   }
 };
 

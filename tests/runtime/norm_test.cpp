@@ -1,8 +1,8 @@
 // Row softmax and LayerNorm against the Eigen reference, over tiers, shape paths and fp16
 // storage.
-#include "runtime/error.h"
 #include "runtime/ops/norm.h"
 #include "reference/norm.h"
+#include "runtime/error.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {

@@ -1,8 +1,8 @@
 // Max-pool and row-mean kernels against the Eigen reference, over tiers, shape paths and fp16
 // storage.
-#include "runtime/error.h"
 #include "runtime/ops/pool.h"
 #include "reference/pool.h"
+#include "runtime/error.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {
@@ -21,13 +21,11 @@ std::string shape_name(const rt::ops::Pool2dShape& p) {
 
 TEST_P(PoolTest, MaxPoolMatchesReference) {
   const rt::ops::Pool2dShape shapes[] = {
-      {1, 1, 1, 1, 3, 2, 1},     // one pixel: the window is all padding but its centre
-      {2, 9, 8, 67, 3, 2, 1},    // ResNet stem; channels not a multiple of anything
-      {1, 13, 13, 257, 3, 2, 1},
-      {1, 7, 7, 3, 2, 2, 0},     // floor: the last row and column are never read
-      {3, 6, 5, 4, 4, 3, 2},     // the last windows run past the map's end
-      {1, 5, 11, 2, 3, 1, 1},
-      {2, 4, 3, 5, 1, 1, 0},
+      {1, 1, 1, 1, 3, 2, 1},                             // one pixel: the window is all padding but its centre
+      {2, 9, 8, 67, 3, 2, 1},                            // ResNet stem; channels not a multiple of anything
+      {1, 13, 13, 257, 3, 2, 1}, {1, 7, 7, 3, 2, 2, 0},  // floor: the last row and column are never read
+      {3, 6, 5, 4, 4, 3, 2},                             // the last windows run past the map's end
+      {1, 5, 11, 2, 3, 1, 1},    {2, 4, 3, 5, 1, 1, 0},
   };
   uint32_t seed = 11;
   for (const auto& p : shapes) {
@@ -39,9 +37,8 @@ TEST_P(PoolTest, MaxPoolMatchesReference) {
     rt::ops::maxpool2d(s, in, out, p);
     s.run();
     // A selection of stored values: exact in either precision.
-    expect_close(out.download(),
-                 ref::maxpool2d(x, p.batch, p.height, p.width, p.channels, p.kernel, p.stride, p.pad), 0.0,
-                 shape_name(p));
+    expect_close(out.download(), ref::maxpool2d(x, p.batch, p.height, p.width, p.channels, p.kernel, p.stride, p.pad),
+                 0.0, shape_name(p));
   }
 }
 

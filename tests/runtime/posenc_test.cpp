@@ -2,17 +2,17 @@
 // plus hand-checked values of the reference itself.
 #include <cmath>
 
+#include "reference/posenc.h"
 #include "runtime/error.h"
 #include "runtime/ops/posenc.h"
-#include "reference/posenc.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {
 namespace {
 
 constexpr double kScale = 6.283185307179586f;  // DETR's 2 pi as the device stores it, in fp32
-constexpr double kEps = 1e-6;  // DETR's normalisation epsilon
-constexpr double kTol = 1e-6;  // elementwise fp32
+constexpr double kEps = 1e-6;                  // DETR's normalisation epsilon
+constexpr double kTol = 1e-6;                  // elementwise fp32
 
 // sin's absolute error grows with its argument, so large angles get a bound of their own:
 // 1e-6 plus 16 units of |angle| 2^-24. Rounding angle = embed * frequency to fp32 costs half an
@@ -93,7 +93,7 @@ TEST_P(PosencTest, Sine2dPaddedHandChecked) {
   EXPECT_NEAR(want[at(p, 3, 1, 0)], std::sin(full_y), 1e-12);  // in padding, y kept its last count
   EXPECT_NEAR(want[at(p, 3, 1, 2)], 0.0, 1e-15);               // padded row: x_embed 0
   EXPECT_NEAR(want[at(p, 3, 1, 3)], 1.0, 1e-15);
-  EXPECT_NEAR(want[at(p, 1, 4, 0)], 0.0, 1e-15);               // padded column: y_embed 0
+  EXPECT_NEAR(want[at(p, 1, 4, 0)], 0.0, 1e-15);  // padded column: y_embed 0
   EXPECT_NEAR(want[at(p, 1, 4, 1)], 1.0, 1e-15);
   EXPECT_NEAR(want[at(p, 1, 4, 2)], std::sin(full_x), 1e-12);  // x kept its last count 2
   EXPECT_NEAR(want[at(p, 1, 1, 0)], std::sin(2 / (3 + kEps) * kScale), 1e-12);
@@ -135,9 +135,18 @@ TEST_P(PosencTest, Frames1dHandChecked) {
   // dim 4: the second pair is scaled by 10000^(-2/4) = 0.01.
   const std::vector<float> pos = {0, -1, 1};
   const auto want = ref::sinusoidal_1d(pos, 4);
-  const double hand[] = {0, 1, 0, 1,  // position 0: sin 0, cos 0
-                         std::sin(-1.0), std::cos(-1.0), std::sin(-0.01), std::cos(-0.01),
-                         std::sin(1.0), std::cos(1.0), std::sin(0.01), std::cos(0.01)};
+  const double hand[] = {0,
+                         1,
+                         0,
+                         1,  // position 0: sin 0, cos 0
+                         std::sin(-1.0),
+                         std::cos(-1.0),
+                         std::sin(-0.01),
+                         std::cos(-0.01),
+                         std::sin(1.0),
+                         std::cos(1.0),
+                         std::sin(0.01),
+                         std::cos(0.01)};
   for (size_t i = 0; i < 12; ++i) EXPECT_NEAR(want[i], hand[i], 1e-12) << i;
   expect_close(encode_1d(pos, 4), want, kTol, "hand");
 }

@@ -2,9 +2,9 @@
 // shape paths (fp32 only).
 #include <cmath>
 
+#include "reference/sinkhorn.h"
 #include "runtime/error.h"
 #include "runtime/ops/sinkhorn.h"
-#include "reference/sinkhorn.h"
 #include "tests/support/vulkan_test.h"
 
 namespace odam::test {
@@ -43,8 +43,8 @@ TEST(SinkhornReference, OneByOneHasClosedForm) {
 TEST_P(SinkhornTest, MatchesReference) {
   // {batch, m, n}: the GNN's 60 tracks x 30 detections, m > n and n > m, sides of 1, and sides
   // past the 64-invocation workgroup (a pass then spans several workgroups).
-  const uint32_t shapes[][3] = {{1, 1, 1}, {1, 60, 30}, {1, 29, 61}, {3, 7, 5}, {2, 5, 9},
-                                {1, 1, 17}, {1, 17, 1}, {1, 130, 40}, {2, 20, 70}};
+  const uint32_t shapes[][3] = {{1, 1, 1},  {1, 60, 30}, {1, 29, 61},  {3, 7, 5},  {2, 5, 9},
+                                {1, 1, 17}, {1, 17, 1},  {1, 130, 40}, {2, 20, 70}};
   uint32_t seed = 70;
   for (const auto& sh : shapes) {
     const auto scores = random_values(size_t(sh[0]) * sh[1] * sh[2], seed++, -4, 4);
@@ -97,11 +97,11 @@ TEST_P(SinkhornTest, RejectsBadArguments) {
   auto big_uv = zeros({1, 1028}, "big_uv");
   auto big_out = zeros({2, 1026}, "big_out");
   rt::Stream s(device(), stream_options());
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bins, uv, out, 1, 4, 3), rt::Error);        // 2 bin scores
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, small, 1, 4, 3), rt::Error);       // out has 16, needs 20
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, small, out, 1, 4, 3), rt::Error);      // potentials need 9
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, out, 1, 0, 12), rt::Error);        // empty side
-  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, out, 2, 4, 3), rt::Error);         // scores hold one item
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bins, uv, out, 1, 4, 3), rt::Error);         // 2 bin scores
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, small, 1, 4, 3), rt::Error);        // out has 16, needs 20
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, small, out, 1, 4, 3), rt::Error);       // potentials need 9
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, out, 1, 0, 12), rt::Error);         // empty side
+  EXPECT_THROW(rt::ops::log_sinkhorn(s, scores, bin, uv, out, 2, 4, 3), rt::Error);          // scores hold one item
   EXPECT_THROW(rt::ops::log_sinkhorn(s, big, bin, big_uv, big_out, 1, 1, 1025), rt::Error);  // past the limit
   EXPECT_EQ(s.dispatch_count(), 0u);
 }

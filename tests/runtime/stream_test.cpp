@@ -115,14 +115,15 @@ TEST_F(StreamTest, MisuseIsReportedNotCrashed) {
   s.run();
   EXPECT_THROW(rt::ops::eltwise(s, rt::ops::EltOp::Relu, a, nullptr, b), rt::Error) << "dispatch after run";
   rt::Stream t(device_);
-  const rt::Kernel& k = device_.pipelines().get({"eltwise_portable", std::vector<rt::BindingKind>(3, rt::BindingKind::Storage),
-                                                 8, {64, 1, 1}, {0, 0, 0}});
+  const rt::Kernel& k = device_.pipelines().get(
+      {"eltwise_portable", std::vector<rt::BindingKind>(3, rt::BindingKind::Storage), 8, {64, 1, 1}, {0, 0, 0}});
   const uint32_t push[2] = {300, 300};
   EXPECT_THROW(t.dispatch(k, {rt::Arg(a, rt::Access::Read)}, push, {5, 1, 1}, "too few args"), rt::Error);
   const uint32_t short_push = 1;
-  EXPECT_THROW(t.dispatch(k, {rt::Arg(a, rt::Access::Read), rt::Arg(a, rt::Access::Read), rt::Arg(b, rt::Access::Write)},
-                          short_push, {5, 1, 1}, "short push"),
-               rt::Error);
+  EXPECT_THROW(
+      t.dispatch(k, {rt::Arg(a, rt::Access::Read), rt::Arg(a, rt::Access::Read), rt::Arg(b, rt::Access::Write)},
+                 short_push, {5, 1, 1}, "short push"),
+      rt::Error);
   EXPECT_THROW(device_.pipelines().get({"no_such_shader", {}, 0, {1, 1, 1}, {}}), rt::Error);
 }
 

@@ -14,8 +14,8 @@ class CliTest : public ScratchDirTest {
  protected:
   // Runs `odam ARGS`, keeping stdout in `out` and stderr in `err`; returns the exit code.
   int odam(const std::string& args) {
-    const std::string cmd = std::string(ODAM_CLI) + " " + args + " >" + (dir() / "stdout").string() + " 2>" +
-                            (dir() / "stderr").string();
+    const std::string cmd =
+        std::string(ODAM_CLI) + " " + args + " >" + (dir() / "stdout").string() + " 2>" + (dir() / "stderr").string();
     const int status = std::system(cmd.c_str());
     out = read("stdout");
     err = read("stderr");

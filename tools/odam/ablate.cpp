@@ -29,8 +29,8 @@ namespace {
 struct Variant {
   const char* key;  // for --rows
   const char* name;
-  bool oracle = false;     // ground-truth detections instead of the detector's
-  bool swap_association = false;  // the other association than the run's (GNN <-> 3D IoU)
+  bool oracle = false;                                    // ground-truth detections instead of the detector's
+  bool swap_association = false;                          // the other association than the run's (GNN <-> 3D IoU)
   std::optional<backend::Representation> representation;  // none: the run's (odam run's default: cuboid)
   backend::PriorKind prior = backend::PriorKind::Paper;
   bool optimise = true;
@@ -156,7 +156,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   if (a.positional.empty()) throw std::invalid_argument("expected one or more sequence folders");
   if (!a.has("out")) throw std::invalid_argument("--out DIR is required");
   for (const char* k : {"representation", "prior", "no-optimization", "anchor"})
-    if (a.has(k)) throw std::invalid_argument(std::string("--") + k + " is set by each ablation row, not on the command line");
+    if (a.has(k))
+      throw std::invalid_argument(std::string("--") + k + " is set by each ablation row, not on the command line");
   const std::filesystem::path out = a.get("out");
   const std::vector<Variant> rows = selected_rows(a);  // refused before any model loads
 
@@ -208,7 +209,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       }
       pipeline::SequenceMapper mapper(camera, s.fit.prior == P::None ? nullptr : &models.prior, mo);
       const io::DetectionsFile& dets = var.oracle ? oracle : detected;
-      const auto run = pipeline::run_sequence(sequence, pipeline::file_source(sequence, dets, sequence.name()), mapper, nullptr);
+      const auto run =
+          pipeline::run_sequence(sequence, pipeline::file_source(sequence, dets, sequence.name()), mapper, nullptr);
       nlohmann::ordered_json meta = {{"sequence", sequence.name()}, {"row", variant_name(var, gnn)}};
       meta.update(pipeline::settings_json(s));
       meta["tracks"] = run.map.tracks;
@@ -244,8 +246,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   }
   // The first row (the full system unless --rows leaves it out) per class, as the paper's Table 1.
   std::string per_class;
-  for (const auto& e : scores[0])
-    per_class += "\n" + eval::format_table(e, eval::Protocol::Released);
+  for (const auto& e : scores[0]) per_class += "\n" + eval::format_table(e, eval::Protocol::Released);
   table += "\n" + variant_name(rows[0], gnn) + ", per class:\n```" + per_class + "```\n";
   std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
   io::write_file_atomically(out / "ablation.md", table);

@@ -26,7 +26,6 @@ namespace {
 
 using MatF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-
 std::vector<float> random_vec(size_t n, uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-1, 1);
@@ -148,7 +147,8 @@ void bench_dispatch(rt::Device& dev, int repeats) {
   a.upload(std::vector<float>(64, 1.0f));
   b.upload(std::vector<float>(64, 0.0f));
   rt::Stream chain(dev);  // each step reads the previous one's output: a barrier between all
-  for (int i = 0; i < kDispatches; ++i) rt::ops::eltwise(chain, rt::ops::EltOp::Add, (i % 2) ? b : a, &a, (i % 2) ? a : b);
+  for (int i = 0; i < kDispatches; ++i)
+    rt::ops::eltwise(chain, rt::ops::EltOp::Add, (i % 2) ? b : a, &a, (i % 2) ? a : b);
   rt::Stream empty(dev);
   rt::ops::eltwise(empty, rt::ops::EltOp::Add, a, &a, b);
   const double one = median_ms(repeats, [&] { empty.run(); });
@@ -156,7 +156,6 @@ void bench_dispatch(rt::Device& dev, int repeats) {
   std::printf("%-38s %8.1f us per dispatch (%d dependent dispatches: %.2f ms; a 1-dispatch submission: %.3f ms)\n",
               "dispatch overhead", (many - one) / (kDispatches - 1) * 1e3, kDispatches, many, one);
 }
-
 
 }  // namespace
 
@@ -170,18 +169,19 @@ int cmd_bench(const std::vector<std::string>& argv) {
       if (!a.positional.empty()) got += "'";
       std::fprintf(stderr, "odam bench: expected kernels, associate or fit, got %s (usage on stdout)\n", got.c_str());
     }
-    std::printf("usage: odam bench kernels [--device NAME|INDEX] [--repeat N] [--quick] [--fp16]\n"
-                "GFLOP/s of gemm, conv and attention at DETR-R50 shapes (800x1071 input) on the device, beside\n"
-                "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes;\n"
-                "--fp16 stores gemm/conv operands as fp16 where the portable tier runs ($ODAM_TIER=portable).\n"
-                "usage: odam bench associate [--weights W [--config YAML]] [--python PY] [--device NAME|INDEX] [--repeat N]\n"
-                "Milliseconds per association step (60 tracks x 30 detections, 100-step histories) on the device,\n"
-                "beside the PyTorch reference (tools/python/bench_associator.py, CPU, 2 threads) in the same run;\n"
-                "random released-size weights from the reference unless --weights.\n"
-                "usage: odam bench fit [--python PY] [--repeat N] | --losses\n"
-                "Milliseconds per full back-end fit of one object (1000 surface points, 100 views) with Ceres, beside\n"
-                "a PyTorch Adam implementation of the released loss (tools/python/bench_fit_adam.py) in the same run,\n"
-                "with the 3D IoU of both results. --losses: the mean IoU of every loss and prior on simulated scans.\n");
+    std::printf(
+        "usage: odam bench kernels [--device NAME|INDEX] [--repeat N] [--quick] [--fp16]\n"
+        "GFLOP/s of gemm, conv and attention at DETR-R50 shapes (800x1071 input) on the device, beside\n"
+        "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes;\n"
+        "--fp16 stores gemm/conv operands as fp16 where the portable tier runs ($ODAM_TIER=portable).\n"
+        "usage: odam bench associate [--weights W [--config YAML]] [--python PY] [--device NAME|INDEX] [--repeat N]\n"
+        "Milliseconds per association step (60 tracks x 30 detections, 100-step histories) on the device,\n"
+        "beside the PyTorch reference (tools/python/bench_associator.py, CPU, 2 threads) in the same run;\n"
+        "random released-size weights from the reference unless --weights.\n"
+        "usage: odam bench fit [--python PY] [--repeat N] | --losses\n"
+        "Milliseconds per full back-end fit of one object (1000 surface points, 100 views) with Ceres, beside\n"
+        "a PyTorch Adam implementation of the released loss (tools/python/bench_fit_adam.py) in the same run,\n"
+        "with the 3D IoU of both results. --losses: the mean IoU of every loss and prior on simulated scans.\n");
     return a.has("help") ? kExitOk : kExitBadInput;
   }
   const int repeats = a.get_int("repeat", 5);

@@ -54,8 +54,10 @@ int bench_associate(const Args& a, int repeats) {
   std::filesystem::create_directories(tmp);
   std::string weights = a.get("weights");
   std::string command = python + " " + script + " --repeat " + std::to_string(repeats);
-  if (weights.empty()) command += " --save " + (tmp / "associator.pth").string();
-  else command += " --weights " + weights;
+  if (weights.empty())
+    command += " --save " + (tmp / "associator.pth").string();
+  else
+    command += " --weights " + weights;
   if (a.has("config")) command += " --config " + a.get("config");
   std::string report;
   const bool have_python = std::filesystem::exists(python) && std::filesystem::exists(script);
@@ -64,7 +66,8 @@ int bench_associate(const Args& a, int repeats) {
   if (weights.empty()) {
     if (torch_ms < 0) {
       std::filesystem::remove_all(tmp);
-      throw std::invalid_argument("--weights W is required when the PyTorch reference cannot make random ones: " + report);
+      throw std::invalid_argument("--weights W is required when the PyTorch reference cannot make random ones: " +
+                                  report);
     }
     weights = (tmp / "associator.pth").string();
   }
@@ -101,8 +104,8 @@ int bench_associate(const Args& a, int repeats) {
 
   std::printf("device: %s (%s tier); one association step, %u tracks x %u detections, %u-step histories\n",
               dev.caps().name.c_str(), rt::tier_name(dev.tier()), kTracks, kDetections, associator::kWindow);
-  std::printf("%-28s %9.1f ms per step (first %.1f ms: recording and pipelines), %zu dispatches\n", "Vulkan",
-              ms, first, net.stream()->dispatch_count());
+  std::printf("%-28s %9.1f ms per step (first %.1f ms: recording and pipelines), %zu dispatches\n", "Vulkan", ms, first,
+              net.stream()->dispatch_count());
   if (torch_ms >= 0)
     std::printf("%-28s %9.1f ms per step | x%.2f of PyTorch\n", "PyTorch CPU, 2 threads", torch_ms, torch_ms / ms);
   else

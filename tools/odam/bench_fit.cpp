@@ -15,9 +15,9 @@
 #include "host/backend/enclosing_box.h"
 #include "host/backend/fit.h"
 #include "host/backend/json_matrix.h"
+#include "host/backend/scale_prior.h"
 #include "host/core/camera.h"
 #include "host/core/sampling.h"
-#include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
 #include "reference/scenes/backend.h"
 #include "tools/odam/bench_timing.h"
@@ -29,9 +29,7 @@ namespace {
 constexpr int kViews = 100;
 constexpr uint32_t kChair = 5;
 
-std::string adam_script() {
-  return (std::filesystem::path(ODAM_PYTHON_TOOLS) / "bench_fit_adam.py").string();
-}
+std::string adam_script() { return (std::filesystem::path(ODAM_PYTHON_TOOLS) / "bench_fit_adam.py").string(); }
 
 // OBS.json of the object (docs/backend.md, "Files"), plus what the Adam baseline needs beyond it:
 // the surface angles, the border and depth cut, and the class's inverse covariance.
@@ -39,7 +37,8 @@ nlohmann::json bench_input(const backend::test::Simulated& s, const CameraModel&
                            const std::vector<SurfaceAngle>& angles, const backend::ClassPrior& prior,
                            const backend::FitOptions& o, int repeats) {
   nlohmann::json obs = nlohmann::json::array();
-  for (const backend::View& v : s.views) obs.push_back({{"T_wc", backend::matrix_to_json(v.t_wc)}, {"box", v.box}, {"frame", v.frame}});
+  for (const backend::View& v : s.views)
+    obs.push_back({{"T_wc", backend::matrix_to_json(v.t_wc)}, {"box", v.box}, {"frame", v.frame}});
   nlohmann::json eta = nlohmann::json::array(), omega = nlohmann::json::array();
   for (const SurfaceAngle& a : angles) eta.push_back(a.eta), omega.push_back(a.omega);
   return {{"K", backend::matrix_to_json(cam.k)},
@@ -49,8 +48,14 @@ nlohmann::json bench_input(const backend::test::Simulated& s, const CameraModel&
            {{{"class", "chair"},
              {"init", {{"center", s.average.t_wo}, {"yaw", s.average.yaw_wo}, {"size", s.average.dims}}},
              {"observations", obs}}}},
-          {"bench", {{"eta", eta}, {"omega", omega}, {"border", o.border}, {"min_depth", o.min_depth},
-                     {"inverse_covariance", backend::matrix_to_json(prior.inverse_covariance)}, {"iterations", 200}, {"repeat", repeats}}}};
+          {"bench",
+           {{"eta", eta},
+            {"omega", omega},
+            {"border", o.border},
+            {"min_depth", o.min_depth},
+            {"inverse_covariance", backend::matrix_to_json(prior.inverse_covariance)},
+            {"iterations", 200},
+            {"repeat", repeats}}}};
 }
 
 // Runs the Adam baseline; its last line is `adam_result {json}`. Empty (with the reason) when unavailable.
@@ -79,7 +84,8 @@ int loss_table() {
   const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   const char* conditions[] = {"exact boxes", "10 px noise", "30% occluded"};
   std::printf("mean 3D IoU over 8 classes x 3 scans (30-58 views), start 20%% / 0.3 m / 30 degrees off\n");
-  std::printf("%-10s %-9s %12s %12s %12s %9s\n", "loss", "prior", conditions[0], conditions[1], conditions[2], "ms/fit");
+  std::printf("%-10s %-9s %12s %12s %12s %9s\n", "loss", "prior", conditions[0], conditions[1], conditions[2],
+              "ms/fit");
   for (const LossKind loss : {LossKind::Robust, LossKind::Gaussian, LossKind::L1})
     for (const PriorKind p : {PriorKind::Paper, PriorKind::Released, PriorKind::None}) {
       FitOptions o;
@@ -99,15 +105,13 @@ int loss_table() {
             iou[c] += odam::iou(r.box, s.truth) / 24;
             ++fits;
           }
-      std::printf("%-10s %-9s %12.3f %12.3f %12.3f %9.1f\n", std::string(name(loss)).c_str(), std::string(name(p)).c_str(),
-                  iou[0], iou[1], iou[2], ms / fits);
+      std::printf("%-10s %-9s %12.3f %12.3f %12.3f %9.1f\n", std::string(name(loss)).c_str(),
+                  std::string(name(p)).c_str(), iou[0], iou[1], iou[2], ms / fits);
     }
   return kExitOk;
 }
 
-void row(const char* what, double ms, double iou) {
-  std::printf("%-46s %9.1f ms per fit | IoU %.3f\n", what, ms, iou);
-}
+void row(const char* what, double ms, double iou) { std::printf("%-46s %9.1f ms per fit | IoU %.3f\n", what, ms, iou); }
 
 }  // namespace
 
@@ -119,15 +123,16 @@ int bench_fit(const Args& a, int repeats) {
   test::add_box_noise(s.views, 5, cam, 8);
   const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
 
-  std::printf("one chair (true size %.2f x %.2f x %.2f m), %d views of %ux%u px with 5 px box noise, %d surface points;\n"
-              "start 20%% off in size, 0.3 m in position, 30 degrees in yaw (IoU %.3f)\n",
-              s.truth.size[0], s.truth.size[1], s.truth.size[2], kViews, cam.width, cam.height, FitOptions{}.points,
-              odam::iou(mapping::to_box(s.average), s.truth));
+  std::printf(
+      "one chair (true size %.2f x %.2f x %.2f m), %d views of %ux%u px with 5 px box noise, %d surface points;\n"
+      "start 20%% off in size, 0.3 m in position, 30 degrees in yaw (IoU %.3f)\n",
+      s.truth.size[0], s.truth.size[1], s.truth.size[2], kViews, cam.width, cam.height, FitOptions{}.points,
+      odam::iou(mapping::to_box(s.average), s.truth));
   FitOptions released;
   released.loss = LossKind::L1;
   released.prior = PriorKind::Released;
   for (const auto& [what, o] : {std::pair{"Ceres LM, robust loss + paper prior (default)", FitOptions{}},
-                               std::pair{"Ceres LM, released loss (L1 + released prior)", released}}) {
+                                std::pair{"Ceres LM, released loss (L1 + released prior)", released}}) {
     FitResult r;
     const double ms = median_ms(repeats, [&] { r = fit_object(kChair, s.average, s.views, cam, &prior, o); });
     row(what, ms, odam::iou(r.box, s.truth));

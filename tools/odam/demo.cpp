@@ -7,6 +7,12 @@
 #include <random>
 #include <stdexcept>
 
+#include "reference/attention.h"
+#include "reference/eltwise.h"
+#include "reference/matmul.h"
+#include "reference/norm.h"
+#include "reference/pool.h"
+#include "reference/posenc.h"
 #include "runtime/device.h"
 #include "runtime/ops/attention.h"
 #include "runtime/ops/conv2d.h"
@@ -16,12 +22,6 @@
 #include "runtime/ops/pool.h"
 #include "runtime/ops/posenc.h"
 #include "runtime/stream.h"
-#include "reference/attention.h"
-#include "reference/eltwise.h"
-#include "reference/matmul.h"
-#include "reference/norm.h"
-#include "reference/pool.h"
-#include "reference/posenc.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
@@ -125,12 +125,13 @@ Values reference(const Params& p, const Values& image) {
 int cmd_demo(const std::vector<std::string>& argv) {
   const Args a = parse(argv, {"help", "profile"}, {"device", "repeat"});
   if (a.has("help")) {
-    std::printf("usage: odam demo [--device NAME|INDEX] [--profile] [--repeat N]\n"
-                "Runs a miniature DETR front end (stem, input projection, sine positions, one encoder\n"
-                "layer, class head) on a synthetic %ux%u image on the Vulkan device, recorded once and run\n"
-                "N times (default 3), and checks the result against the CPU reference. --profile prints the\n"
-                "GPU time of every dispatch.\n",
-                kW, kH);
+    std::printf(
+        "usage: odam demo [--device NAME|INDEX] [--profile] [--repeat N]\n"
+        "Runs a miniature DETR front end (stem, input projection, sine positions, one encoder\n"
+        "layer, class head) on a synthetic %ux%u image on the Vulkan device, recorded once and run\n"
+        "N times (default 3), and checks the result against the CPU reference. --profile prints the\n"
+        "GPU time of every dispatch.\n",
+        kW, kH);
     return kExitOk;
   }
   const int repeat = a.get_int("repeat", 3);
@@ -147,15 +148,19 @@ int cmd_demo(const std::vector<std::string>& argv) {
     t.upload(v);
     return t;
   };
-  auto buf = [&](std::vector<int64_t> shape, const char* name) { return rt::Tensor(dev, std::move(shape), rt::DType::F32, name); };
+  auto buf = [&](std::vector<int64_t> shape, const char* name) {
+    return rt::Tensor(dev, std::move(shape), rt::DType::F32, name);
+  };
   auto img = up(image, {1, kH, kW, 4}, "image");
   auto stem_w = up(p.stem.weight, {kStem, 7, 7, 4}, "stem.w"), stem_b = up(p.stem.bias, {kStem}, "stem.b");
   auto mid_w = up(p.mid_w, {kMid, 3, 3, kStem}, "mid.w"), mid_b = up(p.mid_b, {kMid}, "mid.b");
   auto proj_w = up(p.proj_w, {kD, 1, 1, kMid}, "proj.w"), proj_b = up(p.proj_b, {kD}, "proj.b");
   auto wqk = up(p.wqk, {2 * kD, kD}, "wqk"), bqk = up(p.bqk, {2 * kD}, "bqk");
-  auto wv = up(p.wv, {kD, kD}, "wv"), bv = up(p.bv, {kD}, "bv"), wo = up(p.wo, {kD, kD}, "wo"), bo = up(p.bo, {kD}, "bo");
+  auto wv = up(p.wv, {kD, kD}, "wv"), bv = up(p.bv, {kD}, "bv"), wo = up(p.wo, {kD, kD}, "wo"),
+       bo = up(p.bo, {kD}, "bo");
   auto g1 = up(p.ln1_g, {kD}, "ln1.g"), be1 = up(p.ln1_b, {kD}, "ln1.b");
-  auto w1 = up(p.w1, {kFfn, kD}, "w1"), b1 = up(p.b1, {kFfn}, "b1"), w2 = up(p.w2, {kD, kFfn}, "w2"), b2 = up(p.b2, {kD}, "b2");
+  auto w1 = up(p.w1, {kFfn, kD}, "w1"), b1 = up(p.b1, {kFfn}, "b1"), w2 = up(p.w2, {kD, kFfn}, "w2"),
+       b2 = up(p.b2, {kD}, "b2");
   auto g2 = up(p.ln2_g, {kD}, "ln2.g"), be2 = up(p.ln2_b, {kD}, "ln2.b");
   auto wc = up(p.wc, {kClasses, kD}, "wc"), bc = up(p.bc, {kClasses}, "bc");
   auto x1 = buf({1, kH / 2, kW / 2, kStem}, "x1"), x2 = buf({1, kH / 4, kW / 4, kStem}, "x2");
@@ -174,8 +179,8 @@ int cmd_demo(const std::vector<std::string>& argv) {
   ops::eltwise(s, ops::EltOp::Add, src, &pos, qk_in, "enc.q=k=src+pos");
   ops::gemm(s, qk_in, wqk, qk, {kTokens, 2 * kD, kD}, {&bqk}, "enc.qk_proj");
   ops::gemm(s, src, wv, v, {kTokens, kD, kD}, {&bv}, "enc.v_proj");
-  ops::attention(s, {&qk, 0, 2 * kD}, {&qk, kD, 2 * kD}, {&v}, nullptr, attn, {1, kTokens, kTokens, kHeads, kD / kHeads},
-                 "enc.attention");
+  ops::attention(s, {&qk, 0, 2 * kD}, {&qk, kD, 2 * kD}, {&v}, nullptr, attn,
+                 {1, kTokens, kTokens, kHeads, kD / kHeads}, "enc.attention");
   ops::gemm(s, attn, wo, s2, {kTokens, kD, kD}, {&bo, &src}, "enc.out_proj+residual");
   ops::layernorm(s, s2, nullptr, g1, be1, s2, kTokens, kD, 1e-5f, "enc.norm1");
   ops::gemm(s, s2, w1, ff, {kTokens, kFfn, kD}, {&b1, nullptr, true}, "enc.linear1+relu");

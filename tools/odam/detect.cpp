@@ -6,12 +6,12 @@
 #include "host/core/classes.h"
 #include "host/detector/checkpoint_meta.h"
 #include "host/detector/detector.h"
-#include "host/io/image.h"
-#include "host/io/intrinsics.h"
 #include "host/detector/output_files.h"
 #include "host/detector/preprocess.h"
 #include "host/io/checkpoint.h"
+#include "host/io/image.h"
 #include "host/io/image_header.h"
+#include "host/io/intrinsics.h"
 #include "host/io/json_file.h"
 #include "runtime/device.h"
 #include "tools/odam/cli.h"
@@ -27,7 +27,8 @@ int cmd_detect(const std::vector<std::string>& argv) {
         "                   [--intrinsics K.txt] [--device NAME|INDEX] [--fp16-weights]\n"
         "Runs ODAM's detector (a DETR checkpoint, .pth or .safetensors) on one image and prints its detections.\n"
         "  --short-side, --max-size  resize so the shorter side is S and the longer at most M, bilinear (default: the\n"
-        "                            checkpoint's odam_meta, else 800 and 1333); an image of that size is not resampled\n"
+        "                            checkpoint's odam_meta, else 800 and 1333); an image of that size is not "
+        "resampled\n"
         "  --raw R.json              the last decoder layer's per-query outputs before post-processing: pred_logits,\n"
         "                            pred_boxes (cxcywh normalised), pred_angle, pred_offset, pred_size, pred_depth\n"
         "  --json D.json             the detections (score > 0.6 or odam_meta's threshold, 3D and 2D NMS, at most 30;\n"
@@ -67,8 +68,8 @@ int cmd_detect(const std::vector<std::string>& argv) {
               input.height, detections.size());
   for (const auto& d : detections)
     std::printf("  %-10s %.3f  box [%.1f %.1f %.1f %.1f]  center [%.2f %.2f %.2f] m  yaw %.0f deg\n",
-                odam::class_name(d.class_id).c_str(), d.score, d.box[0], d.box[1], d.box[2], d.box[3],
-                d.center[0], d.center[1], d.center[2], d.yaw * 180.0 / 3.141592653589793);
+                odam::class_name(d.class_id).c_str(), d.score, d.box[0], d.box[1], d.box[2], d.box[3], d.center[0],
+                d.center[1], d.center[2], d.yaw * 180.0 / 3.141592653589793);
   return validation_status(dev, "detect");
 }
 

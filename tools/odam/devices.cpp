@@ -9,9 +9,10 @@ namespace odam::cli {
 int cmd_devices(const std::vector<std::string>& argv) {
   const Args a = parse(argv, {"help", "validation"}, {"device"});
   if (a.has("help")) {
-    std::printf("usage: odam devices [--device NAME|INDEX] [--validation]\n"
-                "Lists every Vulkan device; the one odam would use is marked with *.\n"
-                "--device (or $ODAM_DEVICE) picks a device by index or name substring.\n");
+    std::printf(
+        "usage: odam devices [--device NAME|INDEX] [--validation]\n"
+        "Lists every Vulkan device; the one odam would use is marked with *.\n"
+        "--device (or $ODAM_DEVICE) picks a device by index or name substring.\n");
     return kExitOk;
   }
   rt::Instance inst(a.has("validation") || rt::validation_requested_by_env());

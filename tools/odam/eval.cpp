@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "host/core/error.h"
 #include "host/eval/assignments_file.h"
 #include "host/eval/association_report.h"
 #include "host/eval/files.h"
 #include "host/eval/table.h"
 #include "host/io/atomic_file.h"
-#include "host/core/error.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
@@ -68,7 +68,7 @@ nlohmann::ordered_json score_association(const std::string& path) {
   const std::vector<eval::AssignedDetection> dets = eval::read_assignments(path);
   if (std::none_of(dets.begin(), dets.end(), [](const auto& d) { return d.instance != kNoInstance; }))
     throw Error(path + ": no detection has a ground-truth instance (every \"instances\" entry is 0); the " +
-                    "association is scored on detections that carry instances, such as odam oracle's");
+                "association is scored on detections that carry instances, such as odam oracle's");
   const auto accuracy = eval::association_accuracy(dets);
   const auto identity = eval::identity_scores(dets);
   std::printf("%s", eval::format_association(accuracy, identity).c_str());
@@ -103,7 +103,8 @@ int cmd_eval(const std::vector<std::string>& argv) {
   if (boxes && !a.has("pred")) throw std::invalid_argument("--pred map.json is required");
   if (boxes && !a.has("gt")) throw std::invalid_argument("--gt GT.json is required");
   for (const char* k : {"iou", "protocol"})
-    if (!boxes && a.has(k)) throw std::invalid_argument(std::string("--") + k + " scores boxes: give --pred and --gt too");
+    if (!boxes && a.has(k))
+      throw std::invalid_argument(std::string("--") + k + " scores boxes: give --pred and --gt too");
 
   nlohmann::ordered_json result = boxes ? score_boxes(a) : nlohmann::ordered_json::object();
   if (a.has("assignments")) {

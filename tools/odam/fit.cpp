@@ -24,12 +24,15 @@ int cmd_fit(const std::vector<std::string>& argv) {
                    a.positional.empty() ? "--input OBS.json is required"
                                         : ("unexpected argument '" + a.positional[0] + "'").c_str());
     std::printf(
-        "usage: odam fit --input OBS.json [--representation superquadric|cuboid|ellipsoid] [--prior paper|released|none]\n"
-        "                [--loss robust|gaussian|l1] [--box-sigma PX] [--anchor none|detections [--anchor-size-rel R]]\n"
+        "usage: odam fit --input OBS.json [--representation superquadric|cuboid|ellipsoid] [--prior "
+        "paper|released|none]\n"
+        "                [--loss robust|gaussian|l1] [--box-sigma PX] [--anchor none|detections [--anchor-size-rel "
+        "R]]\n"
         "                [--iterations N] [--points N] [--full-rotation] [--prior-file scale_prior.json]\n"
         "                [--ply objects.ply [--ascii-ply]]\n"
         "Fits one super-quadric per object of OBS.json ({\"K\", \"width\", \"height\", \"objects\": [{\"class\",\n"
-        "\"init\": {\"center\", \"yaw\", \"size\"}, \"observations\": [{\"T_wc\", \"box\"}]}]}) to its boxes and prints\n"
+        "\"init\": {\"center\", \"yaw\", \"size\"}, \"observations\": [{\"T_wc\", \"box\"}]}]}) to its boxes and "
+        "prints\n"
         "map.json. Objects with fewer than 10 usable views keep their init. See docs/backend.md.\n");
     return a.has("help") ? kExitOk : kExitBadInput;
   }
@@ -39,9 +42,10 @@ int cmd_fit(const std::vector<std::string>& argv) {
   o.full_rotation = a.has("full-rotation");
 
   const backend::FitInput in = backend::read_fit_input(a.get("input"));
-  const backend::ScalePrior prior = o.prior == backend::PriorKind::None
-                                        ? backend::ScalePrior{}
-                                        : backend::read_scale_prior(a.get("prior-file", io::asset_path("scale_prior.json").string()));
+  const backend::ScalePrior prior =
+      o.prior == backend::PriorKind::None
+          ? backend::ScalePrior{}
+          : backend::read_scale_prior(a.get("prior-file", io::asset_path("scale_prior.json").string()));
   std::vector<backend::MappedObject> map;
   for (const backend::ObjectObservations& obj : in.objects) {
     backend::MappedObject m;

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "host/core/classes.h"
+#include "host/core/error.h"
 #include "host/io/atomic_file.h"
 #include "host/io/axis_alignment.h"
 #include "host/io/scan2cad.h"
-#include "host/core/error.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {

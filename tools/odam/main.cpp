@@ -18,20 +18,27 @@ struct Verb {
 };
 
 const Verb kVerbs[] = {
-    {"run", odam::cli::cmd_run, "the main job: a posed RGB sequence in, an object map (map.json, objects.ply, pictures) out"},
+    {"run", odam::cli::cmd_run,
+     "the main job: a posed RGB sequence in, an object map (map.json, objects.ply, pictures) out"},
     {"devices", odam::cli::cmd_devices, "list Vulkan devices and their capabilities"},
     {"demo", odam::cli::cmd_demo, "run a small conv + attention network on the device and check it against the CPU"},
-    {"bench", odam::cli::cmd_bench, "benchmarks: odam bench kernels|associate|fit (beside an Eigen or PyTorch baseline)"},
+    {"bench", odam::cli::cmd_bench,
+     "benchmarks: odam bench kernels|associate|fit (beside an Eigen or PyTorch baseline)"},
     {"detect", odam::cli::cmd_detect, "run the detector on one image: detections, and its raw outputs with --raw"},
     {"profile", odam::cli::cmd_profile, "per-dispatch GPU time of the detector on one image"},
-    {"associate", odam::cli::cmd_associate, "match tracks to detections with the association GNN (log assignment, matches)"},
-    {"fit", odam::cli::cmd_fit, "fit one super-quadric per object to its posed 2D boxes (the back-end alone): map.json"},
-    {"view", odam::cli::cmd_view, "a map.json as map.html: the objects, ground truth and camera path in 3D, in the browser"},
+    {"associate", odam::cli::cmd_associate,
+     "match tracks to detections with the association GNN (log assignment, matches)"},
+    {"fit", odam::cli::cmd_fit,
+     "fit one super-quadric per object to its posed 2D boxes (the back-end alone): map.json"},
+    {"view", odam::cli::cmd_view,
+     "a map.json as map.html: the objects, ground truth and camera path in 3D, in the browser"},
     {"eval", odam::cli::cmd_eval, "precision/recall/F1 of a map.json against GT.json boxes (Scan2CAD protocol)"},
     {"synth", odam::cli::cmd_synth, "render synthetic rooms (or a mesh) as sequences with exact ground truth"},
-    {"oracle", odam::cli::cmd_oracle, "detections from a sequence's ground truth, with seeded noise (--detections format)"},
+    {"oracle", odam::cli::cmd_oracle,
+     "detections from a sequence's ground truth, with seeded noise (--detections format)"},
     {"gt-from-scan2cad", odam::cli::cmd_gt_from_scan2cad, "one scene's Scan2CAD annotations as GT.json boxes"},
-    {"ablate", odam::cli::cmd_ablate, "the paper's ablations (representation, prior, optimisation, association, oracle) on sequences"},
+    {"ablate", odam::cli::cmd_ablate,
+     "the paper's ablations (representation, prior, optimisation, association, oracle) on sequences"},
 };
 
 void usage(FILE* f) {

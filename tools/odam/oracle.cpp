@@ -36,11 +36,10 @@ oracle::OracleOptions oracle_options(const Args& a) {
 
 nlohmann::json meta_of(const io::Sequence& s, const oracle::OracleOptions& o) {
   const oracle::OracleNoise& n = o.noise;
-  return {
-      {"source", "odam oracle"},  {"sequence", s.name()},     {"min_pixels", o.min_pixels},      {"seed", n.seed},
-      {"amodal", o.amodal},
-      {"box_px", n.box_px},       {"depth_rel", n.depth_rel}, {"size_rel", n.size_rel},          {"yaw_deg", n.yaw_deg},
-      {"flip_prob", n.flip_prob}, {"drop_prob", n.drop_prob}, {"spurious_rate", n.spurious_rate}};
+  return {{"source", "odam oracle"},  {"sequence", s.name()},     {"min_pixels", o.min_pixels},
+          {"seed", n.seed},           {"amodal", o.amodal},       {"box_px", n.box_px},
+          {"depth_rel", n.depth_rel}, {"size_rel", n.size_rel},   {"yaw_deg", n.yaw_deg},
+          {"flip_prob", n.flip_prob}, {"drop_prob", n.drop_prob}, {"spurious_rate", n.spurious_rate}};
 }
 
 }  // namespace

@@ -13,10 +13,10 @@
 namespace odam::cli {
 
 const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights"};
-const std::vector<std::string> kModelValued = {"preset",     "detector",  "associator",     "config", "association",
-                                               "representation", "prior", "loss",   "short-side", "max-size",
-                                               "device",     "scale-prior", "min-frames", "box-sigma", "anchor",
-                                               "anchor-size-rel", "floor"};
+const std::vector<std::string> kModelValued = {
+    "preset",     "detector",  "associator", "config",          "association", "representation",
+    "prior",      "loss",      "short-side", "max-size",        "device",      "scale-prior",
+    "min-frames", "box-sigma", "anchor",     "anchor-size-rel", "floor"};
 const char* const kModelOptionsHelp =
     "  --preset P            released, paper or odam (default): every setting of the pipeline at once\n"
     "                        (docs/pipeline.md, \"Presets\"); the options below override single settings\n"
@@ -66,8 +66,8 @@ RunModels::RunModels(const Args& a) : settings(pipeline_settings(a)) {
 }
 
 void RunModels::load_detector(const Args& a) {
-  const std::filesystem::path path = a.has("detector") ? std::filesystem::path(a.get("detector"))
-                                                        : io::asset_path("detector.pth");
+  const std::filesystem::path path =
+      a.has("detector") ? std::filesystem::path(a.get("detector")) : io::asset_path("detector.pth");
   const io::Checkpoint ckpt = io::read_checkpoint(path);
   detector::DetectorOptions options;
   options.fp16_weights = a.has("fp16-weights");
@@ -75,7 +75,8 @@ void RunModels::load_detector(const Args& a) {
   detector = std::make_unique<detector::Detector>(*device, ckpt, options);
   detector_meta = detector::read_meta(ckpt);
   detector_run.detector = detector.get();
-  detector_run.short_side = uint32_t(a.get_int_in("short-side", int(detector_meta.short_side), 1, kMaxDetectorInputSide));
+  detector_run.short_side =
+      uint32_t(a.get_int_in("short-side", int(detector_meta.short_side), 1, kMaxDetectorInputSide));
   detector_run.max_size = uint32_t(a.get_int_in("max-size", int(detector_meta.max_size), 1, kMaxDetectorInputSide));
   detector_run.postprocess = detector::postprocess_options(detector_meta);
 }
@@ -83,7 +84,8 @@ void RunModels::load_detector(const Args& a) {
 void RunModels::load_associator(const Args& a, bool always) {
   if (!always && settings.association != pipeline::Association::Gnn) return;
   const bool bundled = !a.has("associator");
-  const std::filesystem::path path = bundled ? io::asset_path("associator.pth") : std::filesystem::path(a.get("associator"));
+  const std::filesystem::path path =
+      bundled ? io::asset_path("associator.pth") : std::filesystem::path(a.get("associator"));
   associator::AssociatorConfig config;
   if (a.has("config"))
     config = associator::read_config(a.get("config"));

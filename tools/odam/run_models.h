@@ -32,9 +32,9 @@ pipeline::PipelineSettings pipeline_settings(const Args& a);
 
 struct RunModels {
   std::unique_ptr<rt::Device> device;
-  std::unique_ptr<detector::Detector> detector;  // null until load_detector()
-  pipeline::DetectorRun detector_run;            // the detector with its input size and yaw meaning
-  detector::CheckpointMeta detector_meta;        // its odam_meta (or the released defaults)
+  std::unique_ptr<detector::Detector> detector;        // null until load_detector()
+  pipeline::DetectorRun detector_run;                  // the detector with its input size and yaw meaning
+  detector::CheckpointMeta detector_meta;              // its odam_meta (or the released defaults)
   std::unique_ptr<associator::Associator> associator;  // null until load_associator()
   backend::ScalePrior prior;
   // --preset (default odam, host/pipeline/preset.h) with the flags' overrides.

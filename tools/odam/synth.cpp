@@ -30,7 +30,8 @@ uint64_t parse_seed(const std::string& s) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (s.empty() || used != s.size()) throw std::invalid_argument("--seed expects a non-negative integer, got '" + s + "'");
+  if (s.empty() || used != s.size())
+    throw std::invalid_argument("--seed expects a non-negative integer, got '" + s + "'");
   return v;
 }
 
@@ -82,7 +83,8 @@ int cmd_synth(const std::vector<std::string>& argv) {
   }
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional.front() + "'");
   if (!a.has("out")) throw std::invalid_argument("--out DIR is required");
-  if (a.has("gt") && !a.has("mesh")) throw std::invalid_argument("--gt is only for --mesh (generated scenes write their own)");
+  if (a.has("gt") && !a.has("mesh"))
+    throw std::invalid_argument("--gt is only for --mesh (generated scenes write their own)");
   const int scenes = in_range(a, "scenes", 1, 1, 100000);
   if (a.has("mesh") && scenes != 1) throw std::invalid_argument("--scenes must be 1 with --mesh");
 
@@ -95,7 +97,8 @@ int cmd_synth(const std::vector<std::string>& argv) {
   o.sequence.supersample = in_range(a, "supersample", 2, 1, 4);
   o.sequence.jpeg_quality = in_range(a, "jpeg-quality", 90, 1, 100);
   const std::string colour = a.get("color", "jpg");
-  if (colour != "jpg" && colour != "png") throw std::invalid_argument("--color expects jpg or png, got '" + colour + "'");
+  if (colour != "jpg" && colour != "png")
+    throw std::invalid_argument("--color expects jpg or png, got '" + colour + "'");
   o.sequence.png_colour = colour == "png";
 
   const std::filesystem::path out = a.get("out");
@@ -120,7 +123,8 @@ int cmd_synth(const std::vector<std::string>& argv) {
     for (int i = 0; i < scenes; ++i) report(synth::write_room_scene(out, i, o));
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (scenes > 1) std::printf("%d scenes, %ld frames in %.1f s (%.1f frames/s)\n", scenes, frames, s, frames / std::max(s, 1e-9));
+  if (scenes > 1)
+    std::printf("%d scenes, %ld frames in %.1f s (%.1f frames/s)\n", scenes, frames, s, frames / std::max(s, 1e-9));
   return kExitOk;
 }
 

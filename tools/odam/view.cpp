@@ -22,7 +22,8 @@ int cmd_view(const std::vector<std::string>& argv) {
         "coloured by class, with the ground-truth boxes, the camera path and the evaluation table (docs/viewer.md).\n"
         "  --seq SEQ         the sequence the map was made from: its camera path, with a frustum per frame that shows\n"
         "                    the frame's overlay from MAP.json's folder (overlays/<frame>.jpg) or else its colour\n"
-        "                    image, referenced by relative paths. Its gt/objects.json is the ground truth unless --gt.\n"
+        "                    image, referenced by relative paths. Its gt/objects.json is the ground truth unless "
+        "--gt.\n"
         "  --gt GT.json      ground-truth boxes (docs/files.md): wireframes, and the evaluation table\n"
         "%s",
         kSequenceOptionsHelp);
@@ -31,7 +32,8 @@ int cmd_view(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw std::invalid_argument("expected one map file (odam view MAP.json --out FILE)");
   if (!a.has("out")) throw std::invalid_argument("--out FILE is required");
   const std::filesystem::path map_path = a.positional[0], out = a.get("out");
-  if (std::filesystem::is_directory(out)) throw std::invalid_argument("--out " + out.string() + " is a folder, expected a file name");
+  if (std::filesystem::is_directory(out))
+    throw std::invalid_argument("--out " + out.string() + " is a folder, expected a file name");
 
   const backend::MapFile map = backend::read_map(map_path);
   std::optional<io::Sequence> sequence;

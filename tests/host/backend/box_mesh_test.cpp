@@ -73,7 +73,8 @@ TEST(ConvexHull, DropsInteriorAndCollinearPoints) {
       convex_hull({{0, 0}, {2, 0}, {1, 0}, {2, 2}, {0, 2}, {1, 1}, {0.5, 1.5}, {2, 1}, {0, 0}});
   ASSERT_EQ(hull.size(), 4u);
   double area = 0;  // shoelace: positive for counter-clockwise
-  for (size_t i = 0; i < hull.size(); ++i) area += hull[i].x() * hull[(i + 1) % 4].y() - hull[(i + 1) % 4].x() * hull[i].y();
+  for (size_t i = 0; i < hull.size(); ++i)
+    area += hull[i].x() * hull[(i + 1) % 4].y() - hull[(i + 1) % 4].x() * hull[i].y();
   EXPECT_NEAR(area / 2, 4, 1e-12);
 }
 

@@ -142,7 +142,8 @@ TEST(BoxCost, AutomaticDerivativesMatchFiniteDifferences) {
       cost.Evaluate(params, minus, nullptr);
       params[block][i] = keep;
       for (int r = 0; r < 8; ++r)
-        EXPECT_NEAR(jac[block][r * sizes[block] + i], (plus[r] - minus[r]) / (2 * h), 1e-3 * (1 + std::abs(jac[block][r * sizes[block] + i])))
+        EXPECT_NEAR(jac[block][r * sizes[block] + i], (plus[r] - minus[r]) / (2 * h),
+                    1e-3 * (1 + std::abs(jac[block][r * sizes[block] + i])))
             << "block " << block << " param " << i << " residual " << r;
     }
   EXPECT_EQ(res[5], 0);  // view b's y1 side is not kept

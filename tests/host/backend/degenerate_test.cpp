@@ -23,7 +23,8 @@ bool finite(const FitResult& r) {
 }
 
 FitResult fit(const std::vector<View>& views, FitOptions o = {}) {
-  return fit_object(5, mapping::estimate({0, {{5, 0.9, {}, {0.5, 0.5, 0.8}, {0.5, -0.1, 0.5}, 0.2, 0}}}), views, camera(), &bundled_prior(), o);
+  return fit_object(5, mapping::estimate({0, {{5, 0.9, {}, {0.5, 0.5, 0.8}, {0.5, -0.1, 0.5}, 0.2, 0}}}), views,
+                    camera(), &bundled_prior(), o);
 }
 
 // The start a fit keeps when it cannot optimise: the detector average.
@@ -35,7 +36,9 @@ void expect_average_kept(const FitResult& r) {
   EXPECT_TRUE(finite(r));
 }
 
-std::vector<View> chair_views(int n) { return views_of(box_points(kChair), scan(vec(kChair.center), n, 0, 2.6, 3), camera()); }
+std::vector<View> chair_views(int n) {
+  return views_of(box_points(kChair), scan(vec(kChair.center), n, 0, 2.6, 3), camera());
+}
 
 TEST(Degenerate, ObjectBehindTheCamera) {
   std::vector<View> views = chair_views(20);

@@ -9,8 +9,8 @@
 #include "host/backend/observations_file.h"
 #include "host/backend/ply_file.h"
 #include "host/core/class_colors.h"
-#include "host/eval/files.h"
 #include "host/core/error.h"
+#include "host/eval/files.h"
 #include "tests/support/scratch_dir.h"
 
 namespace odam::backend {
@@ -108,10 +108,14 @@ TEST_F(BackendFiles, ObservationsFileErrorsNameTheKey) {
                "objects[0].observations[0].box: expected 4 numbers");
   expect_error("{" + camera + R"(, "objects": [{"class": "lamp", )" + init + R"(, "observations": []}]})",
                "objects[0].class: unknown class 'lamp'");
-  expect_error("{" + camera + R"(, "objects": [{"class": "chair", "init": {"center": [0, 0, 2], "yaw": 0, "size": [1, 0, 1]}, "observations": []}]})",
-               "objects[0].init.size: expected sizes > 0");
-  expect_error(R"({"K": [[500, 0, 320], [0, 500, 240], [0, 0, 1]], "width": 640, "objects": []})", "missing \"height\"");
-  expect_error("{" + camera + R"(, "objects": [{"class_id": 5, )" + init + R"(, "observations": [{"T_wc": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], "box": [1, 2, 3, 4]}]}]})",
+  expect_error(
+      "{" + camera +
+          R"(, "objects": [{"class": "chair", "init": {"center": [0, 0, 2], "yaw": 0, "size": [1, 0, 1]}, "observations": []}]})",
+      "objects[0].init.size: expected sizes > 0");
+  expect_error(R"({"K": [[500, 0, 320], [0, 500, 240], [0, 0, 1]], "width": 640, "objects": []})",
+               "missing \"height\"");
+  expect_error("{" + camera + R"(, "objects": [{"class_id": 5, )" + init +
+                   R"(, "observations": [{"T_wc": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], "box": [1, 2, 3, 4]}]}]})",
                "objects[0].observations[0].T_wc: expected a rotation in the upper-left 3x3");
   expect_error("{" + camera + R"(, "objects": [{"class": "chair", )" + init + R"(, "observations": [{"T_wc": )" + pose +
                    R"(, "box": [5, 2, 3, 4]}]}]})",

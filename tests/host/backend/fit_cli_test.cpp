@@ -37,7 +37,8 @@ TEST_F(FitCli, RecoversTheObjectsAndWritesThePly) {
   EXPECT_EQ(t["n_views"], 30);
   EXPECT_EQ(t["optimised"], true);
   const auto& b = t["box"];
-  const Box3D box{b["center"].get<std::array<double, 3>>(), b["size"].get<std::array<double, 3>>(), b["yaw"].get<double>()};
+  const Box3D box{b["center"].get<std::array<double, 3>>(), b["size"].get<std::array<double, 3>>(),
+                  b["yaw"].get<double>()};
   EXPECT_GT(odam::iou(box, table.truth), 0.9);
   EXPECT_EQ(t["observations"].size(), 30u);
   EXPECT_EQ(t["observations"][29], 29);
@@ -54,7 +55,8 @@ TEST_F(FitCli, BadInputIsExitCodeTwoWithOneLine) {
   EXPECT_EQ(odam("fit --input " + (dir() / "missing.json").string()), 2);
   EXPECT_NE(err.find("missing.json"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  const auto path = write("obs.json", R"({"K": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "width": 10, "height": 10, "objects": []})");
+  const auto path =
+      write("obs.json", R"({"K": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "width": 10, "height": 10, "objects": []})");
   EXPECT_EQ(odam("fit --input " + path.string() + " --representation sphere"), 2);
   EXPECT_NE(err.find("--representation expects superquadric|cuboid|ellipsoid, got 'sphere'"), std::string::npos) << err;
   EXPECT_EQ(odam("fit --input " + path.string() + " --anchor average"), 2);

@@ -31,8 +31,8 @@ TEST(Floor, ClassesThatStandOnIt) {
 TEST(Floor, EstimateIsTheMedianBottomOfFloorStandingObjects) {
   // Bottoms 0.02, -0.01, 0.30 and 0.05 among chairs and tables; the display at 0.7 and the class
   // 9 object at 2.0 do not count. The median of four is the mean of the middle two.
-  std::vector<MappedObject> map = {object(5, 0.02), object(0, 0.7), object(1, -0.01), object(5, 0.30),
-                                   object(9, 2.0),  object(6, 0.05)};
+  std::vector<MappedObject> map = {object(5, 0.02), object(0, 0.7), object(1, -0.01),
+                                   object(5, 0.30), object(9, 2.0), object(6, 0.05)};
   const std::optional<double> floor = estimate_floor(map, 3);
   ASSERT_TRUE(floor);
   EXPECT_NEAR(*floor, (0.02 + 0.05) / 2, 1e-12);

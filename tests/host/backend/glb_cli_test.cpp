@@ -24,7 +24,9 @@ TEST_F(GlbExport, SampleMapAsGltfMatchesMapJson) {
   const std::string sample = std::string(ODAM_SOURCE_DIR) + "/assets/sample/synth1000_0000";
   ASSERT_EQ(odam("oracle " + sample + " --out " + (dir() / "dets.json").string()), 0) << err;
   const auto out = dir() / "run";
-  ASSERT_EQ(odam("run " + sample + " --detections " + (dir() / "dets.json").string() + " --overlays 0 --out " + out.string()), 0)
+  ASSERT_EQ(
+      odam("run " + sample + " --detections " + (dir() / "dets.json").string() + " --overlays 0 --out " + out.string()),
+      0)
       << err;
   EXPECT_EQ(check(out), 0) << read("check.txt");
   // The super-quadric representation, whose exponents the fit frees, as well as the cuboids.
@@ -36,8 +38,8 @@ TEST_F(GlbExport, SampleMapAsGltfMatchesMapJson) {
   EXPECT_EQ(check(free), 0) << read("check.txt");
   // Three frames keep no object (--min-frames 30): a glTF holding only its root node.
   const auto empty = dir() / "empty";
-  ASSERT_EQ(odam("run " + sample + " --detections " + (dir() / "dets.json").string() + " --max-frames 3 --overlays 0 --out " +
-                 empty.string()),
+  ASSERT_EQ(odam("run " + sample + " --detections " + (dir() / "dets.json").string() +
+                 " --max-frames 3 --overlays 0 --out " + empty.string()),
             0)
       << err;
   EXPECT_EQ(check(empty), 0) << read("check.txt");

@@ -4,8 +4,8 @@
 
 #include "host/backend/merge.h"
 #include "host/backend/scale_prior.h"
-#include "host/io/assets.h"
 #include "host/backend/sequence_end.h"
+#include "host/io/assets.h"
 #include "reference/scenes/backend.h"
 
 namespace odam::backend {
@@ -77,7 +77,8 @@ Scene two_chairs() {
     return views_of(implicit_surface_points(vec(b.center), b.yaw, vec(b.size) / 2, c.e1, c.e2), poses, camera());
   };
   const std::vector<View> a = views(s.chair_a), b = views(s.chair_b);
-  const mapping::TrackEstimate avg_a = perturbed(s.chair_a, 0.1, 0.1, 0.2), avg_b = perturbed(s.chair_b, 0.1, 0.1, -0.2);
+  const mapping::TrackEstimate avg_a = perturbed(s.chair_a, 0.1, 0.1, 0.2),
+                               avg_b = perturbed(s.chair_b, 0.1, 0.1, -0.2);
   s.tracks.push_back(track_of({a.begin(), a.begin() + 45}, avg_a, 5, 0, 72));
   s.tracks.push_back(track_of({a.begin() + 45, a.end()}, avg_a, 5, 1, 73));
   s.tracks.push_back(track_of(b, avg_b, 5, 2, 74));

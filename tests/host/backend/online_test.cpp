@@ -47,7 +47,8 @@ TEST(OnlineFitter, RefitsEveryFiftyObservationsAndImprovesTheEstimate) {
   // The association sees the fitted shape: its projection is close to the (exact) detected box.
   const View& last = chair.views.back();
   const std::array<double, 4> from_fit = mapping::project_estimate(fitted, last.t_wc, camera());
-  const std::array<double, 4> from_mean = mapping::project_estimate(mapping::estimate(store.tracks()[0]), last.t_wc, camera());
+  const std::array<double, 4> from_mean =
+      mapping::project_estimate(mapping::estimate(store.tracks()[0]), last.t_wc, camera());
   double fit_error = 0, mean_error = 0;
   for (size_t s = 0; s < 4; ++s) {
     fit_error += std::abs(from_fit[s] - last.box[s]);

@@ -41,7 +41,8 @@ TEST(Representations, BoxShapedObjectsFavourCuboidAndSuperQuadric) {
 TEST(Representations, CylindricalBinFavoursSuperQuadric) {
   const double radius = 0.18, height = 0.5;
   const Eigen::Vector3d center(0.2, 0.5, height / 2);
-  const std::vector<View> views = views_of(cylinder_points(center, radius, height), scan(center, 40, 1.0, 2.6, 6), camera());
+  const std::vector<View> views =
+      views_of(cylinder_points(center, radius, height), scan(center, 40, 1.0, 2.6, 6), camera());
   const Box3D truth{{center.x(), center.y(), center.z()}, {2 * radius, 2 * radius, height}, 0.0};
   const mapping::TrackEstimate average = perturbed(truth, 0.2, 0.3, kPi / 6);
   const double sq = fit_iou(3, views, average, Representation::SuperQuadric, nullptr, radius, height);

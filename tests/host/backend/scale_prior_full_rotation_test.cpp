@@ -6,8 +6,8 @@
 
 #include "host/backend/fit.h"
 #include "host/backend/scale_prior.h"
-#include "host/io/assets.h"
 #include "host/core/error.h"
+#include "host/io/assets.h"
 #include "reference/scenes/backend.h"
 #include "tests/support/scratch_dir.h"
 
@@ -24,7 +24,8 @@ TEST_F(ScalePriorFile, TheAssetCoversTheEightClasses) {
   ASSERT_NE(chair, nullptr);
   EXPECT_DOUBLE_EQ(chair->inverse_covariance(0, 0), 116.516804);  // assets/scale_prior.json
   EXPECT_DOUBLE_EQ(chair->inverse_covariance(1, 2), -16.785521);
-  EXPECT_TRUE((chair->sqrt_information.transpose() * chair->sqrt_information).isApprox(chair->inverse_covariance, 1e-12));
+  EXPECT_TRUE(
+      (chair->sqrt_information.transpose() * chair->sqrt_information).isApprox(chair->inverse_covariance, 1e-12));
   EXPECT_EQ(p.find(12), nullptr);
 }
 
@@ -45,9 +46,11 @@ TEST_F(ScalePriorFile, MalformedEntriesNameTheKey) {
 TEST(FullRotation, RecoversATilt) {
   // A 0.6 x 0.4 x 0.5 super-quadric tilted by 12 degrees about world x (a wedge-propped box), seen
   // in 50 exact boxes; the fit starts upright.
-  const Eigen::Matrix3d r_wo = Eigen::AngleAxisd(12 * kPi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() * yaw_rotation(0.3);
+  const Eigen::Matrix3d r_wo =
+      Eigen::AngleAxisd(12 * kPi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() * yaw_rotation(0.3);
   const Eigen::Vector3d center(0.2, 0.1, 0.4), axes(0.3, 0.2, 0.25);
-  const auto views = views_of(implicit_surface_points(center, r_wo, axes, 0.3, 0.3), scan(center, 50, 0, 2.6, 91), camera());
+  const auto views =
+      views_of(implicit_surface_points(center, r_wo, axes, 0.3, 0.3), scan(center, 50, 0, 2.6, 91), camera());
   const mapping::TrackEstimate average{{0.25, 0.05, 0.45}, {0.66, 0.36, 0.55}, 0.2};
   const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
   FitOptions o;
@@ -58,7 +61,9 @@ TEST(FullRotation, RecoversATilt) {
   // The shape is symmetric under turns by pi about its axes: compare with the nearest of those.
   double best = error;
   for (int a = 0; a < 3; ++a)
-    best = std::min(best, Eigen::AngleAxisd(r.shape.r_wo().transpose() * r_wo * Eigen::AngleAxisd(kPi, Eigen::Vector3d::Unit(a))).angle());
+    best = std::min(
+        best, Eigen::AngleAxisd(r.shape.r_wo().transpose() * r_wo * Eigen::AngleAxisd(kPi, Eigen::Vector3d::Unit(a)))
+                  .angle());
   EXPECT_LT(best, 2 * kPi / 180);
   EXPECT_NEAR(r.shape.axes.x(), 0.3, 0.02);
   FitOptions upright_only;

@@ -33,7 +33,8 @@ double spacing_ratio(const std::vector<Eigen::Vector3d>& p) {
   return std::sqrt(hi / lo);
 }
 
-std::vector<Eigen::Vector3d> points(const std::vector<SurfaceAngle>& angles, const Eigen::Vector3d& a, double e1, double e2) {
+std::vector<Eigen::Vector3d> points(const std::vector<SurfaceAngle>& angles, const Eigen::Vector3d& a, double e1,
+                                    double e2) {
   const Eigen::Vector2d e(e1, e2);
   std::vector<Eigen::Vector3d> p;
   for (const SurfaceAngle& s : angles) p.push_back(surface_point<double>(s, a.data(), e.data()));
@@ -58,9 +59,11 @@ TEST(Sampling, PointsLieOnTheSurfaceAndAreEvenlySpread) {
   std::vector<SurfaceAngle> grid;
   for (int i = 0; i < 25; ++i)
     for (int j = 0; j < 40; ++j)
-      grid.push_back(SurfaceAngle::of(-std::numbers::pi / 2 + std::numbers::pi * (i + 0.5) / 25, 2 * std::numbers::pi * j / 40));
+      grid.push_back(
+          SurfaceAngle::of(-std::numbers::pi / 2 + std::numbers::pi * (i + 0.5) / 25, 2 * std::numbers::pi * j / 40));
   const double grid_ratio = spacing_ratio(points(grid, a, 0.2, 0.2));
-  std::printf("nearest-neighbour spacing ratio: at most %.2f equal-distance, %.0f on a uniform angle grid\n", worst, grid_ratio);
+  std::printf("nearest-neighbour spacing ratio: at most %.2f equal-distance, %.0f on a uniform angle grid\n", worst,
+              grid_ratio);
   EXPECT_GT(grid_ratio, 10 * worst);
 }
 

@@ -68,8 +68,8 @@ TEST(CheckpointMeta, ReleasedCheckpointsWithoutItKeepTheReleasedBehaviour) {
   EXPECT_EQ(m.score_threshold, 0.6);
   EXPECT_FALSE(m.amodal_boxes);
   // A missing key keeps its default too.
-  const auto partial = detector::read_meta(*with_meta([](PickleBuilder& q) { q.str("yaw").str("camera").op('s'); }),
-                                           "m.pth");
+  const auto partial =
+      detector::read_meta(*with_meta([](PickleBuilder& q) { q.str("yaw").str("camera").op('s'); }), "m.pth");
   EXPECT_EQ(partial.short_side, 800u);
   EXPECT_EQ(partial.yaw, YawFrame::Camera);
 }
@@ -113,8 +113,7 @@ TEST(CheckpointMeta, AllocentricYawTurnsBackIntoTheCameraFrameAsInPython) {
   constexpr double pi = std::numbers::pi;
   EXPECT_NEAR(detector::camera_yaw(5 * pi / 30, {1, 0, 1}, YawFrame::Allocentric), 2.8797932657906435, 1e-12);
   EXPECT_NEAR(detector::camera_yaw(0, {0, 0.3, 2}, YawFrame::Allocentric), 0.0, 1e-12);  // straight ahead
-  EXPECT_NEAR(detector::camera_yaw(20 * pi / 30, {-1.5, 0.2, 1.0}, YawFrame::Allocentric), 3.0771888256405244,
-              1e-12);
+  EXPECT_NEAR(detector::camera_yaw(20 * pi / 30, {-1.5, 0.2, 1.0}, YawFrame::Allocentric), 3.0771888256405244, 1e-12);
   EXPECT_NEAR(detector::camera_yaw(29 * pi / 30, {0.4, -0.1, 3.0}, YawFrame::Allocentric), 2.90432136617346, 1e-12);
   EXPECT_EQ(detector::camera_yaw(0.7, {1, 0, 1}, YawFrame::Camera), 0.7);  // released meaning: the bin itself
 }

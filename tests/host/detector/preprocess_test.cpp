@@ -4,9 +4,9 @@
 
 #include <fstream>
 
+#include "host/core/error.h"
 #include "host/io/image.h"
 #include "host/io/intrinsics.h"
-#include "host/core/error.h"
 
 namespace odam::detector {
 namespace {
@@ -73,9 +73,10 @@ std::filesystem::path write_text(const std::string& name, const std::string& tex
 }
 
 TEST(DetectorIntrinsics, ReadsScannet4x4And3x3) {
-  const auto k4 = io::read_intrinsics(write_text(
-      "odam_k4.txt", "1170.187988 0.000000 647.750000 0.000000\n0.000000 1170.187988 483.750000 0.000000\n"
-                     "0.000000 0.000000 1.000000 0.000000\n0.000000 0.000000 0.000000 1.000000\n"));
+  const auto k4 = io::read_intrinsics(
+      write_text("odam_k4.txt",
+                 "1170.187988 0.000000 647.750000 0.000000\n0.000000 1170.187988 483.750000 0.000000\n"
+                 "0.000000 0.000000 1.000000 0.000000\n0.000000 0.000000 0.000000 1.000000\n"));
   EXPECT_DOUBLE_EQ(k4(0, 0), 1170.187988);
   EXPECT_DOUBLE_EQ(k4(0, 2), 647.75);
   EXPECT_DOUBLE_EQ(k4(1, 2), 483.75);

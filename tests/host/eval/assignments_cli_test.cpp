@@ -42,9 +42,8 @@ TEST_F(AssignmentsCli, TheRunsAssignmentsScoreAsTheRunPrintedThem) {
     for (const auto& d : f["detections"]) known += d["instance"].get<int>() > 0;
   ASSERT_GT(known, 0);
 
-  ASSERT_EQ(odam("eval --assignments " + (run / "assignments.json").string() + " --json " +
-                 (dir() / "a.json").string()),
-            0)
+  ASSERT_EQ(
+      odam("eval --assignments " + (run / "assignments.json").string() + " --json " + (dir() / "a.json").string()), 0)
       << err;
   EXPECT_EQ(first_group(out, R"re(association accuracy: ([0-9.]+ \(\d+ of \d+) )re"), accuracy) << out;
   EXPECT_EQ(first_group(out, R"re(IDF1 ([0-9.]+) )re"), idf1) << out;

@@ -10,10 +10,10 @@ namespace {
 
 TEST(Association, FractionOfDetectionsOnTheirInstancesTrack) {
   const std::vector<AssignedDetection> d = {
-      {1, 10}, {1, 10}, {1, 11},  // track 1 is instance 10: 2 right
-      {2, 11}, {2, 11},           // track 2 is instance 11 as well: 2 right
-      {3, 13}, {3, 12},           // a tie goes to the smaller id, 12: 1 right
-      {2, kNoInstance},           // spurious: not counted
+      {1, 10},          {1, 10}, {1, 11},  // track 1 is instance 10: 2 right
+      {2, 11},          {2, 11},           // track 2 is instance 11 as well: 2 right
+      {3, 13},          {3, 12},           // a tie goes to the smaller id, 12: 1 right
+      {2, kNoInstance},                    // spurious: not counted
   };
   const AssociationScore s = association_accuracy(d);
   EXPECT_EQ(s.correct, 5);

@@ -75,7 +75,8 @@ TEST_F(EvalCli, ReleasedProtocolCountsAPredictionForEveryBoxItOverlaps) {
     {"class": "chair", "center": [0, 0, 0.5], "size": [1, 1, 1], "yaw": 0},
     {"class": "chair", "center": [0.6, 0, 0.5], "size": [1, 1, 1], "yaw": 0}]})");
   const auto map =
-      write("map.json", R"({"objects": [{"class": "chair", "box": {"center": [0.3, 0, 0.5], "size": [1, 1, 1], "yaw": 0}}]})");
+      write("map.json",
+            R"({"objects": [{"class": "chair", "box": {"center": [0.3, 0, 0.5], "size": [1, 1, 1], "yaw": 0}}]})");
   const std::string args = "eval --pred " + map.string() + " --gt " + gt.string() + " --iou 0.25";
   ASSERT_EQ(odam(args + " --json " + (dir() / "released.json").string()), 0) << err;
   EXPECT_TRUE(std::regex_search(out, std::regex(R"(\naverage +200\.0 +100\.0 +133\.3 +2 +1 +2\n)"))) << out;
@@ -157,8 +158,9 @@ TEST_F(EvalCli, BadInputExitsWithTwoAndOneLine) {
       {"eval" + pred + " --gt " + gt.string() + " --protocol greedy",
        "odam eval: --protocol expects released or best, got 'greedy'\n"},
       {"eval --assignments " + lengths.string(),
-       "odam eval: " + lengths.string() + ": frames[0].instances: expected 2 integers in [0, 2147483647], as many as "
-       "\"tracks\"\n"},
+       "odam eval: " + lengths.string() +
+           ": frames[0].instances: expected 2 integers in [0, 2147483647], as many as "
+           "\"tracks\"\n"},
       {"eval --assignments " + unknown.string(),
        "odam eval: " + unknown.string() + ": no detection has a ground-truth instance (every \"instances\" entry is " +
            "0); the association is scored on detections that carry instances, such as odam oracle's\n"},

@@ -44,8 +44,8 @@ TEST(Protocol, DuplicatesArePenalised) {
 }
 
 TEST(Protocol, TheWrongClassNeverMatches) {
-  const Evaluation e = evaluate(std::vector{pred(kTable, cube_at(0))}, std::vector{truth(kChair, cube_at(0))}, 0.25,
-                                Protocol::Released);
+  const Evaluation e =
+      evaluate(std::vector{pred(kTable, cube_at(0))}, std::vector{truth(kChair, cube_at(0))}, 0.25, Protocol::Released);
   expect_counts(e.classes[kTable], 0, 1, 0);
   expect_counts(e.classes[kChair], 0, 0, 1);
   expect_counts(e.average, 0, 1, 1);

@@ -13,9 +13,9 @@
 #include <string_view>
 #include <vector>
 
+#include "host/core/error.h"
 #include "host/io/file.h"
 #include "host/io/zip_archive.h"
-#include "host/core/error.h"
 
 namespace odam::test {
 
@@ -156,7 +156,7 @@ struct PickleBuilder {
     return *this;
   }
   PickleBuilder& proto() { return op(0x80).op(2); }  // (raw() on an empty vector trips GCC 12 -Wnonnull)
-  PickleBuilder& str(std::string_view s) {  // BINUNICODE
+  PickleBuilder& str(std::string_view s) {           // BINUNICODE
     op('X').le(s.size(), 4);
     b.insert(b.end(), s.begin(), s.end());
     return *this;

@@ -307,9 +307,8 @@ TEST(Checkpoint, SafetensorsErrors) {
 // An empty tensor, alone in a file with no data bytes: its values are copied from nowhere.
 TEST(Checkpoint, SafetensorsEmptyTensor) {
   const ScratchDir scratch;
-  const auto path =
-      scratch.write("empty.safetensors", safetensors(R"({"e":{"dtype":"F32","shape":[0,4],"data_offsets":[0,0]}})",
-                                                     {}));
+  const auto path = scratch.write("empty.safetensors",
+                                  safetensors(R"({"e":{"dtype":"F32","shape":[0,4],"data_offsets":[0,0]}})", {}));
   const Checkpoint ck = read_checkpoint(path);
   EXPECT_EQ(ck.tensor("e").shape(), (std::vector<std::int64_t>{0, 4}));
   EXPECT_TRUE(ck.tensor("e").f32().empty());

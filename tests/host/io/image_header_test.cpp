@@ -33,11 +33,11 @@ class ImageHeader : public test::ScratchDirTest {
 };
 
 TEST_F(ImageHeader, ReadsTheSizeOpenCvWrote) {
-  for (const auto& [name, params] : std::vector<std::pair<std::string, std::vector<int>>>{
-           {"a.png", {}},
-           {"a.jpg", {}},
-           {"progressive.jpg", {cv::IMWRITE_JPEG_PROGRESSIVE, 1}},
-           {"b.jpeg", {cv::IMWRITE_JPEG_QUALITY, 20}}}) {
+  for (const auto& [name, params] :
+       std::vector<std::pair<std::string, std::vector<int>>>{{"a.png", {}},
+                                                             {"a.jpg", {}},
+                                                             {"progressive.jpg", {cv::IMWRITE_JPEG_PROGRESSIVE, 1}},
+                                                             {"b.jpeg", {cv::IMWRITE_JPEG_QUALITY, 20}}}) {
     const ImageSize s = read_image_header(image(name, 37, 21, params));
     EXPECT_EQ(s.width, 37u) << name;
     EXPECT_EQ(s.height, 21u) << name;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <functional>
 
-#include "host/io/zip_archive.h"
 #include "host/core/error.h"
+#include "host/io/zip_archive.h"
 #include "tests/host/io/builders.h"
 
 namespace odam::test {
@@ -129,8 +129,8 @@ TEST(Pickle, RefusesEveryGlobalOutsideTheAllowList) {
     nested.global("collections", "OrderedDict").op(')').op('R').op('(').str("b").op(']').op('(').int1(1);
     const std::size_t at = nested.b.size() + 2 * 5 + module.size() + name.size();  // after both BINUNICODEs
     nested.str(module).str(name).op(0x93).str("x").op(0x85).op('R').op('e').op('u').op('u');
-    EXPECT_EQ(error_of(nested.stop()), "t.pkl: STACK_GLOBAL at offset " + std::to_string(at) +
-                                           ": refuses the global " + global + " in entry 'extra.b'" + rule);
+    EXPECT_EQ(error_of(nested.stop()), "t.pkl: STACK_GLOBAL at offset " + std::to_string(at) + ": refuses the global " +
+                                           global + " in entry 'extra.b'" + rule);
 
     // Not even as an inert name (a storage type, a class that is only built).
     PickleBuilder as_type;

@@ -55,8 +55,7 @@ constexpr const char* kAnnotations = R"([
    {"catid_cad": "02871439", "bbox": [0.5, 1.0, 0.2], "center": [0, 0, 0],
     "trs": {"translation": [2, 4, 6], "rotation": [1, 0, 0, 0], "scale": [1, 1, 1]}}]}])";
 
-void expect_box(const Box3D& got, const std::array<double, 3>& center, const std::array<double, 3>& size,
-                double yaw) {
+void expect_box(const Box3D& got, const std::array<double, 3>& center, const std::array<double, 3>& size, double yaw) {
   for (int a = 0; a < 3; ++a) {
     EXPECT_NEAR(got.center[size_t(a)], center[size_t(a)], 1e-12) << "centre " << a;
     EXPECT_NEAR(got.size[size_t(a)], size[size_t(a)], 1e-12) << "size " << a;

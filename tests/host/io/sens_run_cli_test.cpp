@@ -19,12 +19,13 @@ TEST_F(SensRun, SameDetectionsAndMapAsTheExport) {
   const auto scene = dir() / "scans" / "synth1000_0000", exported = dir() / "export" / "synth1000_0000";
   std::filesystem::create_directories(scene);
   const std::string make = "/usr/bin/python3 " + std::string(ODAM_SOURCE_DIR) + "/tests/host/io/make_sens.py " +
-                           std::string(ODAM_SOURCE_DIR) + "/assets/sample/synth1000_0000 " + (scene / "synth1000_0000.sens").string() +
-                           " --export " + exported.string();
+                           std::string(ODAM_SOURCE_DIR) + "/assets/sample/synth1000_0000 " +
+                           (scene / "synth1000_0000.sens").string() + " --export " + exported.string();
   ASSERT_EQ(std::system(make.c_str()), 0) << make;
   const std::string common = " --max-frames 12 --min-frames 3 --overlays 0 --out ";
   ASSERT_EQ(odam("run " + exported.string() + common + (dir() / "from_export").string()), 0) << err;
-  ASSERT_EQ(odam("run " + (scene / "synth1000_0000.sens").string() + common + (dir() / "from_sens").string()), 0) << err;
+  ASSERT_EQ(odam("run " + (scene / "synth1000_0000.sens").string() + common + (dir() / "from_sens").string()), 0)
+      << err;
   EXPECT_NE(err.find("synth1000_0000: 12 of 150 frames"), std::string::npos) << err;
   ASSERT_EQ(odam("run " + scene.string() + common + (dir() / "from_folder").string()), 0) << err;
 
@@ -36,7 +37,8 @@ TEST_F(SensRun, SameDetectionsAndMapAsTheExport) {
     auto map = json_file(dir() / run / "map.json");
     map["meta"].erase("run");
     EXPECT_EQ(map, reference) << run;
-    EXPECT_EQ(json_file(dir() / run / "detections.json")["frames"], json_file(dir() / "from_export" / "detections.json")["frames"])
+    EXPECT_EQ(json_file(dir() / run / "detections.json")["frames"],
+              json_file(dir() / "from_export" / "detections.json")["frames"])
         << run;
   }
 }

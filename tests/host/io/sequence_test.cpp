@@ -1,7 +1,7 @@
 // The ScanNet-layout sequence reader: frame order, pose skipping and frame selection, the axis
 // alignment, images, and one-line errors naming the file and line.
-#include "host/io/image.h"
 #include "host/io/sequence.h"
+#include "host/io/image.h"
 
 #include <gtest/gtest.h>
 

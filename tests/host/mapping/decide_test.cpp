@@ -47,9 +47,10 @@ TEST(Decide, MatchedBelowAttachIsDroppedEvenWithHighDustbin) {
 TEST(Decide, HungarianIsGlobal) {
   // Greedy would give det 0 to track 0 (0.95) and leave det 1 with 0.1; the optimum pairs
   // track 0 - det 1 and track 1 - det 0 (0.9 + 0.9).
-  const associator::LogAssignment z = make(2, 2, {0.95, 0.90, 0.01,  //
-                                                  0.90, 0.10, 0.01,  //
-                                                  0.01, 0.01, 0.01});
+  const associator::LogAssignment z = make(2, 2,
+                                           {0.95, 0.90, 0.01,  //
+                                            0.90, 0.10, 0.01,  //
+                                            0.01, 0.01, 0.01});
   const std::vector<Decision> d = decide(z);
   EXPECT_EQ(d[0].fate, Fate::Attach);
   EXPECT_EQ(d[0].track, 1);

@@ -1,7 +1,7 @@
 // The tracker on a simulated sequence (IoU baseline, compared with the ground-truth identities),
 // through the GNN callback, and by ground-truth instance.
-#include "host/core/camera.h"
 #include "host/mapping/tracker.h"
+#include "host/core/camera.h"
 
 #include <gtest/gtest.h>
 
@@ -33,7 +33,7 @@ struct GtObject {
 // The detection of a ground-truth object, if all its corners are in front of the camera and
 // its centre projects into the image; noise on centre, size and yaw in the camera frame.
 std::optional<Detection> observe(const GtObject& g, const Eigen::Matrix4d& t_wc, const CameraModel& cam,
-                                           std::mt19937& rng) {
+                                 std::mt19937& rng) {
   std::normal_distribution<double> n(0, 1);
   const Eigen::Matrix3d r_cw = t_wc.block<3, 3>(0, 0).transpose();
   const Eigen::Vector3d t_cw = -r_cw * t_wc.block<3, 1>(0, 3);
@@ -96,7 +96,8 @@ TEST(MappingSim, IouTrackerFollowsTheGroundTruthIdentities) {
   for (uint32_t f = 0; f < kFrames; ++f) {
     // Along an arc around the room centre, 1.5 m high, looking at the centre of the floor.
     const double theta = -kPi / 2 + 1.2 * kPi * f / (kFrames - 1);
-    const Eigen::Vector3d eye(3.0 + 3.2 * std::cos(theta), 2.5 + 3.0 * std::sin(theta), 1.5 + 0.1 * std::sin(3 * theta));
+    const Eigen::Vector3d eye(3.0 + 3.2 * std::cos(theta), 2.5 + 3.0 * std::sin(theta),
+                              1.5 + 0.1 * std::sin(3 * theta));
     const Eigen::Matrix4d t_wc = look_at(eye, {3.0, 2.5, 0.3});
     std::vector<Detection> dets;
     std::vector<int> truth;
@@ -132,7 +133,8 @@ TEST(MappingSim, IouTrackerFollowsTheGroundTruthIdentities) {
     ASSERT_GE(ids.size(), object < 0 ? 1u : 5u) << "object " << object;
     std::map<int, size_t> count;
     for (int id : ids) ++count[id];
-    const auto best = std::max_element(count.begin(), count.end(), [](auto& a, auto& b) { return a.second < b.second; });
+    const auto best =
+        std::max_element(count.begin(), count.end(), [](auto& a, auto& b) { return a.second < b.second; });
     EXPECT_EQ(count.size(), 1u) << "object " << object << " split over " << count.size() << " tracks";
     EXPECT_NE(best->first, -1);
     EXPECT_FALSE(owner.count(best->first)) << "track " << best->first << " holds two objects";
@@ -147,9 +149,10 @@ TEST(MappingSim, IouTrackerFollowsTheGroundTruthIdentities) {
     EXPECT_EQ(frame_ids(tracker.store().tracks()[size_t(track)]).size(), assigned[object].size());
   const double purity = double(pure) / double(detections);
   EXPECT_EQ(purity, 1.0);
-  std::printf("simulated sequence: %u frames, %zu detections (%zu missed, 1 spurious), %zu tracks for %zu objects, "
-              "purity %.3f\n",
-              kFrames, detections, missed, tracker.store().size(), objects.size(), purity);
+  std::printf(
+      "simulated sequence: %u frames, %zu detections (%zu missed, 1 spurious), %zu tracks for %zu objects, "
+      "purity %.3f\n",
+      kFrames, detections, missed, tracker.store().size(), objects.size(), purity);
   ::testing::Test::RecordProperty("purity", std::to_string(purity));
   ::testing::Test::RecordProperty("tracks", std::to_string(tracker.store().size()));
 }
@@ -164,8 +167,10 @@ TEST(MappingSim, GnnCallbackDrivesTheDecisions) {
     for (const associator::Track& t : tracks) EXPECT_LE(t.size(), associator::kWindow);
     associator::LogAssignment z{m, n, std::vector<float>(size_t(m + 1) * (n + 1), std::log(0.01f))};
     for (uint32_t j = 0; j < n; ++j) {
-      if (j < m) z.values[size_t(j) * (n + 1) + j] = std::log(0.9f);
-      else z.values[size_t(m) * (n + 1) + j] = std::log(j == m ? 0.9f : 0.3f);
+      if (j < m)
+        z.values[size_t(j) * (n + 1) + j] = std::log(0.9f);
+      else
+        z.values[size_t(m) * (n + 1) + j] = std::log(j == m ? 0.9f : 0.3f);
     }
     return z;
   };

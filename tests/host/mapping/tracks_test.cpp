@@ -30,7 +30,9 @@ Detection detection(std::array<double, 3> center, std::array<double, 3> size, do
 
 // A world yaw as a released detector reports it: yaw_co = yaw_wo - get_cam_azi(T_wc), the
 // heading atan2(f_y, f_x) of the camera's forward axis f, the third column of R_wc.
-double released_yaw_co(const Eigen::Matrix4d& t_wc, double yaw_wo) { return yaw_wo - std::atan2(t_wc(1, 2), t_wc(0, 2)); }
+double released_yaw_co(const Eigen::Matrix4d& t_wc, double yaw_wo) {
+  return yaw_wo - std::atan2(t_wc(1, 2), t_wc(0, 2));
+}
 
 // A camera at `eye` looking along `heading` in the world xy plane, tilted up by `pitch` and
 // rolled by `roll` about its forward axis.

@@ -1,7 +1,7 @@
 // The amodal box against hand-computed projections: a cube straight ahead, a cube cut by the
 // near plane, boxes behind the camera or beside the image, and the yaw turning the footprint.
-#include "host/core/camera.h"
 #include "host/oracle/amodal_box.h"
+#include "host/core/camera.h"
 
 #include <gtest/gtest.h>
 
@@ -59,14 +59,13 @@ TEST(AmodalBox, NearPlaneCutsTheBoxAndTheImageClipsIt) {
   expect_box(amodal_box({{0, 0, 0.5}, {2, 2, 2}, 0}, kIdentity, camera()), {0, 0, 320, 240});
   // A thin slab 0.2 m wide whose near part is cut: x in [0.9, 1.1] at depth 0.05 -> u >= 1960, off the image;
   // at depth 1.5, u in [220, 233.3]; so the box is the far face's and the cut's hull, clipped at 320.
-  expect_box(amodal_box({{1, 0, 0.5}, {0.2, 0.2, 2}, 0}, kIdentity, camera()),
-             {160 + 100 * 0.9 / 1.5, 0, 320, 240});
+  expect_box(amodal_box({{1, 0, 0.5}, {0.2, 0.2, 2}, 0}, kIdentity, camera()), {160 + 100 * 0.9 / 1.5, 0, 320, 240});
 }
 
 TEST(AmodalBox, NothingWhenBehindTheCameraOrBesideTheImage) {
   EXPECT_FALSE(amodal_box({{0, 0, -3}, {1, 1, 1}, 0}, kIdentity, camera()).has_value());
   EXPECT_FALSE(amodal_box({{0, 0, 0.02}, {1, 1, 0.02}, 0}, kIdentity, camera()).has_value());  // all nearer than 0.05
-  EXPECT_FALSE(amodal_box({{20, 0, 3}, {1, 1, 1}, 0}, kIdentity, camera()).has_value());         // u > 320
+  EXPECT_FALSE(amodal_box({{20, 0, 3}, {1, 1, 1}, 0}, kIdentity, camera()).has_value());       // u > 320
 }
 
 }  // namespace

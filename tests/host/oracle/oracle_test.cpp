@@ -1,7 +1,7 @@
 // Oracle detections: exact boxes and 3D attributes without noise, the noise statistics as
 // configured, determinism, and the whole sequence read from disk.
-#include "host/core/camera.h"
 #include "host/oracle/oracle.h"
+#include "host/core/camera.h"
 
 #include <gtest/gtest.h>
 
@@ -219,7 +219,8 @@ TEST(Oracle, NoiseIsDeterministicPerSeedFrameAndInstance) {
   // Turning the drops off keeps every other draw: the kept detections are unchanged.
   OracleOptions no_drop = o;
   no_drop.noise.drop_prob = 0;
-  const io::FrameDetections with = b.frame(6, image, t_wc), without = Oracle(objects(), no_drop, cam).frame(6, image, t_wc);
+  const io::FrameDetections with = b.frame(6, image, t_wc),
+                            without = Oracle(objects(), no_drop, cam).frame(6, image, t_wc);
   for (size_t i = 0; i < with.detections.size(); ++i) {
     if (with.instances[i] == kNoInstance) continue;
     const auto j = size_t(std::find(without.instances.begin(), without.instances.end(), with.instances[i]) -

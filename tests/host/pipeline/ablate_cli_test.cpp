@@ -1,8 +1,8 @@
 // odam ablate end to end on a small synthetic room, with the test suite's random detector and
 // associator (their maps mean nothing; the oracle rows' inputs are exact): every ablation row is
 // written, and the association accuracy of the oracle rows counts exactly the oracle detections.
-#include <algorithm>
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cstdlib>
 #include <fstream>

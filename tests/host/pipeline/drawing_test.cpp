@@ -1,7 +1,7 @@
 // The pictures of odam run: projected box edges land where the pinhole model puts them, the
 // top-down plot fills footprints with the class colour, and images round-trip through files.
-#include "host/io/image.h"
 #include "host/pipeline/drawing.h"
+#include "host/io/image.h"
 
 #include <gtest/gtest.h>
 
@@ -31,7 +31,7 @@ TEST(Drawing, BoxEdgesLandWhereThePinholePutsThem) {
   EXPECT_EQ(pixel(im, 160, 70), odam::class_color(5));   // top edge of the near face
   EXPECT_EQ(pixel(im, 160, 170), odam::class_color(5));  // bottom edge
   EXPECT_EQ(pixel(im, 110, 120), odam::class_color(5));  // left edge
-  EXPECT_EQ(pixel(im, 160, 120), (Rgb{0, 0, 0}));  // the face's inside stays untouched
+  EXPECT_EQ(pixel(im, 160, 120), (Rgb{0, 0, 0}));        // the face's inside stays untouched
   EXPECT_EQ(pixel(im, 20, 220), (Rgb{0, 0, 0}));
 }
 

@@ -22,10 +22,10 @@ TEST(InstanceLabels, BestOverlapWinsAndEachTruthIsTakenOnce) {
   io::DetectionsFile found;
   // Two detections on instance 7 (the higher score takes it), one on 9 with IoU 0.6 (kept),
   // one far away (nothing), and a frame the oracle has no entry for.
-  found.frames.push_back({3,
-                          {det({0, 0, 10, 9}, 0.7), det({0, 0, 10, 10}, 0.9), det({20, 0, 26, 10}, 0.8),
-                           det({50, 50, 60, 60}, 0.95)},
-                          {}});
+  found.frames.push_back(
+      {3,
+       {det({0, 0, 10, 9}, 0.7), det({0, 0, 10, 10}, 0.9), det({20, 0, 26, 10}, 0.8), det({50, 50, 60, 60}, 0.95)},
+       {}});
   found.frames.push_back({4, {det({0, 0, 10, 10}, 0.9)}, {}});
   label_instances(found, oracle);
   EXPECT_EQ(found.frames[0].instances, (std::vector<int>{kNoInstance, 7, 9, kNoInstance}));

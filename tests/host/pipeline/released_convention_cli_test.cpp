@@ -56,8 +56,11 @@ TEST_F(ReleasedConventionCli, DetectionsOfElongatedObjectsMapToTheirTrueBoxes) {
   seq.intrinsics(k);
   nlohmann::json frames = nlohmann::json::array(), gt = nlohmann::json::array();
   for (size_t i = 0; i < std::size(kObjects); ++i)
-    gt.push_back({{"class", kObjects[i].cls}, {"instance", i + 1}, {"center", {kObjects[i].centre.x(), kObjects[i].centre.y(), kObjects[i].centre.z()}},
-                  {"size", {kObjects[i].size.x(), kObjects[i].size.y(), kObjects[i].size.z()}}, {"yaw", kObjects[i].yaw}});
+    gt.push_back({{"class", kObjects[i].cls},
+                  {"instance", i + 1},
+                  {"center", {kObjects[i].centre.x(), kObjects[i].centre.y(), kObjects[i].centre.z()}},
+                  {"size", {kObjects[i].size.x(), kObjects[i].size.y(), kObjects[i].size.z()}},
+                  {"yaw", kObjects[i].yaw}});
   seq.objects(gt);
   constexpr int kFrames = 40;
   for (int f = 0; f < kFrames; ++f) {
@@ -85,8 +88,8 @@ TEST_F(ReleasedConventionCli, DetectionsOfElongatedObjectsMapToTheirTrueBoxes) {
     }
     frames.push_back({{"frame", f}, {"detections", dets}});
   }
-  std::ofstream(dir() / "dets.json") << nlohmann::json{
-      {"width", 64}, {"height", 48}, {"azimuth", "forward"}, {"frames", frames}}.dump();
+  std::ofstream(dir() / "dets.json")
+      << nlohmann::json{{"width", 64}, {"height", 48}, {"azimuth", "forward"}, {"frames", frames}}.dump();
 
   ASSERT_EQ(odam("run " + seq.dir().string() + " --detections " + (dir() / "dets.json").string() +
                  " --association iou --no-optimization --min-frames 1 --overlays 0 --out " + (dir() / "out").string()),
@@ -99,7 +102,8 @@ TEST_F(ReleasedConventionCli, DetectionsOfElongatedObjectsMapToTheirTrueBoxes) {
                                  [&](const nlohmann::json& m) { return m["class"] == o.cls; });
     ASSERT_NE(it, map["objects"].end()) << o.cls;
     const auto& b = (*it)["box"];
-    const Eigen::Vector3d c(b["center"][0], b["center"][1], b["center"][2]), s(b["size"][0], b["size"][1], b["size"][2]);
+    const Eigen::Vector3d c(b["center"][0], b["center"][1], b["center"][2]),
+        s(b["size"][0], b["size"][1], b["size"][2]);
     // The same footprint (a box turned by 90 degrees with its sides swapped is the same box), to
     // 2 cm; turned by 90 degrees its corners would be 0.6 m off.
     EXPECT_LT(corner_distance(footprint(c, s, b["yaw"]), footprint(o.centre, o.size, o.yaw)), 0.02) << o.cls;

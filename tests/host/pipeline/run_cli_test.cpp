@@ -33,7 +33,8 @@ TEST_F(RunCli, ExactDetectionsWithoutOptimisationRecoverTheRoom) {
                  " --association iou --no-optimization --min-frames 1 --out " + out_dir.string()),
             0)
       << err;
-  for (const char* f : {"map.json", "objects.ply", "topdown.png", "detections.json", "overlays/0.jpg", "overlays/29.jpg"})
+  for (const char* f :
+       {"map.json", "objects.ply", "topdown.png", "detections.json", "overlays/0.jpg", "overlays/29.jpg"})
     EXPECT_TRUE(std::filesystem::exists(out_dir / f)) << f;
   const auto map = json(out_dir / "map.json");
   const auto gt = json(seq / "gt" / "objects.json");
@@ -66,8 +67,8 @@ TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
   // The quick start's main job, shortened: the default detector and associator from assets/ on
   // the sample's first frames, every output written, the scores printed from its ground truth.
   const auto out_dir = dir() / "sample";
-  ASSERT_EQ(odam("run " + std::string(ODAM_SOURCE_DIR) + "/assets/sample/synth1000_0000 --max-frames 12 --overlays 6 --out " +
-                 out_dir.string()),
+  ASSERT_EQ(odam("run " + std::string(ODAM_SOURCE_DIR) +
+                 "/assets/sample/synth1000_0000 --max-frames 12 --overlays 6 --out " + out_dir.string()),
             0)
       << err;
   for (const char* f : {"map.json", "objects.ply", "topdown.png", "eval.json", "overlays/0.jpg"})

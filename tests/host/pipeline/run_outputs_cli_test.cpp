@@ -72,7 +72,7 @@ TEST_F(RunOutputs, SecondRunReplacesTheWholeSet) {
   EXPECT_EQ(names(out / "overlays").size(), 8u);
   ASSERT_TRUE(fs::exists(out / "profile.json"));
   const std::string first = meta(out)["run"];
-  std::ofstream(out / "notes.txt") << "mine\n";  // not odam's: left alone
+  std::ofstream(out / "notes.txt") << "mine\n";      // not odam's: left alone
   std::ofstream(out / "map.json.tmp.12345") << "{";  // a killed run's temporary: removed
 
   ASSERT_EQ(odam(run_args(out, "--max-frames 3")), 0) << err;

@@ -27,7 +27,8 @@ std::map<std::string, std::string> tree(const fs::path& root) {
   for (const auto& e : fs::recursive_directory_iterator(root))
     if (e.is_regular_file()) {
       std::ifstream in(e.path(), std::ios::binary);
-      files[fs::relative(e.path(), root).string()] = {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      files[fs::relative(e.path(), root).string()] = {std::istreambuf_iterator<char>(in),
+                                                      std::istreambuf_iterator<char>()};
     }
   return files;
 }
@@ -36,13 +37,14 @@ TEST_F(SynthCli, WritesTheSequenceLayoutAndTheSameBytesForTheSameSeed) {
   const std::string common = " --scenes 2 --frames 4 --resolution 96x72 --seed 3";
   ASSERT_EQ(odam("synth --out " + (dir() / "a").string() + common + " --threads 1"), 0) << err;
   ASSERT_EQ(odam("synth --out " + (dir() / "b").string() + common + " --threads 3"), 0) << err;
-  ASSERT_EQ(odam("synth --out " + (dir() / "c").string() + " --scenes 1 --frames 4 --resolution 96x72 --seed 4"), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "c").string() + " --scenes 1 --frames 4 --resolution 96x72 --seed 4"), 0)
+      << err;
   const auto a = tree(dir() / "a"), b = tree(dir() / "b"), c = tree(dir() / "c");
   for (const char* scene : {"synth3_0000", "synth3_0001"}) {
     const std::string s = scene;
     for (int i = 0; i < 4; ++i)
       for (const std::string& f : {"/color/" + std::to_string(i) + ".jpg", "/pose/" + std::to_string(i) + ".txt",
-                                  "/gt/instances/" + std::to_string(i) + ".png"})
+                                   "/gt/instances/" + std::to_string(i) + ".png"})
         EXPECT_TRUE(a.count(s + f)) << s + f;
     EXPECT_TRUE(a.count(s + "/intrinsic/intrinsic_color.txt"));
     const auto gt = nlohmann::json::parse(a.at(s + "/gt/objects.json"));
@@ -63,16 +65,24 @@ TEST_F(SynthCli, WritesTheSequenceLayoutAndTheSameBytesForTheSameSeed) {
 }
 
 TEST_F(SynthCli, RendersAMeshAndCopiesItsGroundTruth) {
-  const auto ascii = write("scan.ply", synth::test::tiny_ply(false)), binary = write("scan_b.ply", synth::test::tiny_ply(true));
-  const std::string gt_text = R"({"scene": "tiny", "objects": [{"class": "cabinet", "center": [2, 2, 0.3], "size": [0.6, 0.6, 0.6], "yaw": 0}]})";
+  const auto ascii = write("scan.ply", synth::test::tiny_ply(false)),
+             binary = write("scan_b.ply", synth::test::tiny_ply(true));
+  const std::string gt_text =
+      R"({"scene": "tiny", "objects": [{"class": "cabinet", "center": [2, 2, 0.3], "size": [0.6, 0.6, 0.6], "yaw": 0}]})";
   const auto gt = write("GT.json", gt_text);
   ASSERT_EQ(odam("synth --out " + (dir() / "a").string() + " --mesh " + ascii.string() + " --gt " + gt.string() +
-                 " --frames 3 --resolution 64x48"), 0) << err;
-  ASSERT_EQ(odam("synth --out " + (dir() / "b").string() + " --mesh " + binary.string() + " --frames 3 --resolution 64x48"), 0) << err;
+                 " --frames 3 --resolution 64x48"),
+            0)
+      << err;
+  ASSERT_EQ(
+      odam("synth --out " + (dir() / "b").string() + " --mesh " + binary.string() + " --frames 3 --resolution 64x48"),
+      0)
+      << err;
   const auto a = tree(dir() / "a"), b = tree(dir() / "b");
   EXPECT_EQ(a.at("tiny/gt/objects.json"), gt_text);
   for (const char* f : {"color/2.jpg", "pose/2.txt", "gt/instances/2.png", "intrinsic/intrinsic_color.txt"})
-    EXPECT_EQ(a.at(std::string("tiny/") + f), b.at(std::string("scan_b/") + f)) << f << ": ascii and binary PLY render alike";
+    EXPECT_EQ(a.at(std::string("tiny/") + f), b.at(std::string("scan_b/") + f))
+        << f << ": ascii and binary PLY render alike";
 }
 
 TEST_F(SynthCli, BadInputIsOneLineAndExitCodeTwo) {

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "host/synth/mesh_area.h"
-#include "host/synth/scan_mesh.h"
 #include "host/synth/render.h"
+#include "host/synth/scan_mesh.h"
 #include "host/synth/trajectory.h"
 #include "tests/host/synth/ray_cast.h"
 #include "tests/host/synth/tiny_mesh.h"
@@ -92,8 +92,10 @@ TEST_F(PlyMeshTest, MalformedFilesNameTheFileAndTheLine) {
     return std::string("no error");
   };
   const std::string file = (dir() / "bad.ply").string();
-  EXPECT_EQ(message(header + "0 0 0\n1 0 zero\n0 1 0\n3 0 1 2\n"), file + ": line 11: 'zero' is not a number (vertex 1)");
-  EXPECT_EQ(message(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), file + ": face 0: vertex index 7 out of range (3 vertices)");
+  EXPECT_EQ(message(header + "0 0 0\n1 0 zero\n0 1 0\n3 0 1 2\n"),
+            file + ": line 11: 'zero' is not a number (vertex 1)");
+  EXPECT_EQ(message(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+            file + ": face 0: vertex index 7 out of range (3 vertices)");
   EXPECT_EQ(message(header + "0 0 0\n1 0 0\n"), file + ": the file ends inside vertex 2");
   EXPECT_EQ(message("ply\nformat binary_big_endian 1.0\nend_header\n"),
             file + ": line 2: format 'binary_big_endian', expected ascii or binary_little_endian");

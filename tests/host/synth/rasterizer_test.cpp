@@ -24,9 +24,8 @@ double cross(const Vector2d& o, const Vector2d& a, const Vector2d& b) {
 
 // Andrew's monotone chain: the convex hull, counter-clockwise in (u, v).
 std::vector<Vector2d> convex_hull(std::vector<Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const Vector2d& a, const Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+  std::sort(p.begin(), p.end(),
+            [](const Vector2d& a, const Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   std::vector<Vector2d> h(2 * p.size());
   size_t k = 0;
   for (size_t i = 0; i < p.size(); ++i) {
@@ -110,7 +109,8 @@ TEST(Rasterizer, FloorReachingBehindTheCameraIsClippedAndInterpolatedInPerspecti
   const float h = 50;
   Mesh mesh;
   mesh.add_material({});
-  for (const auto& p : {Eigen::Vector3f(-h, -h, 0), Eigen::Vector3f(h, -h, 0), Eigen::Vector3f(h, h, 0), Eigen::Vector3f(-h, h, 0)})
+  for (const auto& p :
+       {Eigen::Vector3f(-h, -h, 0), Eigen::Vector3f(h, -h, 0), Eigen::Vector3f(h, h, 0), Eigen::Vector3f(-h, h, 0)})
     mesh.vertices.push_back({p, Eigen::Vector3f::UnitZ(), Eigen::Vector3f::Ones(), p});
   mesh.triangles = {{{0, 1, 2}, 0, 1}, {{0, 2, 3}, 0, 1}};
   // 1.5 m above the floor, looking a little down: the floor's far half is in view, the rest of

@@ -71,9 +71,9 @@ inline std::pair<int, double> nearest_triangle(const Ray& r, const Mesh& mesh, d
   double best_t = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < mesh.triangles.size(); ++i) {
     const auto& t = mesh.triangles[i];
-    const auto hit = hit_triangle(r, mesh.vertices[t.v[0]].position.cast<double>(),
-                                  mesh.vertices[t.v[1]].position.cast<double>(),
-                                  mesh.vertices[t.v[2]].position.cast<double>());
+    const auto hit =
+        hit_triangle(r, mesh.vertices[t.v[0]].position.cast<double>(), mesh.vertices[t.v[1]].position.cast<double>(),
+                     mesh.vertices[t.v[2]].position.cast<double>());
     if (hit && *hit < best_t && *hit * r.dir_z_camera >= near) {
       best_t = *hit;
       best = int(i);

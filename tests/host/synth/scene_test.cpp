@@ -81,15 +81,16 @@ TEST_F(RenderedRoom, EveryPixelShowsTheNearestSurfaceAlongItsRay) {
         const int want = scene_->mesh.triangles[size_t(tri)].instance;
         if (drawn == want) {
           const test::Ray r = test::pixel_ray(t_wc, cam, u, v);
-          EXPECT_NEAR(1.0 / g.inv_depth[i], t * r.dir_z_camera, 1e-3 * t) << "frame " << f << " pixel " << u << "," << v;
+          EXPECT_NEAR(1.0 / g.inv_depth[i], t * r.dir_z_camera, 1e-3 * t)
+              << "frame " << f << " pixel " << u << "," << v;
           continue;
         }
         // Vertices are snapped to 1/4096 pixel: a pixel centre that close to a silhouette may go
         // either way, and then a ray moved by that much sees what was drawn.
         bool explained = false;
         for (const auto& [du, dv] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
-          const auto [tri2, t2] =
-              test::nearest_triangle(test::pixel_ray(t_wc, cam, u + du / 4096, v + dv / 4096), scene_->mesh, kNearPlane);
+          const auto [tri2, t2] = test::nearest_triangle(test::pixel_ray(t_wc, cam, u + du / 4096, v + dv / 4096),
+                                                         scene_->mesh, kNearPlane);
           explained = explained || (tri2 >= 0 && scene_->mesh.triangles[size_t(tri2)].instance == drawn);
         }
         EXPECT_TRUE(explained) << "frame " << f << " pixel " << u << "," << v << ": drawn instance " << drawn

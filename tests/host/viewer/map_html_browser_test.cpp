@@ -28,14 +28,17 @@ TEST_F(MapHtmlInBrowser, SamplePagesDrawTheMapAndLogNoError) {
   ASSERT_FALSE(browser.empty()) << "no /usr/bin/chromium: tools/install-deps.sh installs Debian's chromium";
   ASSERT_EQ(odam("oracle " + kSample + " --out " + (dir() / "dets.json").string()), 0) << err;
   const auto out = dir() / "run";
-  ASSERT_EQ(odam("run " + kSample + " --detections " + (dir() / "dets.json").string() + " --overlays 10 --out " + out.string()), 0)
+  ASSERT_EQ(odam("run " + kSample + " --detections " + (dir() / "dets.json").string() + " --overlays 10 --out " +
+                 out.string()),
+            0)
       << err;
   const auto view = dir() / "elsewhere" / "deeper" / "view.html";
   ASSERT_EQ(odam("view " + (out / "map.json").string() + " --seq " + kSample + " --out " + view.string()), 0) << err;
 
-  const std::string cmd = "/usr/bin/python3 " + std::string(ODAM_SOURCE_DIR) + "/tests/host/viewer/check_map_html.py " + browser +
-                          " " + (out / "map.json").string() + " " + kSample + " " + (out / "map.html").string() + " " +
-                          view.string() + " >" + (dir() / "check.txt").string() + " 2>&1";
+  const std::string cmd = "/usr/bin/python3 " + std::string(ODAM_SOURCE_DIR) + "/tests/host/viewer/check_map_html.py " +
+                          browser + " " + (out / "map.json").string() + " " + kSample + " " +
+                          (out / "map.html").string() + " " + view.string() + " >" + (dir() / "check.txt").string() +
+                          " 2>&1";
   const int status = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read("check.txt");
 }

@@ -32,8 +32,8 @@ class ViewCli : public test::CliTest {
     CliTest::SetUp();
     ASSERT_EQ(odam("oracle " + kSample + " --max-frames 60 --out " + (dir() / "dets.json").string()), 0) << err;
     run = dir() / "run";
-    ASSERT_EQ(odam("run " + kSample + " --max-frames 60 --min-frames 10 --detections " + (dir() / "dets.json").string() +
-                   " --overlays 20 --out " + run.string()),
+    ASSERT_EQ(odam("run " + kSample + " --max-frames 60 --min-frames 10 --detections " +
+                   (dir() / "dets.json").string() + " --overlays 20 --out " + run.string()),
               0)
         << err;
   }
@@ -70,7 +70,8 @@ TEST_F(ViewCli, PageHoldsTheMapTheGroundTruthAndTheCameraPath) {
 }
 
 TEST_F(ViewCli, GroundTruthFromGtAndNoPathWithoutSeq) {
-  ASSERT_EQ(odam("view " + (run / "map.json").string() + " --gt " + kSample + "/gt/objects.json --out " + (dir() / "v.html").string()),
+  ASSERT_EQ(odam("view " + (run / "map.json").string() + " --gt " + kSample + "/gt/objects.json --out " +
+                 (dir() / "v.html").string()),
             0)
       << err;
   const auto data = page_data(dir() / "v.html");
@@ -87,12 +88,14 @@ TEST_F(ViewCli, BadInputIsOneLineAndExitTwo) {
   auto map = json_file(run / "map.json");
   map["objects"][0]["axes"] = {1, 2};
   std::ofstream(dir() / "short_axes.json") << map.dump();
-  std::ofstream(dir() / "gt_bad.json") << R"({"objects": [{"class": "chair", "center": [0, 0], "size": [1, 1, 1], "yaw": 0}]})";
+  std::ofstream(dir() / "gt_bad.json")
+      << R"({"objects": [{"class": "chair", "center": [0, 0], "size": [1, 1, 1], "yaw": 0}]})";
   const struct {
     std::string args, message;
   } cases[] = {
       {(dir() / "missing.json").string() + " --out " + out.string(), "missing.json"},
-      {(dir() / "short_axes.json").string() + " --out " + out.string(), "short_axes.json: objects[0].axes: expected 3 numbers"},
+      {(dir() / "short_axes.json").string() + " --out " + out.string(),
+       "short_axes.json: objects[0].axes: expected 3 numbers"},
       {(run / "map.json").string(), "--out FILE is required"},
       {(run / "map.json").string() + " --out " + dir().string(), "is a folder, expected a file name"},
       {(run / "map.json").string() + " --gt " + (dir() / "gt_bad.json").string() + " --out " + out.string(),

@@ -18,7 +18,8 @@ size_t count(const std::string& text, const std::string& what) {
 TEST(ViewerPage, DataWithMarkupStaysData) {
   const nlohmann::ordered_json data = {{"title", "a</script><b>&\"x\""}, {"objects", {{{"class", "<!-- chair -->"}}}}};
   const std::string page = viewer_page(data);
-  for (const char* slot : {"{{title}}", "{{style}}", "{{three}}", "{{orbit_controls}}", "{{three_licence}}", "{{viewer}}", "{{data}}"})
+  for (const char* slot :
+       {"{{title}}", "{{style}}", "{{three}}", "{{orbit_controls}}", "{{three_licence}}", "{{viewer}}", "{{data}}"})
     EXPECT_EQ(page.find(slot), std::string::npos) << slot;
   // three.js, its controls, the data and the viewer: four script elements, four ends.
   EXPECT_EQ(count(page, "<script"), 4u);
