@@ -6,13 +6,15 @@
 
 namespace odam::rt {
 
-Device::Device(const DeviceOptions& options) : instance_(std::make_unique<Instance>(options.validation)) {
+Device::Device(const DeviceOptions& options)
+    : instance_(std::make_unique<Instance>(options.validation ? *options.validation : validation_requested_by_env())) {
   const auto& all = instance_->devices();
   const uint32_t pick = select_device(all, options.device);
   caps_ = all[pick];
   physical_ = instance_->physical_devices()[caps_.index];
 
-  tier_ = options.tier.value_or(caps_.preferred_tier());
+  const std::optional<Tier> forced = options.tier ? options.tier : tier_requested_by_env();
+  tier_ = forced.value_or(caps_.preferred_tier());
   if (tier_ == Tier::CpuDriver && !caps_.supports_cpu_tier()) {
     notes_.push_back(
         "the cpu-driver kernel tier needs subgroup shuffle and r32f/rgba32f storage texel buffers; "

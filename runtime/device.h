@@ -15,12 +15,13 @@
 
 namespace odam::rt {
 
+// Plain values: building options never reads the environment or throws; the Device does both.
 struct DeviceOptions {
-  std::string device;  // index or name substring; "" = $ODAM_DEVICE or policy
-  bool validation = validation_requested_by_env();
-  bool fp16 = false;                                   // fp16 storage for kernels that offer it
-  std::optional<Tier> tier = tier_requested_by_env();  // force a kernel tier ($ODAM_TIER)
-  bool force_staging = false;                          // never map device memory; always stage
+  std::string device;              // index or name substring; "" = $ODAM_DEVICE or policy
+  std::optional<bool> validation;  // the Khronos validation layer; unset: $ODAM_VALIDATION
+  bool fp16 = false;               // fp16 storage for kernels that offer it
+  std::optional<Tier> tier;        // force a kernel tier; unset: $ODAM_TIER, else the device's choice
+  bool force_staging = false;      // never map device memory; always stage
   VkDeviceSize block_bytes = VkDeviceSize(64) << 20;
   bool persistent_pipeline_cache = true;
 };

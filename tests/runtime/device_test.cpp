@@ -1,5 +1,6 @@
 // Device selection policy and capability probing.
 #include <cstdlib>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,25 @@ TEST(Capabilities, ProbedDeviceIsConsistent) {
     }
   }
   EXPECT_EQ(inst.validation_messages(), 0u);
+}
+
+// Options are plain values: a bad $ODAM_TIER is refused by the Device that reads it, and an
+// explicit tier overrides it.
+TEST(Device, OptionsReadNoEnvironmentAndTheDeviceRefusesABadTier) {
+  const char* saved = std::getenv("ODAM_TIER");
+  const std::string before = saved ? saved : "";
+  ::setenv("ODAM_TIER", "gpu", 1);
+  rt::DeviceOptions o;
+  o.persistent_pipeline_cache = false;
+  EXPECT_FALSE(o.tier.has_value());
+  EXPECT_FALSE(o.validation.has_value());
+  EXPECT_THROW(rt::Device{o}, rt::Error);
+  o.tier = rt::Tier::Portable;
+  EXPECT_EQ(rt::Device(o).tier(), rt::Tier::Portable);
+  if (saved)
+    ::setenv("ODAM_TIER", before.c_str(), 1);
+  else
+    ::unsetenv("ODAM_TIER");
 }
 
 TEST(Device, ForcedCpuTierWithoutSupportFallsBackWithANote) {

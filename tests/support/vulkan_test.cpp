@@ -52,7 +52,6 @@ rt::Device& test_device(rt::Tier tier, bool fp16) {
   auto& d = devices[{static_cast<int>(tier), fp16}];
   if (!d) {
     rt::DeviceOptions o;
-    o.validation = rt::validation_requested_by_env();
     o.tier = tier;
     o.fp16 = fp16;
     o.persistent_pipeline_cache = false;
