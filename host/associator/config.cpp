@@ -9,6 +9,7 @@
 
 #include "host/core/error.h"
 #include "host/io/json_fields.h"
+#include "host/io/number_text.h"
 
 namespace odam::associator {
 
@@ -122,15 +123,9 @@ void scan_json(const nlohmann::json& node, std::map<std::string, RawValue>& foun
 }
 
 double number(const std::string& s, const std::string& where) {
-  size_t used = 0;
-  double v = NAN;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || !std::isfinite(v)) throw Error(where + ": expected a number, got '" + s + "'");
-  return v;
+  const std::optional<double> v = io::parse_number(s);
+  if (!v || !std::isfinite(*v)) throw Error(where + ": expected a number, got '" + s + "'");
+  return *v;
 }
 
 uint32_t positive(const std::string& s, const std::string& where) {

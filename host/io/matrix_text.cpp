@@ -1,10 +1,10 @@
 #include "host/io/matrix_text.h"
 
 #include <Eigen/LU>
-#include <charconv>
 #include <fstream>
 
 #include "host/core/error.h"
+#include "host/io/number_text.h"
 
 namespace odam::io {
 
@@ -17,13 +17,9 @@ std::vector<double> parse_numbers(std::string_view text, const std::string& file
     size_t end = i;
     while (end < text.size() && text[end] != ' ' && text[end] != '\t' && text[end] != '\r') ++end;
     const std::string_view word = text.substr(i, end - i);
-    // from_chars takes no leading '+', which some writers emit.
-    const std::string_view digits = word.front() == '+' ? word.substr(1) : word;
-    double v = 0;
-    const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-    if (ec != std::errc() || ptr != digits.data() + digits.size() || digits.empty())
-      throw Error(file + ": line " + std::to_string(line) + ": '" + std::string(word) + "' is not a number");
-    out.push_back(v);
+    const std::optional<double> v = parse_number(word);
+    if (!v) throw Error(file + ": line " + std::to_string(line) + ": '" + std::string(word) + "' is not a number");
+    out.push_back(*v);
     i = end;
   }
 }

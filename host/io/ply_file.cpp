@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "host/core/error.h"
 #include "host/io/atomic_file.h"
 #include "host/io/file.h"
+#include "host/io/number_text.h"
 
 namespace odam::io {
 namespace {
@@ -129,16 +131,11 @@ class Reader {
     while (pos_ < bytes_.size() && !std::isspace(bytes_[pos_])) ++pos_;
     if (start == pos_) throw Error(path_.string() + ": the file ends inside " + where);
     const std::string word(reinterpret_cast<const char*>(bytes_.data()) + start, pos_ - start);
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(word, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != word.size())
+    const std::optional<double> parsed = parse_number(word);
+    if (!parsed)
       throw Error(path_.string() + ": line " + std::to_string(line_) + ": '" + word + "' is not a number (" + where +
                   ")");
+    const double v = *parsed;
     if (is_integer(t) && v != std::floor(v))
       throw Error(path_.string() + ": line " + std::to_string(line_) + ": '" + word + "' is not an integer (" + where +
                   ")");

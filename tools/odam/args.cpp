@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "host/io/number_text.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
@@ -44,11 +45,9 @@ int Args::get_int_in(const std::string& k, int fallback, int lo, int hi) const {
 double Args::get_real(const std::string& k, double fallback, double lo, double hi, const char* range) const {
   if (!has(k)) return fallback;
   const std::string& v = options.at(k);
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !(x >= lo && x <= hi))
-    throw std::invalid_argument("--" + k + " expects " + range + ", got '" + v + "'");
-  return x;
+  const std::optional<double> x = io::parse_number(v);
+  if (!x || !(*x >= lo && *x <= hi)) throw std::invalid_argument("--" + k + " expects " + range + ", got '" + v + "'");
+  return *x;
 }
 
 std::vector<std::string> comma_list(const std::string& value) {

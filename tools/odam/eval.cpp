@@ -14,6 +14,7 @@
 #include "host/eval/files.h"
 #include "host/eval/table.h"
 #include "host/io/atomic_file.h"
+#include "host/io/number_text.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
@@ -24,9 +25,9 @@ std::vector<double> parse_thresholds(const std::string& list) {
   std::vector<double> out;
   std::set<std::string> seen;
   for (const std::string& item : comma_list(list)) {
-    char* end = nullptr;
-    const double t = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(t > 0 && t < 1))
+    const std::optional<double> parsed = io::parse_number(item);
+    const double t = parsed.value_or(0);
+    if (!(t > 0 && t < 1))
       throw std::invalid_argument("--iou expects comma-separated thresholds in (0,1), got '" + list + "'");
     if (!seen.insert(eval::threshold_name(t)).second)
       throw std::invalid_argument("--iou lists " + eval::threshold_name(t) + " twice");
