@@ -1,8 +1,25 @@
 #include "host/associator/observations.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace odam::associator {
+
+Observation observation_row(const ObservationValues& v) {
+  Observation row;
+  row.fill(kPad);
+  row[0] = float(v.frame);
+  row[1] = float(v.class_id);
+  for (int i = 0; i < 4; ++i) row[size_t(2 + i)] = float(v.box[size_t(i)]);
+  for (int a = 0; a < 3; ++a) {
+    row[size_t(6 + a)] = float(v.dims[size_t(a)]);
+    row[size_t(9 + a)] = float(v.t_co[size_t(a)]);
+  }
+  row[12] = float(std::sin(v.yaw_co));
+  row[13] = float(std::cos(v.yaw_co));
+  row[14] = float(v.score);
+  return row;
+}
 
 std::vector<float> window_tracks(std::span<const Track> tracks) {
   std::vector<float> out(tracks.size() * kWindow * kObsDim, kPad);

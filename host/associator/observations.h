@@ -18,6 +18,18 @@ constexpr float kPad = -1.0f;            // every value of a padding row, frame 
 using Observation = std::array<float, kObsDim>;
 using Track = std::vector<Observation>;  // oldest first
 
+// One observation's values before they become a row: the box already normalised by the image
+// size, the centre and yaw in the frame of the camera the row is expressed in.
+struct ObservationValues {
+  double frame = 0, class_id = 0;
+  std::array<double, 4> box{};
+  std::array<double, 3> dims{}, t_co{};
+  double yaw_co = 0, score = 0;
+};
+
+// The row, in the order above; the 64 code values stay kPad, as released.
+Observation observation_row(const ObservationValues& v);
+
 // [tracks, kWindow, kObsDim]: each track's last kWindow observations, then kPad rows when it
 // has fewer. Where the padding goes does not matter: the fuser knows no position besides the
 // frame id, and the pool averages.

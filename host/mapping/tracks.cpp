@@ -147,45 +147,28 @@ associator::Track reexpress(const MapTrack& track, const TrackEstimate& estimate
   associator::Track rows;
   for (size_t r = first; r < track.observations.size(); ++r) {
     const WorldObservation& o = track.observations[r];
-    associator::Observation row;
-    row.fill(associator::kPad);  // the code stays -1, as released
     const std::array<double, 3> t_co = world_to_camera(t_wc, o.t_wo);
-    const double yaw_co = o.yaw_wo - azimuth;
-    row[0] = float(o.frame);
-    row[1] = float(o.class_id);
-    row[2] = normalised(box[0], cam.width);
-    row[3] = normalised(box[1], cam.height);
-    row[4] = normalised(box[2], cam.width);
-    row[5] = normalised(box[3], cam.height);
-    for (int a = 0; a < 3; ++a) {
-      row[size_t(6 + a)] = float(o.dims[a]);
-      row[size_t(9 + a)] = float(t_co[a]);
-    }
-    row[12] = float(std::sin(yaw_co));
-    row[13] = float(std::cos(yaw_co));
-    row[14] = float(o.score);
-    rows.push_back(row);
+    rows.push_back(associator::observation_row({double(o.frame),
+                                                double(o.class_id),
+                                                {normalised(box[0], cam.width), normalised(box[1], cam.height),
+                                                 normalised(box[2], cam.width), normalised(box[3], cam.height)},
+                                                o.dims,
+                                                t_co,
+                                                o.yaw_wo - azimuth,
+                                                o.score}));
   }
   return rows;
 }
 
 associator::Observation detection_observation(const Detection& det, uint32_t frame, const CameraModel& cam) {
-  associator::Observation row;
-  row.fill(associator::kPad);
-  row[0] = float(frame);
-  row[1] = float(det.class_id);
-  row[2] = float(det.box[0] / cam.width);
-  row[3] = float(det.box[1] / cam.height);
-  row[4] = float(det.box[2] / cam.width);
-  row[5] = float(det.box[3] / cam.height);
-  for (int a = 0; a < 3; ++a) {
-    row[size_t(6 + a)] = float(det.size[a]);
-    row[size_t(9 + a)] = float(det.center[a]);
-  }
-  row[12] = float(std::sin(det.yaw));
-  row[13] = float(std::cos(det.yaw));
-  row[14] = float(det.score);
-  return row;
+  return associator::observation_row(
+      {double(frame),
+       double(det.class_id),
+       {det.box[0] / cam.width, det.box[1] / cam.height, det.box[2] / cam.width, det.box[3] / cam.height},
+       det.size,
+       det.center,
+       det.yaw,
+       det.score});
 }
 
 size_t TrackStore::start(const WorldObservation& obs) {
