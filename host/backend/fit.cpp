@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "host/backend/box_cost.h"
+#include "host/backend/cuboid_cost.h"
 #include "host/backend/enclosing_box.h"
 #include "host/backend/prior_cost.h"
 #include "host/core/camera.h"
@@ -20,7 +21,8 @@ constexpr double kMaxAxis = 10;    // m
 
 Eigen::Vector2d representation_epsilon(Representation r) {
   switch (r) {
-    case Representation::Cuboid: return {kMinEpsilon, kMinEpsilon};
+    case Representation::Cuboid:
+    case Representation::RoundedCuboid: return {kMinEpsilon, kMinEpsilon};
     case Representation::Ellipsoid: return {1, 1};
     case Representation::SuperQuadric: break;
   }
@@ -35,13 +37,21 @@ bool finite(const SuperQuadric& q) {
   return q.center.allFinite() && q.rotation.allFinite() && q.axes.allFinite() && q.epsilon.allFinite();
 }
 
-template <int kRotationSize>
-ceres::CostFunction* box_cost(std::vector<SurfaceAngle> angles, std::vector<ViewGeometry> views,
-                              const Eigen::Matrix3d& k, SideLoss loss, double min_depth) {
-  auto* f = new BoxSidesCost<kRotationSize>(std::move(angles), std::move(views), k, loss, min_depth);
+template <typename Cost, int kRotationSize>
+ceres::CostFunction* autodiff(Cost* f) {
   const int residuals = f->num_residuals();
-  return new ceres::AutoDiffCostFunction<BoxSidesCost<kRotationSize>, ceres::DYNAMIC, 3, kRotationSize, 3, 2>(
-      f, residuals);
+  return new ceres::AutoDiffCostFunction<Cost, ceres::DYNAMIC, 3, kRotationSize, 3, 2>(f, residuals);
+}
+
+// The exact cuboid's corners, or the surface samples of the other representations.
+template <int kRotationSize>
+ceres::CostFunction* box_cost(Representation r, std::vector<SurfaceAngle> angles, std::vector<ViewGeometry> views,
+                              const Eigen::Matrix3d& k, SideLoss loss, double min_depth) {
+  if (r == Representation::Cuboid)
+    return autodiff<CuboidSidesCost<kRotationSize>, kRotationSize>(
+        new CuboidSidesCost<kRotationSize>(std::move(views), k, loss, min_depth));
+  return autodiff<BoxSidesCost<kRotationSize>, kRotationSize>(
+      new BoxSidesCost<kRotationSize>(std::move(angles), std::move(views), k, loss, min_depth));
 }
 
 }  // namespace
@@ -100,9 +110,9 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
   double* rotation = o.full_rotation ? q.rotation.data() : &yaw;
   std::vector<SurfaceAngle> angles = sample_surface(q.axes, q.epsilon, o.points);
   ceres::Problem problem;
-  ceres::CostFunction* cost = o.full_rotation
-                                  ? box_cost<3>(std::move(angles), std::move(geometry), cam.k, loss, o.min_depth)
-                                  : box_cost<1>(std::move(angles), std::move(geometry), cam.k, loss, o.min_depth);
+  ceres::CostFunction* cost =
+      o.full_rotation ? box_cost<3>(o.representation, std::move(angles), std::move(geometry), cam.k, loss, o.min_depth)
+                      : box_cost<1>(o.representation, std::move(angles), std::move(geometry), cam.k, loss, o.min_depth);
   problem.AddResidualBlock(cost, nullptr, q.center.data(), rotation, q.axes.data(), q.epsilon.data());
 
   const ClassPrior* p = prior && o.prior != PriorKind::None ? prior->find(class_id) : nullptr;

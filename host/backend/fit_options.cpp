@@ -24,9 +24,10 @@ std::string_view lookup(E e, const std::array<std::pair<std::string_view, E>, N>
   return "?";
 }
 
-constexpr std::array<std::pair<std::string_view, Representation>, 3> kRepresentations{
+constexpr std::array<std::pair<std::string_view, Representation>, 4> kRepresentations{
     {{"superquadric", Representation::SuperQuadric},
      {"cuboid", Representation::Cuboid},
+     {"rounded-cuboid", Representation::RoundedCuboid},
      {"ellipsoid", Representation::Ellipsoid}}};
 constexpr std::array<std::pair<std::string_view, PriorKind>, 3> kPriors{
     {{"paper", PriorKind::Paper}, {"released", PriorKind::Released}, {"none", PriorKind::None}}};

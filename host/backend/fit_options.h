@@ -8,9 +8,10 @@
 namespace odam::backend {
 
 enum class Representation {
-  SuperQuadric,  // e1, e2 free in [0.2, 1.6]
-  Cuboid,        // e1 = e2 = 0.2
-  Ellipsoid,     // e1 = e2 = 1
+  SuperQuadric,   // e1, e2 free in [0.2, 1.6]
+  Cuboid,         // an exact box: its corners (host/backend/cuboid_cost.h); drawn as e1 = e2 = 0.2
+  RoundedCuboid,  // the super-quadric held at e1 = e2 = 0.2, whose corners are rounded
+  Ellipsoid,      // e1 = e2 = 1
 };
 
 enum class PriorKind {

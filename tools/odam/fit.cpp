@@ -24,7 +24,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
                    a.positional.empty() ? "--input OBS.json is required"
                                         : ("unexpected argument '" + a.positional[0] + "'").c_str());
     std::printf(
-        "usage: odam fit --input OBS.json [--representation superquadric|cuboid|ellipsoid] [--prior "
+        "usage: odam fit --input OBS.json [--representation superquadric|cuboid|rounded-cuboid|ellipsoid] [--prior "
         "paper|released|none]\n"
         "                [--loss robust|gaussian|l1] [--box-sigma PX] [--anchor none|detections [--anchor-size-rel "
         "R]]\n"

@@ -58,7 +58,9 @@ TEST_F(FitCli, BadInputIsExitCodeTwoWithOneLine) {
   const auto path =
       write("obs.json", R"({"K": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "width": 10, "height": 10, "objects": []})");
   EXPECT_EQ(odam("fit --input " + path.string() + " --representation sphere"), 2);
-  EXPECT_NE(err.find("--representation expects superquadric|cuboid|ellipsoid, got 'sphere'"), std::string::npos) << err;
+  EXPECT_NE(err.find("--representation expects superquadric|cuboid|rounded-cuboid|ellipsoid, got 'sphere'"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(odam("fit --input " + path.string() + " --anchor average"), 2);
   EXPECT_NE(err.find("--anchor expects none|detections, got 'average'"), std::string::npos) << err;
   EXPECT_EQ(odam("fit --input " + path.string() + " --box-sigma 0"), 2);

@@ -64,7 +64,7 @@ TEST(Floor, TermPullsTheBottomOntoTheFloor) {
   const double true_bottom = c.truth.center[2] - c.truth.size[2] / 2, floor = true_bottom - 0.1;
   FitOptions o;
   o.anchor = Anchor::Detections;
-  o.representation = Representation::Cuboid;
+  o.representation = Representation::RoundedCuboid;  // the simulated cabinet's own shape (e = 0.2)
   auto bottom_after = [&](std::optional<double> f, double sigma) {
     FitOptions with = o;
     with.floor = f;
