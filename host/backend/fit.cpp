@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -54,7 +55,63 @@ ceres::CostFunction* box_cost(Representation r, std::vector<SurfaceAngle> angles
       new BoxSidesCost<kRotationSize>(std::move(angles), std::move(views), k, loss, min_depth));
 }
 
+// A fitted size more than this factor from the detections' average on any axis is implausible:
+// the detector's sizes are off by 20-30 % (docs/backend.md), a fit that doubles or halves one
+// has lost the object.
+constexpr double kImplausibleFactor = 2;
+
+struct ViewCoverage {
+  int behind = 0, inside = 0;  // views with the centre behind the near plane; projecting near the detection
+};
+
+ViewCoverage coverage(const Eigen::Vector3d& center, std::span<const ViewGeometry> views, const CameraModel& cam,
+                      double min_depth) {
+  ViewCoverage out;
+  for (const ViewGeometry& v : views) {
+    const Eigen::Vector3d c = v.r_cw * center + v.t_cw;
+    if (!(c.z() > min_depth)) {
+      ++out.behind;
+      continue;
+    }
+    const Eigen::Vector3d uv = cam.k * (c / c.z());
+    // Near: within the detected box grown by its own width and height on every side, which a
+    // large object seen close (its centre out of the image) still meets.
+    const double w = v.box[2] - v.box[0], h = v.box[3] - v.box[1];
+    out.inside += uv.x() >= v.box[0] - w && uv.x() <= v.box[2] + w && uv.y() >= v.box[1] - h && uv.y() <= v.box[3] + h;
+  }
+  return out;
+}
+
+// The guard rails on a finished fit (fit.h), each against the start: the centre must not go
+// behind a camera it was in front of, nor leave the images below half of the views (and below
+// the start's count); the size must stay within a factor of two of the detections' average on
+// every axis. The box term alone is not a guard: the anchor and the floor raise it on purpose,
+// and refusing those fits cost 3 points of F1 on the held-out rooms (docs/backend.md).
+Rejection check_fit(const SuperQuadric& q, const SuperQuadric& start, std::span<const ViewGeometry> views,
+                    const CameraModel& cam, const Eigen::Vector3d& mean_dims, double min_depth) {
+  const ViewCoverage now = coverage(q.center, views, cam, min_depth),
+                     then = coverage(start.center, views, cam, min_depth);
+  if (now.behind > then.behind) return Rejection::BehindCamera;
+  if (2 * now.inside < int(views.size()) && now.inside < then.inside) return Rejection::OutOfView;
+  for (int a = 0; a < 3; ++a) {
+    const double ratio = 2 * q.axes[a] / std::max(mean_dims[a], 2 * kMinAxis);
+    if (!(ratio <= kImplausibleFactor && ratio >= 1 / kImplausibleFactor)) return Rejection::ImplausibleSize;
+  }
+  return Rejection::None;
+}
+
 }  // namespace
+
+std::string_view name(Rejection r) {
+  switch (r) {
+    case Rejection::None: return "none";
+    case Rejection::NotFinite: return "not_finite";
+    case Rejection::BehindCamera: return "behind_camera";
+    case Rejection::OutOfView: return "out_of_view";
+    case Rejection::ImplausibleSize: return "implausible_size";
+  }
+  return "none";
+}
 
 std::array<bool, 4> kept_sides(const std::array<double, 4>& box, const CameraModel& cam, double border) {
   return {box[0] > border, box[1] > border, box[2] < cam.width - border, box[3] < cam.height - border};
@@ -109,6 +166,7 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
   double yaw = hold_yaw ? average.yaw_wo : q.yaw();
   double* rotation = o.full_rotation ? q.rotation.data() : &yaw;
   std::vector<SurfaceAngle> angles = sample_surface(q.axes, q.epsilon, o.points);
+  const std::vector<ViewGeometry> poses = geometry;  // the cost takes the views; the guard rails read them
   ceres::Problem problem;
   ceres::CostFunction* cost =
       o.full_rotation ? box_cost<3>(o.representation, std::move(angles), std::move(geometry), cam.k, loss, o.min_depth)
@@ -170,9 +228,11 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
   ceres::Solve(solver, &problem, &summary);
   iterations += int(summary.iterations.size()) - 1;
   if (!o.full_rotation) q.rotation = {0, 0, std::remainder(yaw, 2 * std::numbers::pi)};
-  if (!finite(q)) q = before;  // never hand back NaN, whatever the views were
-  result.optimised = true;
   result.iterations = iterations;
+  // Never hand back NaN, whatever the views were.
+  result.rejected = finite(q) ? check_fit(q, before, poses, cam, mean_dims, o.min_depth) : Rejection::NotFinite;
+  result.optimised = result.rejected == Rejection::None;
+  if (!result.optimised) q = before;
   result.box = enclosing_box(q);
   return result;
 }

@@ -7,11 +7,15 @@
 // `average` is the detector's average for the object (mapping::estimate of its track: mean
 // centre, mean size, the yaw's rotation average): the fit starts there unless `start` is given,
 // and the prior pulls the size towards it. Objects with fewer than options.min_views usable
-// views are not optimised and keep the average.
+// views are not optimised and keep the average. Guard rails: a fit is kept only where it is
+// finite, leaves the centre in front of the cameras and inside at least half of their images (or
+// no worse than its start), and keeps the size within a factor of two of the average
+// (Rejection); otherwise the object keeps its start.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "host/backend/fit_options.h"
 #include "host/backend/scale_prior.h"
@@ -29,12 +33,23 @@ struct View {
   uint32_t frame = 0;
 };
 
+// Why a fit was not kept (the object keeps the shape it started from).
+enum class Rejection {
+  None,
+  NotFinite,        // the solver left a NaN or an infinity
+  BehindCamera,     // the centre is not in front of every camera that saw the object
+  OutOfView,        // the centre projects near the detected box in fewer than half of the views
+  ImplausibleSize,  // an axis is more than twice or less than half the detections' average
+};
+std::string_view name(Rejection r);
+
 struct FitResult {
   SuperQuadric shape;
-  Box3D box;               // the minimum yaw-oriented box around the shape (enclosing_box.h)
-  int usable_views = 0;    // views that keep at least one box side
-  bool optimised = false;  // false: the start shape kept (too few usable views)
-  int iterations = 0;      // solver iterations run
+  Box3D box;                             // the minimum yaw-oriented box around the shape (enclosing_box.h)
+  int usable_views = 0;                  // views that keep at least one box side
+  bool optimised = false;                // false: the start shape kept (too few usable views)
+  int iterations = 0;                    // solver iterations run
+  Rejection rejected = Rejection::None;  // not None: optimised is false and shape is the start
 };
 
 // The sides of `box` that are object edges: not within `border` px of the image border.

@@ -22,7 +22,15 @@ std::vector<ObjectView> views(std::span<const backend::MappedObject> objects) {
 void write_map_files(const std::filesystem::path& dir, std::span<const backend::MappedObject> objects,
                      const nlohmann::ordered_json& meta) {
   std::filesystem::create_directories(dir);
-  backend::write_map(dir / "map.json", objects, meta);
+  // The objects whose last fit the guard rails refused (host/backend/fit.h), by reason.
+  nlohmann::ordered_json full = meta, rejected = nlohmann::ordered_json::object();
+  for (const auto& o : objects)
+    if (o.fit.rejected != backend::Rejection::None) {
+      auto& n = rejected[std::string(backend::name(o.fit.rejected))];
+      n = n.is_null() ? 1 : n.get<int>() + 1;
+    }
+  full["fits_rejected"] = rejected;
+  backend::write_map(dir / "map.json", objects, full);
   backend::write_ply(dir / "objects.ply", objects);
   backend::write_glb(dir / "objects.glb", objects);
 }

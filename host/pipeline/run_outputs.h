@@ -18,6 +18,8 @@ struct OutputOptions {
   size_t overlay_every = 1;  // every n-th frame of the run gets an overlay; 0: none
 };
 
+// map.json (its meta gains "fits_rejected": the objects the fit guard rails kept at their start,
+// by reason), objects.ply and objects.glb.
 void write_map_files(const std::filesystem::path& dir, std::span<const backend::MappedObject> objects,
                      const nlohmann::ordered_json& meta);
 

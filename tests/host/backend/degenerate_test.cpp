@@ -57,8 +57,12 @@ TEST(Degenerate, SingleView) {
   FitOptions forced;
   forced.min_views = 1;
   const FitResult r = fit(chair_views(1), forced);
-  EXPECT_TRUE(r.optimised);
   EXPECT_TRUE(finite(r));
+  // One view leaves the depth free: a fit that slides the object behind the camera is refused
+  // and the object keeps its start (the guard rails, host/backend/fit.h).
+  if (!r.optimised) {
+    EXPECT_EQ(r.rejected, Rejection::BehindCamera);
+  }
 }
 
 TEST(Degenerate, ZeroAreaBoxes) {

@@ -36,5 +36,29 @@ double mean_iou(Representation r) {
 
 TEST(ExactBoxes, TheExactCuboidRecoversKnownCuboids) { EXPECT_GE(mean_iou(Representation::Cuboid), 0.97); }
 
+// Guard rails: boxes of a sofa given to an object the detector measured as a 0.3 m cube. With
+// no prior term and no anchor the fit would grow it to a sofa, more than twice the detections'
+// average: it is refused and the object keeps its start.
+TEST(GuardRails, AFitBeyondThePriorsSpreadKeepsItsStart) {
+  const ClassObject& sofa = kClassObjects[4];
+  const Box3D truth{{0.4, -0.2, sofa.center_z}, sofa.size, 0.4};
+  const auto views = views_of(box_points(truth), scan(vec(truth.center), 40, 0.0, 2.6, 3), camera());
+  mapping::TrackEstimate cube;
+  cube.t_wo = truth.center;
+  cube.dims = {0.3, 0.3, 0.3};
+  cube.yaw_wo = truth.yaw;
+  FitOptions options;
+  options.representation = Representation::Cuboid;
+  options.prior = PriorKind::None;
+  const FitResult fit = fit_object(4, cube, views, camera(), &bundled_prior(), options);
+  EXPECT_EQ(fit.rejected, Rejection::ImplausibleSize);
+  EXPECT_FALSE(fit.optimised);
+  EXPECT_EQ(fit.shape.axes, Eigen::Vector3d(0.15, 0.15, 0.15));
+  // The same views with the prior's class average for a start: accepted, near the truth.
+  const FitResult ok = fit_object(4, perturbed(truth, 0.1, 0.1, 0.1), views, camera(), &bundled_prior(), options);
+  EXPECT_EQ(ok.rejected, Rejection::None);
+  EXPECT_GT(odam::iou(ok.box, truth), 0.95);
+}
+
 }  // namespace
 }  // namespace odam::backend

@@ -70,7 +70,7 @@ TEST(Floor, TermPullsTheBottomOntoTheFloor) {
     with.floor = f;
     with.floor_sigma = sigma;
     const FitResult r = fit_object(6, c.average, c.views, camera(), &bundled_prior(), with);
-    EXPECT_TRUE(r.optimised);
+    EXPECT_TRUE(r.optimised) << name(r.rejected);
     return r.box.center[2] - r.box.size[2] / 2;
   };
   const double free = bottom_after(std::nullopt, 1);

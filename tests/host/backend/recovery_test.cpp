@@ -17,9 +17,13 @@ namespace {
 
 using namespace test;
 
-double fit_iou(int class_id, const Simulated& c, const FitOptions& o) {
+// `may_be_refused`: a fit without the prior can lose an occluded object; the guard rails then
+// keep its start (host/backend/fit.h), whose IoU counts.
+double fit_iou(int class_id, const Simulated& c, const FitOptions& o, bool may_be_refused = false) {
   const FitResult r = fit_object(uint32_t(class_id), c.average, c.views, camera(), &bundled_prior(), o);
-  EXPECT_TRUE(r.optimised);
+  if (!may_be_refused) {
+    EXPECT_TRUE(r.optimised) << name(r.rejected);
+  }
   return odam::iou(r.box, c.truth);
 }
 
@@ -59,7 +63,7 @@ TEST(Recovery, PriorBeatsNoPriorUnderOcclusion) {
   for (int cls = 0; cls < 8; ++cls) {
     Simulated c = simulate_class(cls, 30, 41 + uint32_t(cls), 0.25);
     occlude(c.views, 0.3, 51 + uint32_t(cls));
-    const double with_prior = fit_iou(cls, c, {}), without = fit_iou(cls, c, none);
+    const double with_prior = fit_iou(cls, c, {}), without = fit_iou(cls, c, none, true);
     std::printf("%-9s 30%% occluded, pass-by scan: IoU %.3f with the prior, %.3f without\n", class_name(cls).c_str(),
                 with_prior, without);
     mean_prior += with_prior / 8;

@@ -184,11 +184,21 @@ def check_page(browser, page, map_json, sequence, screenshot_path):
         else:
             expect(n < 10, "class %s is not in the map but %d pixels have its colour" % (name, n))
 
-    # Click the object whose top is highest: from above, nothing can hide it.
+    # Click the object whose top is highest: from above no object can hide it, but the page's
+    # panels can, so the highest of those whose centre falls on the canvas.
     browser.evaluate("for (const id of ['show-frustums', 'show-labels']) document.getElementById(id).click()")
     browser.frames_drawn()
-    highest = max(objects, key=lambda o: o["box"]["center"][2] + o["box"]["size"][2] / 2)
-    at = browser.evaluate("window.odamViewerState.screenPosition('object', %d)" % highest["id"])
+
+    def canvas_point(o):
+        at = browser.evaluate("window.odamViewerState.screenPosition('object', %d)" % o["id"])
+        on_canvas = at is not None and browser.evaluate(
+            "document.elementFromPoint(%f, %f)?.tagName === 'CANVAS'" % (at["x"], at["y"]))
+        return at if on_canvas else None
+
+    reachable = [o for o in objects if canvas_point(o)]
+    expect(len(reachable) > 0, "no object's centre falls on the canvas")
+    highest = max(reachable, key=lambda o: o["box"]["center"][2] + o["box"]["size"][2] / 2)
+    at = canvas_point(highest)
     browser.click(at["x"], at["y"])
     selected = browser.evaluate("window.odamViewerState.selection")
     expect(selected == {"kind": "object", "id": highest["id"]}, "clicked object %d, selection %s" % (highest["id"], selected))
