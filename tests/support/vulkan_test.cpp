@@ -13,9 +13,20 @@ namespace {
 
 uint64_t g_allowed_messages = 0;
 
+// The shared test devices, one per (tier, fp16).
+std::map<std::pair<int, bool>, std::unique_ptr<rt::Device>>& shared_devices() {
+  static std::map<std::pair<int, bool>, std::unique_ptr<rt::Device>> devices;
+  return devices;
+}
+
 class ValidationGuard : public ::testing::Environment {
  public:
   void TearDown() override {
+    // Destroyed here, before main returns: from a static destructor they would be destroyed
+    // after the validation layer's own statics, which then never pass the vkFree*/vkDestroy*
+    // calls on to the driver (LeakSanitizer saw every driver allocation leak). Here, what the
+    // layer reports at vkDestroyDevice (objects never destroyed) is counted too.
+    shared_devices().clear();
     EXPECT_EQ(rt::validation_messages_in_process(), g_allowed_messages)
         << "the Vulkan validation layer reported problems during this test run";
   }
@@ -48,8 +59,7 @@ std::vector<KernelConfig> all_configs() {
 }
 
 rt::Device& test_device(rt::Tier tier, bool fp16) {
-  static std::map<std::pair<int, bool>, std::unique_ptr<rt::Device>> devices;
-  auto& d = devices[{static_cast<int>(tier), fp16}];
+  auto& d = shared_devices()[{static_cast<int>(tier), fp16}];
   if (!d) {
     rt::DeviceOptions o;
     o.validation = rt::validation_requested_by_env();

@@ -35,7 +35,7 @@ std::vector<KernelConfig> all_configs();
 // process). A test that provokes messages on purpose declares how many it expects.
 void allow_validation_messages(uint64_t n);
 
-// One validated device per (tier, fp16) for the whole test binary.
+// One validated device per (tier, fp16) for the whole test binary, destroyed after the last test.
 rt::Device& test_device(rt::Tier tier, bool fp16 = false);
 
 class KernelTest : public ::testing::TestWithParam<KernelConfig> {
