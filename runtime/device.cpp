@@ -49,27 +49,34 @@ Device::Device(const DeviceOptions& options) : instance_(std::make_unique<Instan
   ci.queueCreateInfoCount = 1;
   ci.pQueueCreateInfos = &qi;
   vk_check(vkCreateDevice(physical_, &ci, nullptr, &device_), "vkCreateDevice");
-  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  try {
+    vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+    VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pi.queueFamilyIndex = queue_family_;
+    vk_check(vkCreateCommandPool(device_, &pi, nullptr, &pool_), "vkCreateCommandPool");
+    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    vk_check(vkCreateFence(device_, &fi, nullptr, &fence_), "vkCreateFence");
 
-  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pi.queueFamilyIndex = queue_family_;
-  vk_check(vkCreateCommandPool(device_, &pi, nullptr, &pool_), "vkCreateCommandPool");
-  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  vk_check(vkCreateFence(device_, &fi, nullptr, &fence_), "vkCreateFence");
-
-  allocator_ = std::make_unique<Allocator>(physical_, device_, caps_, options.block_bytes, !options.force_staging);
-  pipelines_ = std::make_unique<Pipelines>(
-      device_, caps_, options.persistent_pipeline_cache ? PipelineCache::default_path(caps_) : std::filesystem::path{});
+    allocator_ = std::make_unique<Allocator>(physical_, device_, caps_, options.block_bytes, !options.force_staging);
+    pipelines_ = std::make_unique<Pipelines>(
+        device_, caps_, options.persistent_pipeline_cache ? PipelineCache::default_path(caps_) : std::filesystem::path{});
+  } catch (...) {
+    release();  // a constructor that throws gets no destructor: the VkDevice would outlive the instance
+    throw;
+  }
 }
 
-Device::~Device() {
+Device::~Device() { release(); }
+
+void Device::release() {
   if (device_) vkDeviceWaitIdle(device_);
   pipelines_.reset();
   allocator_.reset();
   if (fence_) vkDestroyFence(device_, fence_, nullptr);
   if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
   if (device_) vkDestroyDevice(device_, nullptr);
+  fence_ = VK_NULL_HANDLE, pool_ = VK_NULL_HANDLE, device_ = VK_NULL_HANDLE;
 }
 
 void Device::submit_and_wait(VkCommandBuffer cb) {

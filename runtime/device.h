@@ -58,6 +58,7 @@ class Device {
  private:
   template <class F>
   void one_shot(F&& record);
+  void release();  // everything made on the device, then the device
 
   std::unique_ptr<Instance> instance_;
   Capabilities caps_;
