@@ -47,8 +47,8 @@ TEST(Furniture, SameStyleGivesTheSameMesh) {
 }
 
 TEST(Furniture, SpreadsAreThoseOfTheScalePrior) {
-  // This file is tests/host/synth/furniture_test.cpp; the prior is assets/scale_prior.json.
-  const auto path = std::filesystem::path(__FILE__).parent_path() / "../../../assets/scale_prior.json";
+  // Not beside __FILE__: ccache's base_dir makes that a path relative to the build folder.
+  const auto path = std::filesystem::path(ODAM_SOURCE_DIR) / "assets/scale_prior.json";
   std::ifstream in(path);
   ASSERT_TRUE(in) << path;
   const auto j = nlohmann::json::parse(in);
