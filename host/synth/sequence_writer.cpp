@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "host/io/atomic_file.h"
+#include "host/io/interrupt_cleanup.h"
 #include "host/synth/render.h"
 #include "runtime/error.h"
 
@@ -64,6 +65,7 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
                     const std::string& gt_json, const SequenceOptions& o) {
   std::filesystem::path tmp = dir;
   tmp += ".tmp." + std::to_string(::getpid());
+  const io::RemoveOnInterrupt cleanup(tmp);  // a killed synth leaves no staging folder behind
   std::error_code ec;
   std::filesystem::remove_all(tmp, ec);
   for (const char* sub : {"color", "pose", "intrinsic", "gt/instances"}) {
@@ -103,6 +105,7 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
     std::filesystem::remove_all(tmp, ec);
     std::rethrow_exception(error);
   }
+  const io::DeferInterrupts hold;  // never the old scene removed and the new one not yet in place
   std::filesystem::remove_all(dir, ec);
   std::filesystem::rename(tmp, dir, ec);
   if (ec) throw rt::Error(dir.string() + ": cannot move the finished sequence into place: " + ec.message());

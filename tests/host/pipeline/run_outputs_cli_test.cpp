@@ -1,10 +1,7 @@
 // odam run's output folder is one consistent set (issue 26, cases 5, 7 and 8): a run that fails,
 // or is interrupted, leaves no file of its own and the earlier set as it was; a second run into
 // the same folder replaces the first one's whole set; an unusable --out fails before any frame.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,8 +13,6 @@
 #include <thread>
 
 #include "tests/support/cli_test.h"
-
-extern char** environ;
 
 namespace odam {
 namespace {
@@ -141,16 +136,8 @@ TEST_F(RunOutputs, InterruptRemovesTheTemporaries) {
   for (const int sig : {SIGTERM, SIGINT}) {
     const fs::path out = dir() / ("out" + std::to_string(sig));
     // The detector on lavapipe takes seconds per frame: the signal comes during the frames.
-    const std::vector<std::string> args = {ODAM_CLI, "run", seq.string(), "--out", out.string(), "--overlays", "0"};
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    posix_spawn_file_actions_addopen(&files, 2, (dir() / "stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, ODAM_CLI, &files, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&files);
+    const pid_t pid = spawn_odam({"run", seq.string(), "--out", out.string(), "--overlays", "0"});
+    ASSERT_GT(pid, 0);
     const fs::path staging = dir() / ("." + out.filename().string() + ".odam-run." + std::to_string(pid));
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!fs::exists(staging) && std::chrono::steady_clock::now() < deadline)

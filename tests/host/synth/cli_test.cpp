@@ -1,14 +1,18 @@
 // `odam synth` end to end: the sequence layout it writes, the same bytes for the same seed
-// whatever the thread count, --mesh with --gt, and one-line errors (exit 2) on bad input.
+// whatever the thread count, --mesh with --gt, one-line errors (exit 2) on bad input, and no staging
+// folder left by an interrupted synth.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -102,6 +106,29 @@ TEST_F(SynthCli, BadInputIsOneLineAndExitCodeTwo) {
   }
   // Nothing half-written was left behind.
   EXPECT_TRUE(!fs::exists(dir() / "out") || fs::is_empty(dir() / "out"));
+}
+
+// A SIGTERM or SIGINT while a scene renders removes its <scene>.tmp.<pid>/ staging folder; the
+// process still ends by the signal.
+TEST_F(SynthCli, InterruptRemovesTheStagingFolder) {
+  for (const int sig : {SIGTERM, SIGINT}) {
+    const fs::path out = dir() / ("out" + std::to_string(sig));
+    // Hundreds of frames take minutes: the signal comes while the scene renders.
+    const pid_t pid = spawn_odam({"synth", "--out", out.string(), "--frames", "500", "--resolution", "320x240",
+                                  "--seed", "5", "--threads", "1"});
+    ASSERT_GT(pid, 0);
+    const fs::path staging = out / ("synth5_0000.tmp." + std::to_string(pid));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(staging / "color" / "0.jpg") && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    EXPECT_TRUE(fs::exists(staging / "color" / "0.jpg"));
+    kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << status << " " << read("stderr");
+    EXPECT_FALSE(fs::exists(staging));
+    EXPECT_FALSE(fs::exists(out / "synth5_0000"));
+  }
 }
 
 }  // namespace
