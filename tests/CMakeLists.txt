@@ -4,6 +4,7 @@ target_link_libraries(odam_runtime_tests PRIVATE odam_runtime odam_reference GTe
 include(OdamTesting)
 odam_discover_tests(odam_runtime_tests)
 add_subdirectory(host)
+add_subdirectory(sanitizers)
 
 # Command-line behaviour on bad input: exit code 2 and one clear line on stderr.
 set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
