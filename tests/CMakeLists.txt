@@ -4,6 +4,7 @@ target_link_libraries(odam_runtime_tests PRIVATE odam_runtime odam_reference GTe
 include(OdamTesting)
 odam_discover_tests(odam_runtime_tests)
 add_subdirectory(host)
+add_subdirectory(sanitizers)
 
 # The layer check (cmake/OdamLayers.cmake) stops at an include against the order: io/ including
 # eval/ is refused, naming the file and the header; io/ including core/ passes.

@@ -13,6 +13,7 @@
 
 #include "host/core/error.h"
 #include "host/io/atomic_file.h"
+#include "host/io/interrupt_cleanup.h"
 #include "host/synth/render.h"
 
 namespace odam::synth {
@@ -66,6 +67,7 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
                     const std::string& gt_json, const SequenceOptions& o) {
   std::filesystem::path tmp = dir;
   tmp += ".tmp." + std::to_string(::getpid());
+  const io::RemoveOnInterrupt cleanup(tmp);  // a killed synth leaves no staging folder behind
   std::error_code ec;
   std::filesystem::remove_all(tmp, ec);
   for (const char* sub : {"color", "pose", "intrinsic", "gt/instances"}) {
@@ -105,6 +107,7 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
     std::filesystem::remove_all(tmp, ec);
     std::rethrow_exception(error);
   }
+  const io::DeferInterrupts hold;  // never the old scene removed and the new one not yet in place
   std::filesystem::remove_all(dir, ec);
   std::filesystem::rename(tmp, dir, ec);
   if (ec) throw Error(dir.string() + ": cannot move the finished sequence into place: " + ec.message());
