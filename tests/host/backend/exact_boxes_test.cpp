@@ -39,7 +39,7 @@ TEST(ExactBoxes, TheExactCuboidRecoversKnownCuboids) { EXPECT_GE(mean_iou(Repres
 // Guard rails: boxes of a sofa given to an object the detector measured as a 0.3 m cube. With
 // no prior term and no anchor the fit would grow it to a sofa, more than twice the detections'
 // average: it is refused and the object keeps its start.
-TEST(GuardRails, AFitBeyondThePriorsSpreadKeepsItsStart) {
+TEST(GuardRails, AFitMoreThanTwiceTheAverageKeepsItsStart) {
   const ClassObject& sofa = kClassObjects[4];
   const Box3D truth{{0.4, -0.2, sofa.center_z}, sofa.size, 0.4};
   const auto views = views_of(box_points(truth), scan(vec(truth.center), 40, 0.0, 2.6, 3), camera());
