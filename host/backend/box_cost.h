@@ -43,6 +43,13 @@ Eigen::Matrix<T, 3, 3> rotation_matrix(const T* r) {
   return m;
 }
 
+// The pixel coordinate a box side s measures (0, 2: u; 1, 3: v) of camera point q, for an
+// upper-triangular k.
+template <typename T>
+T side_pixel(const Eigen::Matrix3d& k, const Eigen::Matrix<T, 3, 1>& q, int s) {
+  return s % 2 == 0 ? (k(0, 0) * q.x() + k(0, 1) * q.y()) / q.z() + k(0, 2) : k(1, 1) * q.y() / q.z() + k(1, 2);
+}
+
 template <int kRotationSize>
 class BoxSidesCost {
  public:
@@ -94,9 +101,7 @@ class BoxSidesCost {
       for (int s = 0; s < 4; ++s) {
         if (!view.kept[size_t(s)]) continue;
         const Vec3 q = r_co * point(extreme[size_t(s)]) + t_co;
-        const T pixel =
-            s % 2 == 0 ? (k_(0, 0) * q.x() + k_(0, 1) * q.y()) / q.z() + k_(0, 2) : k_(1, 1) * q.y() / q.z() + k_(1, 2);
-        out[s] = loss_.residual(pixel - view.box[size_t(s)]);
+        out[s] = loss_.residual(side_pixel(k_, q, s) - view.box[size_t(s)]);
       }
     }
     return true;

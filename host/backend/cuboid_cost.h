@@ -1,7 +1,8 @@
 #pragma once
 // The 2D box term of an exact cuboid (`--representation cuboid`): in every view the image bounds
 // of the box are those of its 8 corners in front of the camera and of the points where its 12
-// edges cross the near plane (z = min_depth), the hull of the clipped solid's projection. As in
+// edges cross the near plane (z = min_depth), the hull of the clipped solid's projection
+// (host/core/box_corners.h, as the amodal boxes of the oracle). As in
 // BoxSidesCost, the extreme points are found in double and only they are evaluated with Jets.
 // The exponents block is unused: a cuboid has none.
 #include <Eigen/Core>
@@ -44,46 +45,23 @@ class CuboidSidesCost {
         corner[i] = r_co * s + t_co;
         for (int c = 0; c < 3; ++c) corner_d[i][c] = scalar(corner[i][c]);
       }
-      // Candidates: corner i (edge -1) or the near-plane crossing of edge e.
-      struct Candidate {
-        int corner = -1, edge = -1;
-      };
       constexpr double inf = std::numeric_limits<double>::infinity();
       std::array<double, 4> best{inf, inf, -inf, -inf};
-      std::array<Candidate, 4> pick{};
+      std::array<ClippedPoint, 4> pick{};
       bool any = false;
-      auto consider = [&](const Eigen::Vector3d& q, Candidate c) {
+      for_each_clipped_point(corner_d, min_depth_, [&](const Eigen::Vector3d& q, ClippedPoint c) {
         const double u = (k_(0, 0) * q.x() + k_(0, 1) * q.y()) / q.z(), w = k_(1, 1) * q.y() / q.z();
         const double value[4] = {u, w, u, w};
         for (int s = 0; s < 4; ++s)
           if (s < 2 ? value[s] < best[size_t(s)] : value[s] > best[size_t(s)])
             best[size_t(s)] = value[s], pick[size_t(s)] = c;
         any = true;
-      };
-      for (int i = 0; i < 8; ++i)
-        if (corner_d[size_t(i)].z() > min_depth_) consider(corner_d[size_t(i)], {i, -1});
-      for (int e = 0; e < 12; ++e) {
-        const Eigen::Vector3d &a = corner_d[size_t(kBoxEdges[size_t(e)][0])],
-                              &b = corner_d[size_t(kBoxEdges[size_t(e)][1])];
-        if ((a.z() > min_depth_) != (b.z() > min_depth_))
-          consider(a + (b - a) * ((min_depth_ - a.z()) / (b.z() - a.z())), {-1, e});
-      }
+      });
       if (!any) continue;  // the box is wholly behind the near plane
-      for (int s = 0; s < 4; ++s) {
-        if (!view.kept[size_t(s)]) continue;
-        const Candidate& c = pick[size_t(s)];
-        Vec3 q;
-        if (c.corner >= 0) {
-          q = corner[size_t(c.corner)];
-        } else {
-          const Vec3 &a = corner[size_t(kBoxEdges[size_t(c.edge)][0])],
-                     &b = corner[size_t(kBoxEdges[size_t(c.edge)][1])];
-          q = a + (b - a) * ((T(min_depth_) - a.z()) / (b.z() - a.z()));
-        }
-        const T pixel =
-            s % 2 == 0 ? (k_(0, 0) * q.x() + k_(0, 1) * q.y()) / q.z() + k_(0, 2) : k_(1, 1) * q.y() / q.z() + k_(1, 2);
-        out[s] = loss_.residual(pixel - view.box[size_t(s)]);
-      }
+      for (int s = 0; s < 4; ++s)
+        if (view.kept[size_t(s)])
+          out[s] = loss_.residual(side_pixel(k_, clipped_point(corner, pick[size_t(s)], min_depth_), s) -
+                                  view.box[size_t(s)]);
     }
     return true;
   }

@@ -83,8 +83,8 @@ ViewCoverage coverage(const Eigen::Vector3d& center, std::span<const ViewGeometr
 }
 
 // The guard rails on a finished fit (fit.h), each against the start: the centre must not go
-// behind a camera it was in front of, nor leave the images below half of the views (and below
-// the start's count); the size must stay within a factor of two of the detections' average on
+// behind a camera it was in front of, nor project near the detected boxes in fewer than half of
+// the views (and fewer than the start did); the size must stay within a factor of two of the detections' average on
 // every axis. The box term alone is not a guard: the anchor and the floor raise it on purpose,
 // and refusing those fits cost 3 points of F1 on the held-out rooms (docs/backend.md).
 Rejection check_fit(const SuperQuadric& q, const SuperQuadric& start, std::span<const ViewGeometry> views,

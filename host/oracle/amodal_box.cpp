@@ -24,15 +24,8 @@ std::optional<std::array<double, 4>> amodal_box(const Box3D& box, const Eigen::M
     y1 = std::min(y1, uvw.y() / uvw.z());
     y2 = std::max(y2, uvw.y() / uvw.z());
   };
-  // The projection of the clipped solid is the hull of its clipped edges' end points: corners in
-  // front of the near plane, and the points where the 12 edges cross it.
-  for (const Eigen::Vector3d& c : cam)
-    if (c.z() >= kAmodalNearPlane) add(c);
-  for (const auto& e : kBoxEdges) {
-    const Eigen::Vector3d &a = cam[size_t(e[0])], &b = cam[size_t(e[1])];
-    const double za = a.z() - kAmodalNearPlane, zb = b.z() - kAmodalNearPlane;
-    if ((za < 0) != (zb < 0)) add(a + (b - a) * (za / (za - zb)));
-  }
+  // The projection of the clipped solid is the hull of its clipped edges' end points.
+  for_each_clipped_point(cam, kAmodalNearPlane, [&](const Eigen::Vector3d& p, ClippedPoint) { add(p); });
   if (!(x1 <= x2)) return std::nullopt;
   const double w = camera.width, h = camera.height;
   const std::array<double, 4> b{std::clamp(x1, 0.0, w), std::clamp(y1, 0.0, h), std::clamp(x2, 0.0, w),
