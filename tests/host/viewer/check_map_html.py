@@ -17,6 +17,7 @@ import json
 import os
 import pathlib
 import select
+import signal
 import subprocess
 import sys
 import tempfile
@@ -53,7 +54,7 @@ class Browser:
                  "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
                  "--window-size=%d,%d" % (WIDTH, HEIGHT), "--hide-scrollbars", "--mute-audio",
                  "--no-first-run", "--no-default-browser-check", "--disable-extensions", "about:blank"]
-        self.process = subprocess.Popen([chromium] + flags, preexec_fn=fds, close_fds=False,
+        self.process = subprocess.Popen([chromium] + flags, preexec_fn=fds, close_fds=False, start_new_session=True,
                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.close(to_child)
         os.close(from_child)
@@ -63,7 +64,17 @@ class Browser:
         self.session = None
 
     def close(self):
-        self.process.kill()
+        # Browser.close lets chromium stop its helper processes, which otherwise may still write
+        # into the profile while it is removed; whatever is left of the group is then killed.
+        try:
+            os.write(self._to_browser, json.dumps({"id": self._next_id + 1, "method": "Browser.close"}).encode() + b"\0")
+            self.process.wait(timeout=10)
+        except (OSError, subprocess.TimeoutExpired):
+            pass
+        try:
+            os.killpg(self.process.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
         self.process.wait()
 
     def _read_message(self, deadline):
