@@ -15,7 +15,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wn
 if(ODAM_WERROR)
   add_compile_options(-Werror)
 endif()
-# -DODAM_SANITIZE=address,undefined: the sanitizer build of the reliability checks (docs/limits.md).
+# -DODAM_SANITIZE=address,undefined: the sanitizer build of the reliability checks (docs/reliability.md).
 set(ODAM_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (address, undefined), empty for none")
 if(ODAM_SANITIZE)
   add_compile_options(-fsanitize=${ODAM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sanitizer build (docs/limits.md, "Sanitizer build"): odam and its tests built with ASan
+# The sanitizer build (docs/reliability.md, "Sanitizer build"): odam and its tests built with ASan
 # and UBSan in ./build-asan, and the whole suite run with leak detection and the Khronos
 # validation layer on. Usage: tools/test_sanitized.sh [ctest args, e.g. -R Gemm]
 set -euo pipefail

@@ -1,5 +1,5 @@
 # The sanitizer build catches odam's own leaks: a probe that leaks on purpose must be reported,
-# and the same probe without the leak must not (tools/test_sanitized.sh, docs/limits.md).
+# and the same probe without the leak must not (tools/test_sanitized.sh, docs/reliability.md).
 if(ODAM_SANITIZE MATCHES "address")
   add_executable(odam_leak_probe leak_probe.cpp)
   target_link_libraries(odam_leak_probe PRIVATE odam_runtime)
