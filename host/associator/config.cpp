@@ -167,6 +167,9 @@ AssociatorConfig parse_config(std::string_view text, const std::string& origin) 
       }
     }
   }
+  if (c.sinkhorn_iterations > kMaxSinkhornIterations)
+    throw Error(origin + ": sinkhorn_iterations " + std::to_string(c.sinkhorn_iterations) + " is more than " +
+                std::to_string(kMaxSinkhornIterations) + " (the released config uses 100)");
   if (c.descriptor_dim % 4 != 0 || c.descriptor_dim / 4 > 128)
     throw Error(origin + ": descriptor_dim " + std::to_string(c.descriptor_dim) +
                 " must be a multiple of 4 heads, at most 512");

@@ -11,6 +11,10 @@
 
 namespace odam::associator {
 
+// Each Sinkhorn iteration is a pass over every frame's score matrix on the device: the released
+// 100 converge, and 10^6 ran for minutes per frame.
+inline constexpr uint32_t kMaxSinkhornIterations = 1000;
+
 struct AssociatorConfig {
   uint32_t descriptor_dim = 256;
   std::vector<uint32_t> keypoint_encoder{256};  // hidden widths of the observation encoder

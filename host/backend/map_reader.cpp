@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "host/core/limits.h"
 #include "host/io/json_fields.h"
 
 namespace odam::backend {
@@ -10,8 +11,8 @@ namespace {
 using nlohmann::json;
 using Where = io::JsonWhere;
 
-Eigen::Vector3d vector3(const json& v, const Where& w) {
-  const auto a = io::json_numbers<3>(v, w);
+Eigen::Vector3d vector3(const json& v, const Where& w, double bound, const char* unit) {
+  const auto a = io::json_bounded<3>(v, w, bound, unit);
   return {a[0], a[1], a[2]};
 }
 
@@ -23,8 +24,8 @@ uint32_t index_value(const json& v, const Where& w) {
 
 Box3D box(const json& v, const Where& w) {
   Box3D b;
-  b.center = io::json_numbers<3>(io::json_member(v, "center", w), w / "center");
-  b.size = io::json_numbers<3>(io::json_member(v, "size", w), w / "size");
+  b.center = io::json_bounded<3>(io::json_member(v, "center", w), w / "center", kMaxDistance, "m");
+  b.size = io::json_bounded<3>(io::json_member(v, "size", w), w / "size", kMaxObjectSize, "m");
   for (const double s : b.size)
     if (s < 0) (w / "size").fail("expected sizes >= 0");
   b.yaw = io::json_number(io::json_member(v, "yaw", w), w / "yaw");
@@ -36,15 +37,15 @@ MappedObject object(const json& o, const Where& w) {
   m.id = index_value(io::json_member(o, "id", w), w / "id");
   m.class_id = index_value(io::json_member(o, "class_id", w), w / "class_id");
   SuperQuadric& q = m.fit.shape;
-  q.center = vector3(io::json_member(o, "center", w), w / "center");
-  q.axes = vector3(io::json_member(o, "axes", w), w / "axes");
+  q.center = vector3(io::json_member(o, "center", w), w / "center", kMaxDistance, "m");
+  q.axes = vector3(io::json_member(o, "axes", w), w / "axes", kMaxObjectSize, "m");
   if (q.axes.minCoeff() <= 0) (w / "axes").fail("expected semi-axes > 0");
   const auto e = io::json_numbers<2>(io::json_member(o, "epsilon", w), w / "epsilon");
   if (e[0] <= 0 || e[1] <= 0) (w / "epsilon").fail("expected exponents > 0");
   q.epsilon = {e[0], e[1]};
   // A full-rotation fit writes its angle-axis; an upright one only its yaw.
   if (const json* r = io::json_optional(o, "rotation"))
-    q.rotation = vector3(*r, w / "rotation");
+    q.rotation = vector3(*r, w / "rotation", 100, "rad");  // an angle-axis: |r| <= pi, or wrapped
   else
     q.rotation = {0, 0, io::json_number(io::json_member(o, "yaw", w), w / "yaw")};
   m.fit.box = box(io::json_member(o, "box", w), w / "box");

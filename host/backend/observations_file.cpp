@@ -5,6 +5,7 @@
 
 #include "host/backend/json_matrix.h"
 #include "host/core/classes.h"
+#include "host/core/limits.h"
 #include "host/io/json_fields.h"
 
 namespace odam::backend {
@@ -37,8 +38,8 @@ uint32_t object_class(const json& o, const JsonWhere& w) {
 
 mapping::TrackEstimate average_of(const json& init, const JsonWhere& w) {
   mapping::TrackEstimate e;
-  e.t_wo = io::json_numbers<3>(io::json_member(init, "center", w), w / "center");
-  e.dims = io::json_numbers<3>(io::json_member(init, "size", w), w / "size");
+  e.t_wo = io::json_bounded<3>(io::json_member(init, "center", w), w / "center", kMaxDistance, "m");
+  e.dims = io::json_bounded<3>(io::json_member(init, "size", w), w / "size", kMaxObjectSize, "m");
   for (const double s : e.dims)
     if (!(s > 0)) (w / "size").fail("expected sizes > 0");
   e.yaw_wo = io::json_number(io::json_member(init, "yaw", w), w / "yaw");
@@ -52,7 +53,8 @@ View view_of(const json& obs, size_t index, const JsonWhere& w) {
     (w / "T_wc").fail("expected a last row of 0 0 0 1");
   if (!(v.t_wc.block<3, 3>(0, 0).transpose() * v.t_wc.block<3, 3>(0, 0)).isIdentity(1e-4))
     (w / "T_wc").fail("expected a rotation in the upper-left 3x3");
-  v.box = io::json_numbers<4>(io::json_member(obs, "box", w), w / "box");
+  if (v.t_wc.block<3, 1>(0, 3).norm() > kMaxDistance) (w / "T_wc").fail("expected a camera within 1e5 m of the origin");
+  v.box = io::json_bounded<4>(io::json_member(obs, "box", w), w / "box", kMaxPixelCoordinate, "px");
   if (v.box[2] < v.box[0] || v.box[3] < v.box[1]) (w / "box").fail("expected x1 <= x2 and y1 <= y2");
   const json* frame = io::json_optional(obs, "frame");
   const int64_t f = frame ? io::json_integer(*frame, w / "frame") : int64_t(index);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "host/core/limits.h"
 #include "host/io/atomic_file.h"
 #include "host/io/json_fields.h"
 #include "runtime/error.h"
@@ -24,8 +25,8 @@ const json& objects_of(const json& root, const Where& file) {
 Box3D box(const json& obj, const Where& w) {
   if (!obj.is_object()) w.fail("expected an object");
   Box3D b;
-  b.center = io::json_numbers<3>(io::json_member(obj, "center", w), w / "center");
-  b.size = io::json_numbers<3>(io::json_member(obj, "size", w), w / "size");
+  b.center = io::json_bounded<3>(io::json_member(obj, "center", w), w / "center", kMaxDistance, "m");
+  b.size = io::json_bounded<3>(io::json_member(obj, "size", w), w / "size", kMaxObjectSize, "m");
   for (const double s : b.size)
     if (s < 0) (w / "size").fail("expected sizes >= 0");
   b.yaw = io::json_number(io::json_member(obj, "yaw", w), w / "yaw");

@@ -9,6 +9,7 @@
 #include "host/core/classes.h"
 #include "host/core/detection.h"
 #include "host/core/error.h"
+#include "host/core/limits.h"
 #include "host/io/atomic_file.h"
 #include "host/io/json_fields.h"
 
@@ -68,7 +69,7 @@ Detection read_detection(const json& d, uint32_t query, const JsonWhere& w, Read
   det.class_id = class_of(d, w);
   det.score = json_number(json_member(d, "score", w), w / "score");
   if (det.score < 0 || det.score > 1) (w / "score").fail("expected a number in [0, 1]");
-  det.box = json_numbers<4>(json_member(d, "box", w), w / "box");
+  det.box = json_bounded<4>(json_member(d, "box", w), w / "box", kMaxPixelCoordinate, "px");
   if (det.box[2] < det.box[0] || det.box[3] < det.box[1]) (w / "box").fail("expected x1 <= x2 and y1 <= y2");
 
   const json* center = json_optional(d, "center");
@@ -78,8 +79,8 @@ Detection read_detection(const json& d, uint32_t query, const JsonWhere& w, Read
   if (given != 0 && given != 3) w.fail("expected \"center\", \"size\" and \"yaw\" together or none of them");
   same_as_before(r.has_3d, given == 3, "center/size/yaw", w);
   if (given == 3) {
-    det.center = json_numbers<3>(*center, w / "center");
-    det.size = json_numbers<3>(*size, w / "size");
+    det.center = json_bounded<3>(*center, w / "center", kMaxDistance, "m");
+    det.size = json_bounded<3>(*size, w / "size", kMaxObjectSize, "m");
     if (std::any_of(det.size.begin(), det.size.end(), [](double s) { return s < 0; }))
       (w / "size").fail("expected sizes >= 0");
     det.yaw = json_number(*yaw, w / "yaw");

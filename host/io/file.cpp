@@ -19,4 +19,11 @@ std::vector<std::uint8_t> read_file(const std::filesystem::path& path) {
   return bytes;
 }
 
+void create_folder(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec || !std::filesystem::is_directory(path))
+    throw Error(path.string() + ": cannot create the folder" + (ec ? ": " + ec.message() : ""));
+}
+
 }  // namespace odam::io

@@ -54,6 +54,11 @@ nlohmann::ordered_json parse_ordered_json(std::string_view text, const std::stri
 }
 
 json parse_json_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxJsonBytes)
+    throw Error(path.string() + ": " + std::to_string(size >> 20) + " MiB, more than the limit of " +
+                std::to_string(kMaxJsonBytes >> 20) + " MiB for a JSON input (parsed, it would take ten times that)");
   const auto bytes = read_file(path);
   return parse_json({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, path.string());
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,6 +16,8 @@ namespace odam::io {
 // Deep enough for every file odam reads; bounded because nlohmann's dump() and a reader's own
 // walk recurse once per level, so a hostile file 100,000 levels deep would overflow the stack.
 inline constexpr int kMaxJsonDepth = 100;
+// The largest JSON file read: the longest ScanNet scene's detections take about 30 MB.
+inline constexpr std::uintmax_t kMaxJsonBytes = std::uintmax_t(256) << 20;
 
 // `text` parsed, after checking that its arrays and objects nest at most kMaxJsonDepth deep;
 // "<what>: not valid JSON: <why>" or "<what>: JSON nests deeper than 100 levels" otherwise
@@ -56,6 +59,20 @@ std::array<double, N> json_numbers(const nlohmann::json& v, const JsonWhere& w) 
     out[i] = v[i].get<double>();
     if (!std::isfinite(out[i])) w.fail("expected " + std::to_string(N) + " finite numbers");
   }
+  return out;
+}
+
+// json_numbers, each at most `bound` in magnitude (the ranges of core/limits.h), else the field's
+// "expected N numbers within +-bound unit".
+template <size_t N>
+std::array<double, N> json_bounded(const nlohmann::json& v, const JsonWhere& w, double bound, const char* unit) {
+  const std::array<double, N> out = json_numbers<N>(v, w);
+  for (const double x : out)
+    if (std::abs(x) > bound) {
+      char range[64];
+      std::snprintf(range, sizeof range, "within +-%g %s", bound, unit);
+      w.fail("expected " + std::to_string(N) + " numbers " + range + ", got " + v.dump());
+    }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "host/core/error.h"
+#include "host/core/limits.h"
 #include "host/io/axis_alignment.h"
 #include "host/io/image.h"
 #include "host/io/image_header.h"
@@ -120,6 +121,30 @@ io::RgbImage decode_sens_frame(const SensFile& sens, uint32_t index) {
 
 }  // namespace
 
+bool Sequence::usable_pose(const Eigen::Matrix4d& pose, const std::string& where) {
+  if (!pose.allFinite()) {
+    ++skipped_;
+    return false;
+  }
+  if (!is_rigid(pose))
+    throw Error(where +
+                ": not a rigid transform (expected a rotation, a translation and a last row 0 0 0 1, or inf/NaN for a "
+                "lost pose)");
+  if (pose.block<3, 1>(0, 3).norm() > kMaxDistance) {
+    if (skipped_far_++ == 0) first_far_pose_ = where;
+    return false;
+  }
+  return true;
+}
+
+void Sequence::check_any_frame(const fs::path& where) const {
+  if (frames_.empty())
+    throw Error(where.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
+                std::to_string(total_) + " poses hold inf or NaN" +
+                (skipped_far_ ? ", " + std::to_string(skipped_far_) + " lie farther than 1e5 m from the origin" : "") +
+                ")");
+}
+
 Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(dir) {
   if (options.stride == 0) throw Error("sequence: stride must be at least 1");
   if (const fs::path sens = sens_file_of(dir); !sens.empty()) {
@@ -140,21 +165,12 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
     if (!fs::is_regular_file(pose_file))
       throw Error(pose_file.string() + ": no such pose file (every color/<i> needs pose/<i>.txt)");
     const Eigen::Matrix4d pose = read_matrix_rows(pose_file);
-    if (!pose.allFinite()) {
-      ++skipped_;
-      continue;
-    }
-    if (!is_rigid(pose))
-      throw Error(pose_file.string() +
-                  ": not a rigid transform (expected a rotation, a translation and a "
-                  "last row 0 0 0 1, or inf/NaN for a lost pose)");
+    if (!usable_pose(pose, pose_file.string())) continue;
     const bool kept = valid++ % options.stride == 0;
     if (!kept || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
     frames_.push_back({id, axis_alignment_ * pose, path, stem});
   }
-  if (frames_.empty())
-    throw Error(dir.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
-                std::to_string(total_) + " poses hold inf or NaN)");
+  check_any_frame(dir);
   first_declared_ = read_image_header(frames_.front().color);
   const cv::Mat first = decode(frames_.front().color, cv::IMREAD_COLOR, "colour image");
   width_ = uint32_t(first.cols);
@@ -236,19 +252,12 @@ void Sequence::read_sens(const fs::path& file, const SequenceOptions& options) {
   size_t valid = 0;
   for (size_t i = 0; i < total_; ++i) {
     const Eigen::Matrix4d& pose = sens_->frames()[i].camera_to_world;
-    if (!pose.allFinite()) {
-      ++skipped_;
-      continue;
-    }
-    if (!is_rigid(pose))
-      throw Error(file.string() + ": frame " + std::to_string(i) + "'s camera_to_world is not a rigid transform");
+    if (!usable_pose(pose, file.string() + " frame " + std::to_string(i))) continue;
     const bool kept = valid++ % options.stride == 0;
     if (!kept || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
     frames_.push_back({uint32_t(i), axis_alignment_ * pose, file, std::to_string(i)});
   }
-  if (frames_.empty())
-    throw Error(file.string() + ": no frame with a finite pose (" + std::to_string(skipped_) + " of " +
-                std::to_string(total_) + " poses hold inf or NaN)");
+  check_any_frame(file);
   width_ = h.color_width;
   height_ = h.color_height;
   load_rgb(0);  // the first frame decodes, at the header's size

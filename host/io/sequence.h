@@ -4,7 +4,8 @@
 // axis alignment, and optional ground truth under gt/.
 //
 // Frame selection, in this order: the colour frames sorted by their integer id; frames whose
-// pose holds inf or NaN dropped (counted by skipped_invalid()); every stride-th of the rest
+// pose holds inf or NaN dropped (counted by skipped_invalid()), and those whose camera lies
+// farther than kMaxDistance (core/limits.h) from the origin (skipped_far()); every stride-th of the rest
 // kept, starting with the first; then at most max_frames of those.
 #include <Eigen/Core>
 #include <cstdint>
@@ -64,6 +65,9 @@ class Sequence {
   size_t size() const { return frames_.size(); }
   size_t total_frames() const { return total_; }       // colour frames found
   size_t skipped_invalid() const { return skipped_; }  // of those, with an inf/NaN pose
+  size_t skipped_far() const { return skipped_far_; }  // of those, beyond kMaxDistance
+  // The first far pose's file (or "<file.sens> frame k"), for the warning; "" when none.
+  const std::string& first_far_pose() const { return first_far_pose_; }
 
   // Frame k's colour image in RGB order, as detector::preprocess takes it. Throws Error
   // when it cannot be decoded or its size differs from the first frame's (checked in the
@@ -89,9 +93,15 @@ class Sequence {
   Eigen::Matrix4d axis_alignment_ = Eigen::Matrix4d::Identity();
   std::filesystem::path axis_alignment_file_;
   std::vector<SequenceFrame> frames_;
-  size_t total_ = 0, skipped_ = 0;
+  size_t total_ = 0, skipped_ = 0, skipped_far_ = 0;
+  std::string first_far_pose_;
   std::shared_ptr<const SensFile> sens_;  // the .sens the frames are in; null for the export layout
   void read_sens(const std::filesystem::path& file, const SequenceOptions& options);
+  // Whether a frame with this pose is used: false (and counted) for a lost or far pose; throws
+  // naming `where` when the pose is not rigid.
+  bool usable_pose(const Eigen::Matrix4d& pose, const std::string& where);
+  // Throws when every pose was lost or far.
+  void check_any_frame(const std::filesystem::path& where) const;
 };
 
 }  // namespace odam::io

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <functional>
 
 #include "host/core/error.h"
 #include "host/io/interrupt_cleanup.h"
@@ -12,18 +13,14 @@ namespace odam::pipeline {
 namespace fs = std::filesystem;
 namespace {
 
-bool is_output(std::string_view name) {
-  return std::find(std::begin(kRunOutputs), std::end(kRunOutputs), name) != std::end(kRunOutputs);
-}
-
 bool all_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-// What an interrupted or killed earlier odam left in DIR: "<output>.tmp.<pid>".
-bool stale_temporary(std::string_view name) {
+// What an interrupted or killed earlier odam left in DIR of `output`: "<output>.tmp.<pid>".
+bool stale_temporary(std::string_view name, const std::function<bool(std::string_view)>& output) {
   const auto tmp = name.rfind(".tmp.");
-  return tmp != std::string_view::npos && all_digits(name.substr(tmp + 5)) && is_output(name.substr(0, tmp));
+  return tmp != std::string_view::npos && all_digits(name.substr(tmp + 5)) && output(name.substr(0, tmp));
 }
 
 std::string utc_now() {
@@ -37,7 +34,8 @@ std::string utc_now() {
 
 }  // namespace
 
-OutputFolder::OutputFolder(fs::path dir) {
+OutputFolder::OutputFolder(fs::path dir, std::span<const std::string_view> outputs)
+    : outputs_(outputs.begin(), outputs.end()) {
   if (dir.empty()) throw Error("the output folder is an empty path, expected a folder to write into");
   dir_ = fs::absolute(dir).lexically_normal();
   if (!dir_.has_filename()) dir_ = dir_.parent_path();  // "out/"
@@ -74,7 +72,10 @@ void OutputFolder::commit() {
     for (const fs::directory_entry& e : fs::directory_iterator(dir_)) {
       const std::string name = e.path().filename().string();
       if (fs::exists(staging_ / name)) continue;
-      if (is_output(name) || stale_temporary(name))
+      const auto output = [&](std::string_view n) {
+        return std::find(outputs_.begin(), outputs_.end(), n) != outputs_.end();
+      };
+      if (output(name) || stale_temporary(name, output))
         if (fs::remove_all(e.path(), ec); ec) fail(e.path(), ec);
     }
     for (const fs::directory_entry& e : fs::directory_iterator(staging_)) {

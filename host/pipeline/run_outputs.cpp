@@ -3,6 +3,7 @@
 #include "host/backend/gltf_file.h"
 #include "host/backend/map_file.h"
 #include "host/backend/ply_file.h"
+#include "host/io/file.h"
 #include "host/io/image.h"
 #include "host/pipeline/drawing.h"
 #include "host/viewer/map_page.h"
@@ -21,7 +22,7 @@ std::vector<ObjectView> views(std::span<const backend::MappedObject> objects) {
 
 void write_map_files(const std::filesystem::path& dir, std::span<const backend::MappedObject> objects,
                      const nlohmann::ordered_json& meta) {
-  std::filesystem::create_directories(dir);
+  io::create_folder(dir);
   // The objects whose last fit the guard rails refused (host/backend/fit.h), by reason.
   nlohmann::ordered_json full = meta, rejected = nlohmann::ordered_json::object();
   for (const auto& o : objects)
@@ -43,10 +44,10 @@ void write_pictures(const std::filesystem::path& dir, const io::Sequence& sequen
   for (const auto& g : ground_truth) gt.push_back({g.box, g.class_id, 0});
   std::vector<Eigen::Vector3d> path;
   for (const auto& f : sequence.frames()) path.push_back(f.t_wc.block<3, 1>(0, 3));
-  std::filesystem::create_directories(dir);
+  io::create_folder(dir);
   io::write_image(dir / "topdown.png", draw_topdown({map, gt, path}));
   if (options.overlay_every > 0) {
-    std::filesystem::create_directories(dir / "overlays");
+    io::create_folder(dir / "overlays");
     for (size_t k = 0; k < sequence.size(); k += options.overlay_every) {
       io::RgbImage frame = sequence.load_rgb(k);
       draw_boxes(frame, map, sequence.k(), sequence.frames()[k].t_wc);

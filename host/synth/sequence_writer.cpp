@@ -13,6 +13,7 @@
 
 #include "host/core/error.h"
 #include "host/io/atomic_file.h"
+#include "host/io/file.h"
 #include "host/io/interrupt_cleanup.h"
 #include "host/synth/render.h"
 
@@ -72,11 +73,10 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
   std::filesystem::remove_all(tmp, ec);
   for (const char* sub : {"color", "pose", "intrinsic", "gt/instances"}) {
     if (!o.instances && std::string(sub) == "gt/instances") continue;
-    std::filesystem::create_directories(tmp / sub, ec);
-    if (ec) throw Error((tmp / sub).string() + ": cannot create the directory: " + ec.message());
+    io::create_folder(tmp / sub);
   }
   if (!gt_json.empty()) {
-    std::filesystem::create_directories(tmp / "gt");
+    io::create_folder(tmp / "gt");
     io::write_file_atomically(tmp / "gt" / "objects.json", gt_json);
   }
   Eigen::Matrix4d k = Eigen::Matrix4d::Identity();
@@ -87,11 +87,17 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
   std::atomic<int> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
-  std::mutex error_mutex;
+  std::mutex error_mutex, progress_mutex;
+  size_t written = 0;
+  if (o.on_frame) o.on_frame(0, poses.size());
   auto work = [&] {
     for (int i; !failed && (i = next++) < int(poses.size());) {
       try {
         write_frame(tmp, i, scene, poses[size_t(i)], o);
+        if (o.on_frame) {
+          std::lock_guard lock(progress_mutex);
+          o.on_frame(++written, poses.size());
+        }
       } catch (...) {
         std::lock_guard lock(error_mutex);
         if (!error) error = std::current_exception();

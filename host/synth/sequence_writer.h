@@ -6,6 +6,7 @@
 // on the scene and its pose, so the bytes do not depend on the number of threads.
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct SequenceOptions {
   int jpeg_quality = 90;
   bool instances = true;  // write gt/instances/
   int threads = 1;
+  // Called with 0 before the first frame and after each frame is written, one call at a time,
+  // with the frames written so far and the sequence's total (a progress line: a scene of 100,000
+  // frames takes hours).
+  std::function<void(size_t done, size_t total)> on_frame;
 };
 
 // Replaces `dir` (if it exists) by the sequence. `gt_json`, when not empty, is gt/objects.json.

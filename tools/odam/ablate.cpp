@@ -14,9 +14,11 @@
 #include "host/eval/map_boxes.h"
 #include "host/eval/table.h"
 #include "host/io/atomic_file.h"
+#include "host/io/file.h"
 #include "host/oracle/oracle.h"
 #include "host/pipeline/instance_labels.h"
 #include "host/pipeline/map_scores.h"
+#include "host/pipeline/output_folder.h"
 #include "host/pipeline/run_outputs.h"
 #include "host/pipeline/run_sequence.h"
 #include "tools/odam/run_models.h"
@@ -158,8 +160,12 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   for (const char* k : {"representation", "prior", "no-optimization", "anchor"})
     if (a.has(k))
       throw std::invalid_argument(std::string("--") + k + " is set by each ablation row, not on the command line");
-  const std::filesystem::path out = a.get("out");
   const std::vector<Variant> rows = selected_rows(a);  // refused before any model loads
+  // Written in full, then swapped in (commit below): a failed or interrupted ablation leaves DIR as
+  // it was. The sequence folders it writes replace those of the same name.
+  constexpr std::string_view kAblateOutputs[] = {"ablation.md", "ablation.json"};
+  pipeline::OutputFolder folder(a.get("out"), kAblateOutputs);
+  const std::filesystem::path& out = folder.staging();
 
   RunModels models(a);
   models.load_detector(a);
@@ -188,7 +194,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       detected.height = sequence.height();
       detected.has_3d = true;
       pipeline::label_instances(detected, oracle);
-      std::filesystem::create_directories(out / sequence.name());
+      io::create_folder(out / sequence.name());  // in the staging folder
       io::write_detections(out / sequence.name() / "detections.json", detected, {{"source", "odam ablate"}});
     }
     const CameraModel camera{sequence.k(), sequence.width(), sequence.height()};
@@ -251,6 +257,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
   io::write_file_atomically(out / "ablation.md", table);
   io::write_file_atomically(out / "ablation.json", j.dump(1) + "\n");
+  folder.commit();
   return validation_status(*models.device, "ablate");
 }
 

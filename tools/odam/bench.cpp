@@ -184,8 +184,7 @@ int cmd_bench(const std::vector<std::string>& argv) {
         "with the 3D IoU of both results. --losses: the mean IoU of every loss and prior on simulated scans.\n");
     return a.has("help") ? kExitOk : kExitBadInput;
   }
-  const int repeats = a.get_int("repeat", 5);
-  if (repeats < 1) throw std::invalid_argument("--repeat expects a positive integer");
+  const int repeats = a.get_int_in("repeat", 5, 1, kMaxRepeat);
   if (what == "associate") return bench_associate(a, repeats);
   if (what == "fit") return bench_fit(a, repeats);
   Eigen::setNbThreads(2);

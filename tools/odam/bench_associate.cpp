@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "host/associator/associator.h"
+#include "host/io/file.h"
 #include "host/mapping/decide.h"
 #include "runtime/device.h"
 #include "tools/odam/bench_timing.h"
@@ -51,7 +52,7 @@ int bench_associate(const Args& a, int repeats) {
   const std::string python = a.get("python", "/usr/bin/python3");
   const std::string script = default_bench_script();
   const auto tmp = std::filesystem::temp_directory_path() / ("odam_bench_associate_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(tmp);
+  io::create_folder(tmp);
   std::string weights = a.get("weights");
   std::string command = python + " " + script + " --repeat " + std::to_string(repeats);
   if (weights.empty())

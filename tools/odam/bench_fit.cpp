@@ -19,6 +19,7 @@
 #include "host/core/camera.h"
 #include "host/core/sampling.h"
 #include "host/io/assets.h"
+#include "host/io/file.h"
 #include "reference/scenes/backend.h"
 #include "tools/odam/bench_timing.h"
 #include "tools/odam/cli.h"
@@ -142,7 +143,7 @@ int bench_fit(const Args& a, int repeats) {
   // The Adam baseline on the same observations and the same 1000 surface angles.
   const std::string python = a.get("python", "/usr/bin/python3");
   const auto dir = std::filesystem::temp_directory_path() / ("odam_bench_fit_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  io::create_folder(dir);
   const SuperQuadric start = initial_shape(s.average, Representation::SuperQuadric);
   const std::vector<SurfaceAngle> angles = sample_surface(start.axes, start.epsilon, FitOptions{}.points);
   std::ofstream(dir / "bench.json") << bench_input(s, cam, angles, *prior.find(kChair), FitOptions{}, repeats).dump();

@@ -20,6 +20,9 @@ constexpr int kExitBadInput = 2;
 // The largest --short-side / --max-size: DETR's released input is 800 / 1333, and a side of
 // 100000 asked the device for 22.5 GB.
 constexpr int kMaxDetectorInputSide = 2048;
+// The largest --repeat of the timing verbs (bench, demo, profile): medians settle within tens of
+// runs, and a typo of 10^9 runs would print nothing for days.
+constexpr int kMaxRepeat = 1000;
 
 // --name value / --flag options and positional arguments, checked against what a verb knows.
 struct Args {

@@ -134,8 +134,7 @@ int cmd_demo(const std::vector<std::string>& argv) {
         kW, kH);
     return kExitOk;
   }
-  const int repeat = a.get_int("repeat", 3);
-  if (repeat < 1) throw std::invalid_argument("--repeat expects a positive integer");
+  const int repeat = a.get_int_in("repeat", 3, 1, kMaxRepeat);
   rt::DeviceOptions o;
   o.device = a.get("device");
   rt::Device dev(o);

@@ -9,6 +9,7 @@
 #include "host/backend/ply_file.h"
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
+#include "host/pipeline/progress.h"
 #include "tools/odam/cli.h"
 #include "tools/odam/fit_args.h"
 
@@ -47,6 +48,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
           ? backend::ScalePrior{}
           : backend::read_scale_prior(a.get("prior-file", io::asset_path("scale_prior.json").string()));
   std::vector<backend::MappedObject> map;
+  pipeline::Progress progress("odam fit", in.objects.size(), "objects");  // a large input fits for minutes
   for (const backend::ObjectObservations& obj : in.objects) {
     backend::MappedObject m;
     m.id = uint32_t(map.size());
@@ -55,7 +57,9 @@ int cmd_fit(const std::vector<std::string>& argv) {
     for (const backend::View& v : obj.views) m.frames.push_back(v.frame);
     std::sort(m.frames.begin(), m.frames.end());
     map.push_back(std::move(m));
+    progress.step();
   }
+  progress.finish();
   const nlohmann::ordered_json meta = {{"representation", backend::name(o.representation)},
                                        {"prior", backend::name(o.prior)},
                                        {"loss", backend::name(o.loss)},

@@ -61,7 +61,7 @@ int cmd_profile(const std::vector<std::string>& argv) {
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
   if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
   if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
-  const int repeat = int(a.get_positive("repeat", 3));
+  const int repeat = a.get_int_in("repeat", 3, 1, kMaxRepeat);
 
   io::read_image_header(a.get("image"));  // a huge declared size is refused before decoding
   const io::RgbImage image = io::load_rgb(a.get("image"));

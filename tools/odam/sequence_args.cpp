@@ -16,8 +16,12 @@ std::string describe(const io::Sequence& s) {
   std::string out = s.name() + ": " + std::to_string(s.size()) + " of " + std::to_string(s.total_frames()) +
                     " frames (" + std::to_string(s.skipped_invalid()) + " skipped: inf/NaN pose), " +
                     std::to_string(s.width()) + "x" + std::to_string(s.height()) + ", axis alignment ";
-  return out + (s.axis_alignment_file().empty() ? "identity (none given)"
-                                                : "from " + s.axis_alignment_file().filename().string());
+  out +=
+      s.axis_alignment_file().empty() ? "identity (none given)" : "from " + s.axis_alignment_file().filename().string();
+  if (s.skipped_far())
+    out += "; warning: skipped " + std::to_string(s.skipped_far()) +
+           " pose(s) farther than 1e5 m from the origin, the first " + s.first_far_pose();
+  return out;
 }
 
 }  // namespace odam::cli

@@ -2,25 +2,20 @@
 // sequence layout with exact ground truth.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "host/io/file.h"
+#include "host/pipeline/progress.h"
 #include "host/synth/camera.h"
 #include "host/synth/synth.h"
 #include "tools/odam/cli.h"
 
 namespace odam::cli {
 namespace {
-
-int in_range(const Args& a, const std::string& key, int fallback, int lo, int hi) {
-  const int v = a.get_int(key, fallback);
-  if (v < lo || v > hi)
-    throw std::invalid_argument("--" + key + " expects " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
-                                std::to_string(v));
-  return v;
-}
 
 uint64_t parse_seed(const std::string& s) {
   size_t used = 0;
@@ -85,27 +80,31 @@ int cmd_synth(const std::vector<std::string>& argv) {
   if (!a.has("out")) throw std::invalid_argument("--out DIR is required");
   if (a.has("gt") && !a.has("mesh"))
     throw std::invalid_argument("--gt is only for --mesh (generated scenes write their own)");
-  const int scenes = in_range(a, "scenes", 1, 1, 100000);
+  const int scenes = a.get_int_in("scenes", 1, 1, 100000);
   if (a.has("mesh") && scenes != 1) throw std::invalid_argument("--scenes must be 1 with --mesh");
 
   synth::SynthOptions o;
-  o.frames = in_range(a, "frames", 300, 1, 100000);
+  o.frames = a.get_int_in("frames", 300, 1, 100000);
   o.seed = parse_seed(a.get("seed", "0"));
   const auto [w, h] = parse_resolution(a.get("resolution", "320x240"));
   o.sequence.camera = synth::scannet_camera(w, h);
-  o.sequence.threads = in_range(a, "threads", int(std::max(1u, std::thread::hardware_concurrency())), 1, 256);
-  o.sequence.supersample = in_range(a, "supersample", 2, 1, 4);
-  o.sequence.jpeg_quality = in_range(a, "jpeg-quality", 90, 1, 100);
+  o.sequence.threads = a.get_int_in("threads", int(std::max(1u, std::thread::hardware_concurrency())), 1, 256);
+  o.sequence.supersample = a.get_int_in("supersample", 2, 1, 4);
+  o.sequence.jpeg_quality = a.get_int_in("jpeg-quality", 90, 1, 100);
   const std::string colour = a.get("color", "jpg");
   if (colour != "jpg" && colour != "png")
     throw std::invalid_argument("--color expects jpg or png, got '" + colour + "'");
   o.sequence.png_colour = colour == "png";
 
+  std::optional<pipeline::Progress> progress;  // one per scene
+  o.sequence.on_frame = [&](size_t done, size_t total) {
+    if (done == 0) return void(progress.emplace("odam synth", total));
+    progress->step();
+    if (done == total) progress->finish();
+  };
+
   const std::filesystem::path out = a.get("out");
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out))
-    throw std::invalid_argument(out.string() + ": cannot create the output directory");
+  io::create_folder(out);
 
   const auto t0 = std::chrono::steady_clock::now();
   long frames = 0;

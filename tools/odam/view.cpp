@@ -7,6 +7,7 @@
 
 #include "host/backend/map_reader.h"
 #include "host/eval/files.h"
+#include "host/io/file.h"
 #include "host/viewer/map_page.h"
 #include "tools/odam/cli.h"
 #include "tools/odam/sequence_args.h"
@@ -52,7 +53,7 @@ int cmd_view(const std::vector<std::string>& argv) {
   input.meta = map.meta;
   input.objects = map.objects;
   input.ground_truth = gt;
-  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  if (out.has_parent_path()) io::create_folder(out.parent_path());
   viewer::write_map_page(out, std::move(input), sequence ? &*sequence : nullptr, map_path.parent_path() / "overlays");
   std::printf("%s: %zu objects, %zu ground-truth boxes, %zu frames -> %s\n", title.c_str(), map.objects.size(),
               gt.size(), sequence ? sequence->size() : size_t(0), out.c_str());

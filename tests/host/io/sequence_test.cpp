@@ -87,6 +87,29 @@ TEST_F(SequenceReader, SkipsInfAndNanPosesThenStrideThenMaxFrames) {
   EXPECT_EQ(picked.skipped_invalid(), 2u);
 }
 
+// A camera 1e12 m away once reached the back-end; beyond 1e5 m (core/limits.h) a pose is dropped
+// like a lost one, and named for the warning.
+TEST_F(SequenceReader, SkipsPosesFartherThanTheLimitAndNamesTheFirst) {
+  const auto s = make("seq", {"0", "1", "2", "3"});
+  s.pose("1", pose_at(0.3, {1e12, 0, 0}));
+  s.pose("3", pose_at(0, {0, 0, -100001}));
+  s.pose("2", pose_at(0, {0, 99999, 0}));  // within the limit
+  const Sequence seq(s.dir());
+  ASSERT_EQ(seq.size(), 2u);
+  EXPECT_EQ(seq.frames()[1].id, 2u);
+  EXPECT_EQ(seq.skipped_far(), 2u);
+  EXPECT_EQ(seq.skipped_invalid(), 0u);
+  EXPECT_EQ(seq.first_far_pose(), (s.dir() / "pose" / "1.txt").string());
+
+  const auto far = make("far", {"0"});
+  far.pose("0", pose_at(0, {0, 2e5, 0}));
+  EXPECT_NE(
+      error_of([&] {
+        Sequence{far.dir()};
+      }).find("no frame with a finite pose (0 of 1 poses hold inf or NaN, 1 lie farther than 1e5 m from the origin)"),
+      std::string::npos);
+}
+
 TEST_F(SequenceReader, WorldIsAxisAlignmentTimesPose) {
   // A: a quarter turn about z, then (10, 0, 0). Pose: at (1, 2, 3), turned by 0.3 about z.
   // World camera position: Rz(90) (1, 2, 3) + (10, 0, 0) = (-2 + 10, 1, 3); heading 0.3 + pi/2.

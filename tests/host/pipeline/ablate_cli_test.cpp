@@ -82,6 +82,28 @@ TEST_F(AblateCli, RowsPicksRowsInTableOrder) {
   EXPECT_NE(err.find("--rows: unknown row 'bogus'"), std::string::npos) << err;
 }
 
+// The ablation is staged like odam run's outputs: one that fails on its second sequence leaves the
+// earlier table and the first sequence's folder as they were, and no staging folder.
+TEST_F(AblateCli, AFailedAblationLeavesTheEarlierOne) {
+  const char* det = std::getenv("ODAM_DETECTOR_FIXTURES");
+  ASSERT_TRUE(det) << "ODAM_DETECTOR_FIXTURES is not set (ctest sets them)";
+  ASSERT_EQ(odam("synth --out " + dir().string() + " --frames 4 --seed 8 --threads 1"), 0) << err;
+  const auto seq = dir() / "synth8_0000", broken = dir() / "broken";
+  std::filesystem::copy(seq, broken, std::filesystem::copy_options::recursive);
+  std::filesystem::remove(broken / "gt" / "objects.json");
+  const auto abl = dir() / "abl";
+  const std::string common = "ablate " + seq.string() + " --detector " + std::string(det) +
+                             "/tiny/detector.pth --short-side 96 --max-size 128 --rows no-opt --out " + abl.string();
+  ASSERT_EQ(odam(common), 0) << err;
+  const std::string table = read("abl/ablation.md"), map = read("abl/synth8_0000/no-opt/map.json");
+  EXPECT_EQ(odam(common + " " + broken.string()), 2) << err;
+  EXPECT_NE(err.find((broken / "gt" / "objects.json").string()), std::string::npos) << err;
+  EXPECT_EQ(read("abl/ablation.md"), table);
+  EXPECT_EQ(read("abl/synth8_0000/no-opt/map.json"), map);
+  for (const auto& e : std::filesystem::directory_iterator(dir()))
+    EXPECT_EQ(e.path().filename().string().find(".odam-run."), std::string::npos) << e.path();
+}
+
 TEST_F(AblateCli, RowSettingsAreNotOptions) {
   EXPECT_EQ(odam("ablate x --out y --prior none"), 2);  // --association is allowed: it picks the rows' association
   EXPECT_NE(err.find("--prior is set by each ablation row"), std::string::npos) << err;

@@ -26,6 +26,7 @@ class RunOutputs : public test::CliTest {
     // The sample's first 8 frames, with detections made from its ground truth.
     const fs::path sample = fs::path(ODAM_SOURCE_DIR) / "assets/sample/synth1000_0000";
     seq = dir() / "seq";
+    dets = dir() / "dets.json";
     for (const char* sub : {"color", "pose", "gt/instances"}) fs::create_directories(seq / sub);
     fs::copy(sample / "intrinsic", seq / "intrinsic", fs::copy_options::recursive);
     fs::copy_file(sample / "gt/objects.json", seq / "gt/objects.json");
@@ -58,7 +59,7 @@ class RunOutputs : public test::CliTest {
   }
   nlohmann::json meta(const fs::path& out) { return nlohmann::json::parse(std::ifstream(out / "map.json"))["meta"]; }
 
-  fs::path seq, dets = dir() / "dets.json";
+  fs::path seq, dets;  // in dir(), which SetUp makes: a member initialiser would see it empty
 };
 
 TEST_F(RunOutputs, SecondRunReplacesTheWholeSet) {
@@ -130,11 +131,15 @@ TEST_F(RunOutputs, UnusableOutFailsBeforeTheFirstFrame) {
   }
 }
 
-// A SIGTERM or SIGINT in the middle of a run removes its staging folder; the process still ends
-// by the signal.
-TEST_F(RunOutputs, InterruptRemovesTheTemporaries) {
+// A SIGTERM or SIGINT in the middle of a run removes its staging folder and leaves the previous
+// run's map.json as it was; the process still ends by the signal.
+TEST_F(RunOutputs, InterruptRemovesTheTemporariesAndKeepsThePreviousMap) {
   for (const int sig : {SIGTERM, SIGINT}) {
     const fs::path out = dir() / ("out" + std::to_string(sig));
+    ASSERT_EQ(odam(run_args(out, "--overlays 0")), 0) << err;
+    const std::string previous = read(fs::relative(out / "map.json", dir()).string());
+    ASSERT_NE(previous.find("\"objects\""), std::string::npos);
+    const std::vector<std::string> files = names(out);
     // The detector on lavapipe takes seconds per frame: the signal comes during the frames.
     const pid_t pid = spawn_odam({"run", seq.string(), "--out", out.string(), "--overlays", "0"});
     ASSERT_GT(pid, 0);
@@ -149,7 +154,8 @@ TEST_F(RunOutputs, InterruptRemovesTheTemporaries) {
     ASSERT_EQ(waitpid(pid, &status, 0), pid);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << status << " " << read("stderr");
     EXPECT_FALSE(fs::exists(staging));
-    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(read(fs::relative(out / "map.json", dir()).string()), previous);
+    EXPECT_EQ(names(out), files);
   }
 }
 

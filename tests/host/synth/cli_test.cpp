@@ -95,7 +95,7 @@ TEST_F(SynthCli, BadInputIsOneLineAndExitCodeTwo) {
   const std::string to = " --out " + (dir() / "out").string();
   const std::pair<std::string, std::string> cases[] = {
       {"synth --frames 3", "--out DIR is required"},
-      {"synth" + to + " --frames 0", "--frames expects 1..100000, got 0"},
+      {"synth" + to + " --frames 0", "--frames expects an integer from 1 to 100000, got 0"},
       {"synth" + to + " --resolution 320by240", "--resolution expects WIDTHxHEIGHT"},
       {"synth" + to + " --seed -3", "--seed expects a non-negative integer, got '-3'"},
       {"synth" + to + " --color gif", "--color expects jpg or png, got 'gif'"},
