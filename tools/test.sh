@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's second command (and CI's): install, build, and run the whole test suite with the
-# Khronos validation layer on. The output ends with ctest's summary.
+# Khronos validation layer on, then the sanitizer job. The output ends with ctest's summaries.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -12,5 +12,7 @@ bash tools/build.sh -DBUILD_TESTING=ON
 cmake -S . -B build -DBUILD_TESTING=OFF >/dev/null
 cmake --build build --target odam
 cmake -S . -B build -DBUILD_TESTING=ON >/dev/null
-cd build
-ctest --output-on-failure --parallel "$(nproc)" --timeout 600
+(cd build && ctest --output-on-failure --parallel "$(nproc)" --timeout 600)
+# The sanitizer job (docs/reliability.md): the readers', evaluation's, back-end's and CLI tests
+# again under ASan and UBSan.
+bash tools/test_sanitized.sh --ci

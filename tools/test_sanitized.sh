@@ -1,17 +1,35 @@
 #!/usr/bin/env bash
 # The sanitizer build (docs/reliability.md, "Sanitizer build"): odam and its tests built with ASan
-# and UBSan in ./build-asan, and the whole suite run with leak detection and the Khronos
-# validation layer on. Usage: tools/test_sanitized.sh [ctest args, e.g. -R Gemm]
+# and UBSan, run with leak detection and the Khronos validation layer on.
+#   tools/test_sanitized.sh [ctest args, e.g. -R Gemm]   the whole suite, in ./build-asan
+#                                                        (RelWithDebInfo: stacks with lines)
+#   tools/test_sanitized.sh --ci [ctest args]            CI's job, in ./build-asan-ci: -O1 without
+#       debug info, the tests of the readers (io), the evaluation, the back-end and every CLI test,
+#       plus the command-line and leak-probe checks; the Python mirrors' checks are left out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODAM_SANITIZE=address,undefined \
-  -DBUILD_TESTING=ON >/dev/null
-cmake --build build-asan --parallel "$(nproc)"
+ci=0
+if [ "${1:-}" = "--ci" ]; then
+  ci=1
+  shift
+fi
+if [ $ci = 1 ]; then
+  build=build-asan-ci
+  cmake -S . -B $build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+    -DODAM_SANITIZE=address,undefined -DODAM_HOST_TEST_DIRS="io;eval;backend" -DBUILD_TESTING=ON >/dev/null
+  cmake --build $build --parallel "$(nproc)" --target odam odam_host_tests odam_leak_probe
+  set -- -E '^python\.' "$@"
+else
+  build=build-asan
+  cmake -S . -B $build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODAM_SANITIZE=address,undefined \
+    -DODAM_HOST_TEST_DIRS="" -DBUILD_TESTING=ON >/dev/null
+  cmake --build $build --parallel "$(nproc)"
+fi
 # abort_on_error=0: a report ends the process with an exit code, which ctest shows as a failure.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ODAM_VALIDATION=1  # also for the python tests' odam runs; a test that sets it keeps its own
-cd build-asan
+cd $build
 ctest --output-on-failure --parallel "$(nproc)" --timeout 900 "$@"

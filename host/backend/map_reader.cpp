@@ -28,7 +28,7 @@ Box3D box(const json& v, const Where& w) {
   b.size = io::json_bounded<3>(io::json_member(v, "size", w), w / "size", kMaxObjectSize, "m");
   for (const double s : b.size)
     if (s < 0) (w / "size").fail("expected sizes >= 0");
-  b.yaw = io::json_number(io::json_member(v, "yaw", w), w / "yaw");
+  b.yaw = io::json_angle(io::json_member(v, "yaw", w), w / "yaw");
   return b;
 }
 
@@ -45,9 +45,9 @@ MappedObject object(const json& o, const Where& w) {
   q.epsilon = {e[0], e[1]};
   // A full-rotation fit writes its angle-axis; an upright one only its yaw.
   if (const json* r = io::json_optional(o, "rotation"))
-    q.rotation = vector3(*r, w / "rotation", 100, "rad");  // an angle-axis: |r| <= pi, or wrapped
+    q.rotation = vector3(*r, w / "rotation", kMaxAngle, "rad");
   else
-    q.rotation = {0, 0, io::json_number(io::json_member(o, "yaw", w), w / "yaw")};
+    q.rotation = {0, 0, io::json_angle(io::json_member(o, "yaw", w), w / "yaw")};
   m.fit.box = box(io::json_member(o, "box", w), w / "box");
   const json& frames = io::json_array(io::json_member(o, "observations", w), w / "observations");
   for (size_t k = 0; k < frames.size(); ++k) m.frames.push_back(index_value(frames[k], (w / "observations")[k]));

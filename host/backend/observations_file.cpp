@@ -42,7 +42,7 @@ mapping::TrackEstimate average_of(const json& init, const JsonWhere& w) {
   e.dims = io::json_bounded<3>(io::json_member(init, "size", w), w / "size", kMaxObjectSize, "m");
   for (const double s : e.dims)
     if (!(s > 0)) (w / "size").fail("expected sizes > 0");
-  e.yaw_wo = io::json_number(io::json_member(init, "yaw", w), w / "yaw");
+  e.yaw_wo = io::json_angle(io::json_member(init, "yaw", w), w / "yaw");
   return e;
 }
 

@@ -9,6 +9,8 @@ namespace odam {
 inline constexpr double kMaxDistance = 1e5;
 // Metres, for an object's extent: a building is smaller.
 inline constexpr double kMaxObjectSize = 1e3;
+// Radians, for a yaw or an angle-axis: reduced to one turn, 1e308 rad keeps none of its digits.
+inline constexpr double kMaxAngle = 1e3;
 // Pixels, for a box corner: a million times the widest image odam reads would still be absurd.
 inline constexpr double kMaxPixelCoordinate = 1e6;
 

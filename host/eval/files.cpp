@@ -29,7 +29,7 @@ Box3D box(const json& obj, const Where& w) {
   b.size = io::json_bounded<3>(io::json_member(obj, "size", w), w / "size", kMaxObjectSize, "m");
   for (const double s : b.size)
     if (s < 0) (w / "size").fail("expected sizes >= 0");
-  b.yaw = io::json_number(io::json_member(obj, "yaw", w), w / "yaw");
+  b.yaw = io::json_angle(io::json_member(obj, "yaw", w), w / "yaw");
   return b;
 }
 

@@ -83,7 +83,7 @@ Detection read_detection(const json& d, uint32_t query, const JsonWhere& w, Read
     det.size = json_bounded<3>(*size, w / "size", kMaxObjectSize, "m");
     if (std::any_of(det.size.begin(), det.size.end(), [](double s) { return s < 0; }))
       (w / "size").fail("expected sizes >= 0");
-    det.yaw = json_number(*yaw, w / "yaw");
+    det.yaw = json_angle(*yaw, w / "yaw");
     det.depth = det.center[2];
   }
 

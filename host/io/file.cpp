@@ -19,6 +19,15 @@ std::vector<std::uint8_t> read_file(const std::filesystem::path& path) {
   return bytes;
 }
 
+void check_output_file(const std::filesystem::path& path) {
+  if (path.empty()) throw Error("an output file is an empty path, expected a file name");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path.string() + ": is a folder, expected a file name");
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+  if (!std::filesystem::is_directory(folder, ec))
+    throw Error(path.string() + ": its folder " + folder.string() + " does not exist");
+}
+
 void create_folder(const std::filesystem::path& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);

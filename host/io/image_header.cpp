@@ -1,6 +1,8 @@
 #include "host/io/image_header.h"
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "host/core/error.h"
@@ -27,6 +29,15 @@ class HeaderReader {
   void skip(std::uint32_t n) {
     in_.seekg(n, std::ios::cur);
     if (!in_) fail("the file ends inside its header (truncated image?)");
+  }
+  // Whether the file's last `n` bytes hold `marker`.
+  bool ends_with_marker(std::string_view marker, std::streamoff n) {
+    in_.clear();
+    in_.seekg(0, std::ios::end);
+    const std::streamoff size = in_.tellg();
+    in_.seekg(std::max<std::streamoff>(0, size - n));
+    const std::string tail((std::istreambuf_iterator<char>(in_)), std::istreambuf_iterator<char>());
+    return tail.find(marker) != std::string::npos;
   }
   [[noreturn]] void fail(const std::string& why) const { throw Error(path_.string() + ": " + why); }
 
@@ -75,7 +86,8 @@ ImageSize read_image_header(const std::filesystem::path& path) {
   HeaderReader r(path);
   const std::uint32_t first = r.big_endian(2);
   ImageSize s;
-  if (first == 0x8950 && r.big_endian(2) == 0x4E47)  // "\x89PNG"
+  const bool png = first == 0x8950 && r.big_endian(2) == 0x4E47;  // "\x89PNG"
+  if (png)
     s = png_size(r);
   else if (first == 0xFFD8)
     s = jpeg_size(r);
@@ -86,6 +98,12 @@ ImageSize read_image_header(const std::filesystem::path& path) {
   if (std::uint64_t{s.width} * s.height > kMaxImagePixels)
     r.fail("the header declares " + size + " pixels, more than the limit of " +
            std::to_string(kMaxImagePixels / 1'000'000) + " megapixels");
+  // A cut-short file would decode with its missing rows grey, and a libjpeg warning on stderr. A
+  // few writers pad after the end marker, hence the search in the last bytes.
+  constexpr std::streamoff kTail = 64;
+  if (png && !r.ends_with_marker("IEND", kTail)) r.fail("the file ends before its IEND chunk (truncated PNG?)");
+  if (!png && !r.ends_with_marker("\xFF\xD9", kTail))
+    r.fail("the file ends before its end-of-image marker (truncated JPEG?)");
   return s;
 }
 

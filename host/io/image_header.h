@@ -17,7 +17,7 @@ struct ImageSize {
 
 // The size in the header of a PNG (IHDR) or JPEG (its SOF marker). Throws Error naming the
 // file when it is missing, neither a PNG nor a JPEG, cut short before the size, declares a zero
-// size, or declares more than kMaxImagePixels.
+// size, declares more than kMaxImagePixels, or ends before its end marker (PNG IEND, JPEG EOI).
 ImageSize read_image_header(const std::filesystem::path& path);
 
 }  // namespace odam::io

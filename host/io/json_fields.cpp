@@ -1,6 +1,7 @@
 #include "host/io/json_fields.h"
 
 #include "host/core/error.h"
+#include "host/core/limits.h"
 #include "host/io/file.h"
 
 namespace odam::io {
@@ -100,6 +101,12 @@ double json_number(const json& v, const JsonWhere& w) {
   const double d = v.get<double>();
   if (!std::isfinite(d)) w.fail("expected a finite number");
   return d;
+}
+
+double json_angle(const json& v, const JsonWhere& w) {
+  const double a = json_number(v, w);
+  if (std::abs(a) > kMaxAngle) w.fail("expected an angle within +-1000 rad, got " + v.dump());
+  return a;
 }
 
 std::int64_t json_integer(const json& v, const JsonWhere& w) {

@@ -46,6 +46,7 @@ const nlohmann::json& json_member(const nlohmann::json& v, const std::string& ke
 const nlohmann::json* json_optional(const nlohmann::json& v, const std::string& key);
 
 double json_number(const nlohmann::json& v, const JsonWhere& w);  // finite
+double json_angle(const nlohmann::json& v, const JsonWhere& w);   // finite, within +-kMaxAngle rad
 std::int64_t json_integer(const nlohmann::json& v, const JsonWhere& w);
 std::string json_text(const nlohmann::json& v, const JsonWhere& w);
 

@@ -3,8 +3,10 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "host/core/classes.h"
+#include "host/core/limits.h"
 #include "host/io/cad_box.h"
 #include "host/io/json_fields.h"
 #include "runtime/error.h"
@@ -88,6 +90,13 @@ Scan2CadScene read_scan2cad(const std::filesystem::path& annotations, const std:
       model_to_world.block<3, 1>(0, 3) += model_to_world.block<3, 3>(0, 0) * Eigen::Vector3d(c[0], c[1], c[2]);
     }
     const CadBox placed = upright_box(model_to_world, bbox);
+    const auto beyond = [](const std::array<double, 3>& v, double bound) {
+      return !std::all_of(v.begin(), v.end(), [&](double x) { return std::abs(x) <= bound; });
+    };
+    if (beyond(placed.box.center, kMaxDistance) || beyond(placed.box.size, kMaxObjectSize))
+      w.fail(
+          "its box lands beyond 1e5 m from the origin or is larger than 1e3 m (the scan's or the model's trs is "
+          "absurd)");
     Scan2CadBox b;
     b.class_id = class_id;
     b.box = placed.box;

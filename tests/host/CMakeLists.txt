@@ -1,5 +1,18 @@
 # Tests of host/ (one executable; every test runs with the validation layer).
-file(GLOB_RECURSE host_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# ODAM_HOST_TEST_DIRS picks folders of tests/host (every *_cli_test.cpp is kept): the CI sanitizer
+# job builds the readers', evaluation's and back-end's tests and the CLI tests only
+# (tools/test_sanitized.sh --ci), as the whole suite under ASan takes a 45-minute build.
+set(ODAM_HOST_TEST_DIRS "" CACHE STRING "Folders of tests/host to build (e.g. io;eval;backend); empty for all")
+if(ODAM_HOST_TEST_DIRS)
+  file(GLOB_RECURSE host_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_cli_test.cpp)
+  foreach(folder ${ODAM_HOST_TEST_DIRS})
+    file(GLOB_RECURSE picked CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+    list(APPEND host_tests ${picked})
+  endforeach()
+  list(REMOVE_DUPLICATES host_tests)
+else()
+  file(GLOB_RECURSE host_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+endif()
 if(host_tests)
   add_executable(odam_host_tests ${host_tests} ${PROJECT_SOURCE_DIR}/tests/support/vulkan_test.cpp)
   target_link_libraries(odam_host_tests PRIVATE odam_host odam_reference odam_reference_scenes GTest::gtest GTest::gtest_main)

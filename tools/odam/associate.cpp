@@ -7,6 +7,7 @@
 #include "host/associator/problem.h"
 #include "host/detector/output_files.h"
 #include "host/io/checkpoint.h"
+#include "host/io/file.h"
 #include "host/io/json_file.h"
 #include "host/mapping/decide.h"
 #include "runtime/device.h"
@@ -31,6 +32,7 @@ int cmd_associate(const std::vector<std::string>& argv) {
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
   for (const char* k : {"weights", "input", "raw"})
     if (!a.has(k)) throw std::invalid_argument(std::string("--") + k + " is required");
+  io::check_output_file(a.get("raw"));
 
   const associator::AssociatorConfig config =
       a.has("config") ? associator::read_config(a.get("config")) : associator::AssociatorConfig{};

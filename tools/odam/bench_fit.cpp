@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -19,6 +18,7 @@
 #include "host/core/camera.h"
 #include "host/core/sampling.h"
 #include "host/io/assets.h"
+#include "host/io/atomic_file.h"
 #include "host/io/file.h"
 #include "reference/scenes/backend.h"
 #include "tools/odam/bench_timing.h"
@@ -146,7 +146,8 @@ int bench_fit(const Args& a, int repeats) {
   io::create_folder(dir);
   const SuperQuadric start = initial_shape(s.average, Representation::SuperQuadric);
   const std::vector<SurfaceAngle> angles = sample_surface(start.axes, start.epsilon, FitOptions{}.points);
-  std::ofstream(dir / "bench.json") << bench_input(s, cam, angles, *prior.find(kChair), FitOptions{}, repeats).dump();
+  io::write_file_atomically(dir / "bench.json",
+                            bench_input(s, cam, angles, *prior.find(kChair), FitOptions{}, repeats).dump());
   std::string report;
   const nlohmann::json adam = run_adam(python + " " + adam_script() + " " + (dir / "bench.json").string(), report);
   std::filesystem::remove_all(dir);

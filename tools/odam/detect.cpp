@@ -9,6 +9,7 @@
 #include "host/detector/output_files.h"
 #include "host/detector/preprocess.h"
 #include "host/io/checkpoint.h"
+#include "host/io/file.h"
 #include "host/io/image.h"
 #include "host/io/image_header.h"
 #include "host/io/intrinsics.h"
@@ -41,6 +42,8 @@ int cmd_detect(const std::vector<std::string>& argv) {
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
   if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
   if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
+  for (const char* k : {"json", "raw"})
+    if (a.has(k)) io::check_output_file(a.get(k));
   io::read_image_header(a.get("image"));  // a huge declared size is refused before decoding
   const io::RgbImage image = io::load_rgb(a.get("image"));
   const Eigen::Matrix3d k = a.has("intrinsics") ? io::read_intrinsics(a.get("intrinsics"))

@@ -9,6 +9,7 @@
 #include "host/backend/ply_file.h"
 #include "host/backend/scale_prior.h"
 #include "host/io/assets.h"
+#include "host/io/file.h"
 #include "host/pipeline/progress.h"
 #include "tools/odam/cli.h"
 #include "tools/odam/fit_args.h"
@@ -41,6 +42,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
   o.iterations = a.get_int_in("iterations", o.iterations, 1, 10000);
   o.points = a.get_int_in("points", o.points, 4, 100000);
   o.full_rotation = a.has("full-rotation");
+  if (a.has("ply")) io::check_output_file(a.get("ply"));
 
   const backend::FitInput in = backend::read_fit_input(a.get("input"));
   const backend::ScalePrior prior =

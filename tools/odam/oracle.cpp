@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "host/io/file.h"
 #include "tools/odam/cli.h"
 #include "tools/odam/sequence_args.h"
 
@@ -71,6 +72,7 @@ int cmd_oracle(const std::vector<std::string>& argv) {
   }
   if (a.positional.size() != 1) throw std::invalid_argument("expected one sequence directory SEQ (see --help)");
   if (!a.has("out")) throw std::invalid_argument("--out dets.json is required");
+  io::check_output_file(a.get("out"));
   const oracle::OracleOptions options = oracle_options(a);
   const io::Sequence sequence(a.positional.front(), sequence_options(a));
   std::printf("%s\n", describe(sequence).c_str());

@@ -12,6 +12,7 @@
 #include "host/detector/output_files.h"
 #include "host/detector/preprocess.h"
 #include "host/io/checkpoint.h"
+#include "host/io/file.h"
 #include "host/io/image.h"
 #include "host/io/image_header.h"
 #include "host/io/json_file.h"
@@ -62,6 +63,7 @@ int cmd_profile(const std::vector<std::string>& argv) {
   if (!a.has("weights")) throw std::invalid_argument("--weights W is required");
   if (!a.has("image")) throw std::invalid_argument("--image IMG is required");
   const int repeat = a.get_int_in("repeat", 3, 1, kMaxRepeat);
+  if (a.has("trace")) io::check_output_file(a.get("trace"));
 
   io::read_image_header(a.get("image"));  // a huge declared size is refused before decoding
   const io::RgbImage image = io::load_rgb(a.get("image"));

@@ -76,9 +76,9 @@ int cmd_run(const std::vector<std::string>& argv) {
   if (a.has("detections")) external = io::read_detections(a.get("detections"));
   pipeline::OutputFolder folder(out);  // written in full, then swapped in (commit below)
   const std::filesystem::path staged = folder.staging();
+  RunModels models(a);  // its settings and device, before anything is printed: a refusal is one line
   std::fprintf(stderr, "%s\n", describe(sequence).c_str());
 
-  RunModels models(a);
   pipeline::RunProfile profile;
   pipeline::RunProfile* prof = a.has("profile") ? &profile : nullptr;
   pipeline::DetectionSource source;

@@ -104,7 +104,17 @@ int cmd_synth(const std::vector<std::string>& argv) {
   };
 
   const std::filesystem::path out = a.get("out");
+  const bool made_out = !std::filesystem::exists(out);
   io::create_folder(out);
+  // A synth that fails (a broken --mesh, a full disk) leaves no empty --out behind; each finished
+  // scene stays, as it is whole.
+  struct RemoveIfEmpty {
+    std::filesystem::path dir;
+    ~RemoveIfEmpty() {
+      std::error_code ec;
+      if (!dir.empty() && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
+    }
+  } const cleanup{made_out ? out : std::filesystem::path()};
 
   const auto t0 = std::chrono::steady_clock::now();
   long frames = 0;

@@ -1,5 +1,5 @@
 // The size in a PNG's or JPEG's header against the size OpenCV wrote, and the refusals of what
-// is not one, is cut short, or declares more pixels than the limit (issue 26).
+// is not one, is cut short, or declares more pixels than the limit (issues 22 and 26).
 #include "host/io/image_header.h"
 
 #include <gtest/gtest.h>
@@ -51,7 +51,9 @@ TEST_F(ImageHeader, RefusesHugeTruncatedAndForeignFiles) {
             huge.string() + ": the header declares 100000x100000 pixels, more than the limit of 64 megapixels");
   const auto big = bytes("big.png", png_header(20000, 20000));
   EXPECT_NE(error(big).find("declares 20000x20000 pixels"), std::string::npos);
-  EXPECT_EQ(read_image_header(bytes("fine.png", png_header(8000, 8000))).width, 8000u);  // 64 M, the limit
+  test::Bytes fine = png_header(8000, 8000);  // 64 M, the limit
+  fine.insert(fine.end(), {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82});
+  EXPECT_EQ(read_image_header(bytes("fine.png", fine)).width, 8000u);
   const auto empty = bytes("empty.png", png_header(0, 10));
   EXPECT_EQ(error(empty), empty.string() + ": the header declares an empty 0x10 image");
 
@@ -64,6 +66,20 @@ TEST_F(ImageHeader, RefusesHugeTruncatedAndForeignFiles) {
   const auto cut_png = bytes("cut.png", test::Bytes(png.begin(), png.begin() + 18));
   EXPECT_EQ(error(cut_png), cut_png.string() + ": the file ends inside its header (truncated image?)");
   EXPECT_EQ(error(dir() / "none.png"), (dir() / "none.png").string() + ": no such image file");
+}
+
+// A frame cut short after its header once decoded with its missing rows grey; it is refused from
+// its missing end marker. Padding after the marker is accepted.
+TEST_F(ImageHeader, RefusesFilesCutBeforeTheirEndMarker) {
+  const auto error = [](const std::filesystem::path& p) { return test::error_of([&] { read_image_header(p); }); };
+  const test::Bytes jpeg = io::read_file(image("whole.jpg", 64, 64)), png = io::read_file(image("whole.png", 64, 64));
+  const auto cut = bytes("cut.jpg", test::Bytes(jpeg.begin(), jpeg.end() - 40));
+  EXPECT_EQ(error(cut), cut.string() + ": the file ends before its end-of-image marker (truncated JPEG?)");
+  const auto cut_png = bytes("cut.png", test::Bytes(png.begin(), png.end() - 12));
+  EXPECT_EQ(error(cut_png), cut_png.string() + ": the file ends before its IEND chunk (truncated PNG?)");
+  test::Bytes padded = jpeg;
+  padded.resize(padded.size() + 16, 0);
+  EXPECT_EQ(read_image_header(bytes("padded.jpg", padded)).width, 64u);
 }
 
 }  // namespace
