@@ -11,7 +11,7 @@ endif()
 option(ODAM_WERROR "Treat compiler warnings as errors" OFF)
 # Vulkan structs are written {VK_STRUCTURE_TYPE_...}: the rest is zero-initialised on purpose.
 # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC PR105651).
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-restrict)
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(ODAM_WERROR)
   add_compile_options(-Werror)
 endif()
