@@ -17,6 +17,19 @@ if(ODAM_WERROR)
 endif()
 # -DODAM_SANITIZE=address,undefined: the sanitizer build of the reliability checks (docs/reliability.md).
 set(ODAM_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (address, undefined), empty for none")
+# -DODAM_FUZZ=ON: the libFuzzer targets of tests/fuzz (tools/fuzz.sh), under ASan and UBSan. Every
+# library gets libFuzzer's coverage instrumentation; only the fuzz targets link its main().
+option(ODAM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(ODAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "-DODAM_FUZZ=ON needs clang, which has libFuzzer; this is ${CMAKE_CXX_COMPILER_ID}. "
+                        "Configure a fresh tree with -DCMAKE_CXX_COMPILER=clang++-14 (tools/fuzz.sh does)")
+  endif()
+  if(NOT ODAM_SANITIZE)
+    set(ODAM_SANITIZE address,undefined)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(ODAM_SANITIZE)
   add_compile_options(-fsanitize=${ODAM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${ODAM_SANITIZE})
@@ -35,6 +48,10 @@ add_subdirectory(runtime)
 add_subdirectory(host)
 add_subdirectory(reference)
 add_subdirectory(tools)
+
+if(ODAM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)
