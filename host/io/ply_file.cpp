@@ -215,6 +215,12 @@ PlyMesh read_ply(const std::filesystem::path& path) {
     }
   }
   if (!have_format) throw Error(bad + "no format line in the header");
+  // Every entry takes at least a byte per property, which bounds what a corrupt count may allocate.
+  for (const Element& e : elements)
+    if (!e.properties.empty() && e.count > (bytes.size() - pos) / e.properties.size())
+      throw Error(bad + "element '" + e.name + "' has " + std::to_string(e.count) + " entries of " +
+                  std::to_string(e.properties.size()) + " properties, but only " + std::to_string(bytes.size() - pos) +
+                  " bytes follow the header (truncated file?)");
 
   PlyMesh mesh;
   Reader reader(path, bytes, pos, binary);
@@ -284,9 +290,12 @@ PlyMesh read_ply(const std::filesystem::path& path) {
           idx.clear();
           for (double j = 0; j < c; ++j) {
             const double i = reader.value(p.type, where);
-            if (int(k) == list && (i < 0 || i >= double(mesh.positions.size())))
-              throw Error(bad + where + ": vertex index " + std::to_string(long(i)) + " out of range (" +
+            if (int(k) == list && !(i >= 0 && i < double(mesh.positions.size()))) {  // NaN included
+              char index[32];
+              std::snprintf(index, sizeof index, "%.17g", i);
+              throw Error(bad + where + ": vertex index " + index + " out of range (" +
                           std::to_string(mesh.positions.size()) + " vertices)");
+            }
             idx.push_back(uint32_t(i));
           }
           if (int(k) != list) continue;
@@ -295,8 +304,8 @@ PlyMesh read_ply(const std::filesystem::path& path) {
         }
       }
     } else {
-      // Any other element is skipped value by value.
-      for (size_t n = 0; n < e.count; ++n)
+      // Any other element is skipped value by value; one without properties holds nothing.
+      for (size_t n = 0; n < e.count && !e.properties.empty(); ++n)
         for (const Property& p : e.properties) {
           const std::string where = e.name + " " + std::to_string(n);
           const double c = p.list ? reader.value(p.count_type, where) : 1;

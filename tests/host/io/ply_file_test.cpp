@@ -2,13 +2,19 @@
 // header it writes for each.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <limits>
+
 #include "host/io/ply_file.h"
+#include "tests/host/io/builders.h"
 #include "tests/support/scratch_dir.h"
 
 namespace odam::io {
 namespace {
 
 using PlyFile = odam::test::ScratchDirTest;
+using test::error_of;
 
 PlyMesh square() {
   PlyMesh m;
@@ -43,6 +49,35 @@ TEST_F(PlyFile, ColoursAreWrittenAsBytesAndReadInZeroToOne) {
   ASSERT_EQ(back.colours.size(), 4u);
   EXPECT_FLOAT_EQ(back.colours[3].y(), 51 / 255.f);
   EXPECT_EQ(back.colours[1], Eigen::Vector3f(1, 1, 1));
+}
+
+// Found by fuzzing (tests/fuzz/regressions/ply): a count no file can hold is refused before
+// it is allocated, an element without properties is not looped over entry by entry, and a vertex
+// index that is NaN or far out of range is refused before it is converted to an integer.
+TEST_F(PlyFile, CorruptCountsAndIndicesAreRefused) {
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const auto big =
+      write("big.ply", "ply\nformat ascii 1.0\nelement vertex 64294967295\n" + xyz + "end_header\n0 0 0\n");
+  EXPECT_EQ(error_of([&] { read_ply(big); }), big.string() +
+                                                  ": element 'vertex' has 64294967295 entries of 3 properties, but "
+                                                  "only 6 bytes follow the header (truncated file?)");
+
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const PlyMesh m =
+      read_ply(write("empty.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz +
+                                      "element junk 1000000000000000000\n" + faces + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_EQ(m.triangles, (std::vector<std::array<uint32_t, 3>>{{0, 1, 2}}));
+
+  for (const double index : {std::numeric_limits<double>::quiet_NaN(), -1e300}) {
+    std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + xyz +
+                      "element face 1\nproperty list uchar double vertex_indices\nend_header\n";
+    bin += std::string(9 * sizeof(float), '\0') + '\3';
+    for (const double i : {0.0, 1.0, index}) bin.append(reinterpret_cast<const char*>(&i), sizeof i);
+    const auto path = write("index.ply", bin);
+    EXPECT_EQ(error_of([&] { read_ply(path); }), path.string() + ": face 0: vertex index " +
+                                                     (std::isnan(index) ? "nan" : "-1.0000000000000001e+300") +
+                                                     " out of range (3 vertices)");
+  }
 }
 
 }  // namespace
