@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   clang-format-14                     # the C++ style check (tools/format.sh)
+  clang-14 libclang-rt-14-dev         # the fuzz targets (tools/fuzz.sh): clang++-14, libFuzzer, ASan, UBSan
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools vulkan-tools
   libeigen3-dev nlohmann-json3-dev libgtest-dev
   libopencv-dev libceres-dev

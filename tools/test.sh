@@ -12,5 +12,7 @@ bash tools/build.sh -DBUILD_TESTING=ON
 cmake -S . -B build -DBUILD_TESTING=OFF >/dev/null
 cmake --build build --target odam
 cmake -S . -B build -DBUILD_TESTING=ON >/dev/null
+# The fuzz targets, briefly (about a minute; tools/fuzz.sh --runs N for a long run).
+bash tools/fuzz.sh
 cd build
 ctest --output-on-failure --parallel "$(nproc)" --timeout 600
