@@ -290,7 +290,8 @@ PlyMesh read_ply(const std::filesystem::path& path) {
           idx.clear();
           for (double j = 0; j < c; ++j) {
             const double i = reader.value(p.type, where);
-            if (int(k) == list && !(i >= 0 && i < double(mesh.positions.size()))) {  // NaN included
+            if (int(k) != list) continue;                          // another list, e.g. texture coordinates
+            if (!(i >= 0 && i < double(mesh.positions.size()))) {  // NaN included
               char index[32];
               std::snprintf(index, sizeof index, "%.17g", i);
               throw Error(bad + where + ": vertex index " + index + " out of range (" +

@@ -80,5 +80,16 @@ TEST_F(PlyFile, CorruptCountsAndIndicesAreRefused) {
   }
 }
 
+// Found by fuzzing (tests/fuzz/regressions/ply/face_list_beside_the_indices.ply): the values of a
+// face's other lists are skipped, not converted to vertex indices.
+TEST_F(PlyFile, AFacesOtherListsAreSkipped) {
+  const PlyMesh m = read_ply(write("uv.ply",
+                                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                   "property float z\nelement face 1\nproperty list uchar double texcoord\n"
+                                   "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                                   "3 3.3e151 -1 nan 3 0 1 2\n"));
+  EXPECT_EQ(m.triangles, (std::vector<std::array<uint32_t, 3>>{{0, 1, 2}}));
+}
+
 }  // namespace
 }  // namespace odam::io
