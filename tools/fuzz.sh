@@ -70,7 +70,7 @@ for t in "${targets[@]}"; do
   if [ "$status" -ne 0 ]; then
     failed+=("$t")
     echo "---- $t: finding (exit $status), from $log:" >&2
-    grep -E 'ERROR|SUMMARY|deadly signal|uncaught|terminate called|what\(\)|Test unit written|^ +#[0-9]+ ' "$log" |
+    grep -E 'ERROR|SUMMARY|runtime error|deadly signal|terminate called|what\(\)|Test unit written|^ +#[0-9]+ ' "$log" |
       head -n 40 >&2 || true
   fi
 done
