@@ -61,8 +61,11 @@ for t in "${targets[@]}"; do
   log=$work/logs/$t.log
   status=0
   "$bin" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$work/findings/$t/" ${dict:+-dict="tests/fuzz/dicts/$dict.dict"} "${dirs[@]}" >"$log" 2>&1 ||
-    status=$?
+    -artifact_prefix="$work/findings/$t/" ${dict:+-dict="tests/fuzz/dicts/$dict.dict"} "${dirs[@]}" >"$log" 2>&1 &
+  pid=$!
+  wait "$pid" || status=$?
+  # A target that fails leaves its scratch directory behind (tests/fuzz/harness.h removes it at exit).
+  rm -rf "/dev/shm/odam_fuzz_$pid" "${TMPDIR:-/tmp}/odam_fuzz_$pid"
   last=$(grep -E '^#[0-9]+' "$log" | tail -n 1 || true)
   printf '%-24s %12s %9s %7s %7s %7s\n' "$t" "$(final_stat "$log" number_of_executed_units)" \
     "$(final_stat "$log" average_exec_per_sec)" "$(status_field "$last" cov)" "$(status_field "$last" ft)" \
