@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's second command (and CI's): install, build, and run the whole test suite with the
-# Khronos validation layer on, then the sanitizer job. The output ends with ctest's summaries.
+# Khronos validation layer on, then the fuzz targets and the sanitizer job. The output ends with ctest's summary of the
+# sanitizer job.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -13,6 +14,8 @@ cmake -S . -B build -DBUILD_TESTING=OFF >/dev/null
 cmake --build build --target odam
 cmake -S . -B build -DBUILD_TESTING=ON >/dev/null
 (cd build && ctest --output-on-failure --parallel "$(nproc)" --timeout 600)
+# The fuzz targets, briefly (about a minute; tools/fuzz.sh --runs N for a long run).
+bash tools/fuzz.sh
 # The sanitizer job (docs/reliability.md): the readers', evaluation's, back-end's and CLI tests
 # again under ASan and UBSan.
 bash tools/test_sanitized.sh --ci
