@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's second command (and CI's): install, build, and run the whole test suite with the
-# Khronos validation layer on, then the fuzz targets and the sanitizer job. The output ends with ctest's summary of the
-# sanitizer job.
+# Khronos validation layer on, then the fuzz targets and the sanitizer job. The output ends with
+# the sanitizer job's ctest summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
