@@ -74,6 +74,14 @@ struct Element {
   std::vector<Property> properties;
 };
 
+// A little-endian binary value of type T at p (any alignment), as a double.
+template <class T>
+double load(const uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return double(v);
+}
+
 // Values come from either the ascii words or the binary bytes, one at a time.
 class Reader {
  public:
@@ -89,36 +97,12 @@ class Reader {
       switch (t) {
         case Type::Int8: return double(int8_t(p[0]));
         case Type::UInt8: return double(p[0]);
-        case Type::Int16: {
-          int16_t v;
-          std::memcpy(&v, p, 2);
-          return v;
-        }
-        case Type::UInt16: {
-          uint16_t v;
-          std::memcpy(&v, p, 2);
-          return v;
-        }
-        case Type::Int32: {
-          int32_t v;
-          std::memcpy(&v, p, 4);
-          return v;
-        }
-        case Type::UInt32: {
-          uint32_t v;
-          std::memcpy(&v, p, 4);
-          return v;
-        }
-        case Type::Float32: {
-          float v;
-          std::memcpy(&v, p, 4);
-          return v;
-        }
-        case Type::Float64: {
-          double v;
-          std::memcpy(&v, p, 8);
-          return v;
-        }
+        case Type::Int16: return load<int16_t>(p);
+        case Type::UInt16: return load<uint16_t>(p);
+        case Type::Int32: return load<int32_t>(p);
+        case Type::UInt32: return load<uint32_t>(p);
+        case Type::Float32: return load<float>(p);
+        case Type::Float64: return load<double>(p);
       }
       return 0;
     }

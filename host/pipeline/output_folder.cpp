@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <ctime>
-#include <functional>
 
 #include "host/core/error.h"
 #include "host/io/interrupt_cleanup.h"
@@ -17,10 +16,14 @@ bool all_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-// What an interrupted or killed earlier odam left in DIR of `output`: "<output>.tmp.<pid>".
-bool stale_temporary(std::string_view name, const std::function<bool(std::string_view)>& output) {
+bool is_output(std::string_view name, std::span<const std::string_view> outputs) {
+  return std::find(outputs.begin(), outputs.end(), name) != outputs.end();
+}
+
+// What an interrupted or killed earlier odam left in DIR of one of `outputs`: "<output>.tmp.<pid>".
+bool stale_temporary(std::string_view name, std::span<const std::string_view> outputs) {
   const auto tmp = name.rfind(".tmp.");
-  return tmp != std::string_view::npos && all_digits(name.substr(tmp + 5)) && output(name.substr(0, tmp));
+  return tmp != std::string_view::npos && all_digits(name.substr(tmp + 5)) && is_output(name.substr(0, tmp), outputs);
 }
 
 std::string utc_now() {
@@ -72,10 +75,7 @@ void OutputFolder::commit() {
     for (const fs::directory_entry& e : fs::directory_iterator(dir_)) {
       const std::string name = e.path().filename().string();
       if (fs::exists(staging_ / name)) continue;
-      const auto output = [&](std::string_view n) {
-        return std::find(outputs_.begin(), outputs_.end(), n) != outputs_.end();
-      };
-      if (output(name) || stale_temporary(name, output))
+      if (is_output(name, outputs_) || stale_temporary(name, outputs_))
         if (fs::remove_all(e.path(), ec); ec) fail(e.path(), ec);
     }
     for (const fs::directory_entry& e : fs::directory_iterator(staging_)) {
