@@ -100,6 +100,22 @@ std::vector<GroundTruth> read_ground_truth(const std::filesystem::path& path) {
   return out;
 }
 
+void write_ground_truth(const std::filesystem::path& path, const std::string& scene, std::span<const GroundTruth> gt) {
+  std::string text = "{\"scene\": " + json(scene).dump() + ", \"objects\": [";
+  bool first = true;
+  for (const GroundTruth& g : gt) {
+    if (g.class_id < 0 || g.class_id >= kNumClasses) continue;
+    const nlohmann::ordered_json o = {{"class", kClassNames[size_t(g.class_id)]},
+                                      {"class_id", g.class_id},
+                                      {"center", g.box.center},
+                                      {"size", g.box.size},
+                                      {"yaw", g.box.yaw}};
+    text += (first ? "\n  " : ",\n  ") + o.dump();
+    first = false;
+  }
+  io::write_file_atomically(path, text + "]}\n");
+}
+
 nlohmann::ordered_json results_json(std::span<const Evaluation> results) {
   nlohmann::ordered_json thresholds = nlohmann::ordered_json::object();
   for (const Evaluation& e : results) {

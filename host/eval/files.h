@@ -4,6 +4,7 @@
 // "GT.json: objects[3].size: expected 3 numbers".
 #include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,11 @@ std::vector<Prediction> read_predictions(const std::filesystem::path& path);
 
 // GT.json: {"objects": [{"class", "center", "size", "yaw", optional "scene"}]}.
 std::vector<GroundTruth> read_ground_truth(const std::filesystem::path& path);
+
+// GT.json for `scene`, one object per line: {"scene", "objects": [{"class", "class_id", "center",
+// "size", "yaw"}]}, written to a temporary name and renamed. Boxes of other classes than the 8
+// evaluation classes (class_id -1) are left out.
+void write_ground_truth(const std::filesystem::path& path, const std::string& scene, std::span<const GroundTruth> gt);
 
 // {"thresholds": {"0.25": {"classes": {"display": {"tp", "n_pred", "n_gt", "precision",
 // "recall", "f1"}, ...}, "average": {...}}, ...}}, classes in class-id order.

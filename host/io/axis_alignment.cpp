@@ -49,4 +49,16 @@ std::optional<Eigen::Matrix4d> read_axis_alignment(const std::filesystem::path& 
   return checked_rigid(read_matrix_rows(path), file);
 }
 
+std::filesystem::path find_axis_alignment(const std::filesystem::path& dir, const std::string& scene,
+                                          Eigen::Matrix4d& a) {
+  for (const std::filesystem::path& p : {dir / "axis_alignment.txt", dir / (scene + ".txt")}) {
+    if (!std::filesystem::is_regular_file(p)) continue;
+    if (const auto found = read_axis_alignment(p)) {
+      a = *found;
+      return p;
+    }
+  }
+  return {};
+}
+
 }  // namespace odam::io

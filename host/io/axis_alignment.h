@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace odam::io {
 
@@ -13,5 +14,11 @@ namespace odam::io {
 // nullopt: ScanNet's test scenes have none. Throws Error naming the file and line on
 // malformed numbers, a count other than 16, or a matrix that is not rigid.
 std::optional<Eigen::Matrix4d> read_axis_alignment(const std::filesystem::path& path);
+
+// A scene folder's alignment: DIR/axis_alignment.txt, else DIR/<scene>.txt (ScanNet's meta file)
+// with an axisAlignment line. Sets `a` and returns the file, or returns "" (and leaves `a`) when
+// neither gives one.
+std::filesystem::path find_axis_alignment(const std::filesystem::path& dir, const std::string& scene,
+                                          Eigen::Matrix4d& a);
 
 }  // namespace odam::io

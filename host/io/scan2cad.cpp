@@ -39,15 +39,6 @@ Trs read_trs(const json& parent, const JsonWhere& where) {
 
 Eigen::Matrix4d matrix(const Trs& t) { return trs_matrix(t.translation, t.rotation, t.scale); }
 
-const json& scene_entry(const json& root, const std::string& scene, const JsonWhere& top, size_t& index) {
-  json_array(root, top);
-  for (index = 0; index < root.size(); ++index) {
-    const JsonWhere w = top[index];
-    if (json_text(json_member(root[index], "id_scan", w), w / "id_scan") == scene) return root[index];
-  }
-  top.fail("no entry with \"id_scan\" '" + scene + "' (" + std::to_string(root.size()) + " entries)");
-}
-
 }  // namespace
 
 int class_of_synset(std::string_view synset) {
@@ -55,13 +46,26 @@ int class_of_synset(std::string_view synset) {
   return it == kSynsets.end() ? -1 : int(it - kSynsets.begin());
 }
 
+Scan2CadAnnotations::Scan2CadAnnotations(const std::filesystem::path& annotations)
+    : path_(annotations), root_(parse_json_file(annotations)) {
+  const JsonWhere top{path_.string(), ""};
+  json_array(root_, top);
+  for (size_t i = 0; i < root_.size(); ++i)
+    index_.emplace(json_text(json_member(root_[i], "id_scan", top[i]), top[i] / "id_scan"), i);
+}
+
 Scan2CadScene read_scan2cad(const std::filesystem::path& annotations, const std::string& scene,
                             const Scan2CadOptions& options) {
-  const JsonWhere top{annotations.string(), ""};
-  const json root = parse_json_file(annotations);
-  size_t index = 0;
-  const json& entry = scene_entry(root, scene, top, index);
-  const JsonWhere we = top[index];
+  return Scan2CadAnnotations(annotations).scene(scene, options);
+}
+
+Scan2CadScene Scan2CadAnnotations::scene(const std::string& scene, const Scan2CadOptions& options) const {
+  const JsonWhere top{path_.string(), ""};
+  const auto found = index_.find(scene);
+  if (found == index_.end())
+    top.fail("no entry with \"id_scan\" '" + scene + "' (" + std::to_string(root_.size()) + " entries)");
+  const json& entry = root_[found->second];
+  const JsonWhere we = top[found->second];
   const Trs scan = read_trs(entry, we);
   if (*std::min_element(scan.scale.begin(), scan.scale.end()) <= 0)
     (we / "trs" / "scale").fail("expected positive scales (the scan's trs is inverted)");

@@ -6,6 +6,8 @@
 // aligned world by ScanNet's axisAlignment.
 #include <Eigen/Core>
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,9 +40,24 @@ struct Scan2CadOptions {
   bool model_center = false;
 };
 
-// The entry with "id_scan" == scene. Throws Error naming the file and the key (e.g.
-// "full_annotations.json: [4].aligned_models[2].trs.rotation: expected 4 numbers") on malformed
-// entries, and when no entry has that scene.
+// full_annotations.json, parsed once for the scenes of a list (odam batch, gt-from-scan2cad --list).
+class Scan2CadAnnotations {
+ public:
+  // Throws Error naming the file when it is not a JSON array of entries with a text "id_scan".
+  explicit Scan2CadAnnotations(const std::filesystem::path& annotations);
+  bool has(const std::string& scene) const { return index_.count(scene) != 0; }
+  // The first entry with "id_scan" == scene. Throws Error naming the file and the key (e.g.
+  // "full_annotations.json: [4].aligned_models[2].trs.rotation: expected 4 numbers") on a
+  // malformed entry, and when no entry has that scene.
+  Scan2CadScene scene(const std::string& scene, const Scan2CadOptions& options = {}) const;
+
+ private:
+  std::filesystem::path path_;
+  nlohmann::json root_;
+  std::map<std::string, size_t> index_;  // id_scan -> its first entry
+};
+
+// One scene of a file: Scan2CadAnnotations(annotations).scene(scene, options).
 Scan2CadScene read_scan2cad(const std::filesystem::path& annotations, const std::string& scene,
                             const Scan2CadOptions& options = {});
 

@@ -54,18 +54,6 @@ std::map<uint32_t, fs::path> colour_frames(const fs::path& dir) {
   return frames;
 }
 
-// axis_alignment.txt, else <scene>.txt with an axisAlignment line; "" when neither gives one.
-fs::path alignment_file(const fs::path& dir, const std::string& scene, Eigen::Matrix4d& a) {
-  for (const fs::path& p : {dir / "axis_alignment.txt", dir / (scene + ".txt")}) {
-    if (!fs::is_regular_file(p)) continue;
-    if (const auto found = read_axis_alignment(p)) {
-      a = *found;
-      return p;
-    }
-  }
-  return {};
-}
-
 cv::Mat decode(const fs::path& path, int flags, const char* what) {
   if (!fs::is_regular_file(path)) throw Error(path.string() + ": no such " + std::string(what));
   read_image_header(path);  // refuses a huge declared size before OpenCV allocates it
@@ -154,7 +142,7 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
   if (!fs::is_directory(dir)) throw Error(dir.string() + ": no such sequence directory");
   const std::map<uint32_t, fs::path> colour = colour_frames(dir);
   total_ = colour.size();
-  axis_alignment_file_ = alignment_file(dir, name(), axis_alignment_);
+  axis_alignment_file_ = find_axis_alignment(dir, name(), axis_alignment_);
   k_ = io::read_intrinsics(dir / "intrinsic" / "intrinsic_color.txt");
   check_intrinsics(k_, dir / "intrinsic" / "intrinsic_color.txt");
 
@@ -247,7 +235,7 @@ void Sequence::read_sens(const fs::path& file, const SequenceOptions& options) {
   sens_ = std::make_shared<const SensFile>(file);
   const SensHeader& h = sens_->header();
   k_ = h.intrinsic_color.topLeftCorner<3, 3>();
-  axis_alignment_file_ = alignment_file(dir_, name(), axis_alignment_);
+  axis_alignment_file_ = find_axis_alignment(dir_, name(), axis_alignment_);
   total_ = sens_->frames().size();
   size_t valid = 0;
   for (size_t i = 0; i < total_; ++i) {

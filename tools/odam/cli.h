@@ -68,6 +68,7 @@ int cmd_gt_from_scan2cad(const std::vector<std::string>& argv);
 int cmd_fit(const std::vector<std::string>& argv);
 int cmd_run(const std::vector<std::string>& argv);
 int cmd_ablate(const std::vector<std::string>& argv);
+int cmd_batch(const std::vector<std::string>& argv);
 // The `fit` part of odam bench (tools/odam/bench_fit.cpp).
 int bench_fit(const Args& a, int repeats);
 

@@ -36,7 +36,10 @@ const Verb kVerbs[] = {
     {"synth", odam::cli::cmd_synth, "render synthetic rooms (or a mesh) as sequences with exact ground truth"},
     {"oracle", odam::cli::cmd_oracle,
      "detections from a sequence's ground truth, with seeded noise (--detections format)"},
-    {"gt-from-scan2cad", odam::cli::cmd_gt_from_scan2cad, "one scene's Scan2CAD annotations as GT.json boxes"},
+    {"gt-from-scan2cad", odam::cli::cmd_gt_from_scan2cad,
+     "Scan2CAD annotations as GT.json boxes, for one scene or every scene of a list"},
+    {"batch", odam::cli::cmd_batch,
+     "odam run on every scene of a list (resumable, --jobs, --shard), the scores pooled; --merge pools shards"},
     {"ablate", odam::cli::cmd_ablate,
      "the paper's ablations (representation, prior, optimisation, association, oracle) on sequences"},
 };

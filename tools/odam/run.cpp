@@ -41,8 +41,8 @@ void report_scores(const pipeline::SequenceRun& run, std::span<const eval::Groun
 
 int cmd_run(const std::vector<std::string>& argv) {
   std::vector<std::string> flags = kModelFlags, valued = kModelValued;
-  flags.insert(flags.end(), {"help", "profile"});
-  valued.insert(valued.end(), {"out", "detections", "stride", "max-frames", "overlays"});
+  flags.insert(flags.end(), {"help", "profile", "no-gt"});
+  valued.insert(valued.end(), {"out", "detections", "gt", "stride", "max-frames", "overlays"});
   const Args a = parse(argv, flags, valued);
   if (a.has("help")) {
     std::printf(
@@ -51,10 +51,12 @@ int cmd_run(const std::vector<std::string>& argv) {
         "docs/files.md) into an object map: detector, association (3D IoU or the GNN), super-quadric back-end\n"
         "with track merging, as --preset says (default odam). Writes DIR/map.json, DIR/objects.ply,\n"
         "DIR/objects.glb, DIR/map.html (the map in 3D for a browser), DIR/overlays/<frame>.jpg, DIR/topdown.png\n"
-        "and DIR/detections.json; with SEQ/gt/objects.json it prints the evaluation table (and writes\n"
-        "DIR/eval.json).\n"
+        "and DIR/detections.json; with ground truth (SEQ/gt/objects.json, or --gt) it prints the evaluation\n"
+        "table, and writes DIR/eval.json and the ground truth it scored against, DIR/gt.json.\n"
         "  --detections FILE     use these per-frame detections (odam oracle, or a previous run's detections.json)\n"
         "                        instead of the detector\n"
+        "  --gt GT.json          score against these boxes (odam gt-from-scan2cad) instead of SEQ/gt/objects.json\n"
+        "  --no-gt               leave SEQ/gt/objects.json unused: no scores\n"
         "  --overlays N          an overlay for every N-th frame (default 1; 0: none)\n"
         "  --profile             per-stage and per-layer timing: printed, and DIR/profile.json\n"
         "%s%s"
@@ -70,8 +72,12 @@ int cmd_run(const std::vector<std::string>& argv) {
 
   // Every input, and the output folder, before the first frame: a run fails before it starts.
   const io::Sequence sequence(a.positional[0], sequence_options(a));
-  std::vector<eval::GroundTruth> gt;
-  if (sequence.has_gt_objects()) gt = eval::read_ground_truth(sequence.gt_objects_path());
+  if (a.has("gt") && a.has("no-gt")) throw std::invalid_argument("--gt and --no-gt exclude each other");
+  std::optional<std::vector<eval::GroundTruth>> gt;
+  if (a.has("gt"))
+    gt = eval::read_ground_truth(a.get("gt"));
+  else if (sequence.has_gt_objects() && !a.has("no-gt"))
+    gt = eval::read_ground_truth(sequence.gt_objects_path());
   std::optional<io::DetectionsFile> external;
   if (a.has("detections")) external = io::read_detections(a.get("detections"));
   pipeline::OutputFolder folder(out);  // written in full, then swapped in (commit below)
@@ -112,12 +118,16 @@ int cmd_run(const std::vector<std::string>& argv) {
                          {{"source", "odam run"}, {"sequence", sequence.name()}});
     eval::write_assignments(staged / "assignments.json", pipeline::assigned_detections(run.map.assignments),
                             {{"source", "odam run"}, {"sequence", sequence.name()}});
-    pipeline::write_pictures(staged, sequence, run.map.objects, gt, {size_t(overlays)});
+    pipeline::write_pictures(staged, sequence, run.map.objects, gt.value_or(std::vector<eval::GroundTruth>{}),
+                             {size_t(overlays)});
   }
   std::printf("%s: %zu frames at %.1f frames/s, preset %s, %zu tracks, %zu objects -> %s\n", sequence.name().c_str(),
               sequence.size(), fps, std::string(pipeline::name(models.settings.preset)).c_str(), run.map.tracks,
               run.map.objects.size(), (out / "map.json").c_str());
-  if (!gt.empty()) report_scores(run, gt, staged / "eval.json");
+  if (gt) {
+    report_scores(run, *gt, staged / "eval.json");
+    eval::write_ground_truth(staged / "gt.json", sequence.name(), *gt);
+  }
   if (prof) {
     std::printf("\n%s", profile.table().c_str());
     io::write_file_atomically(staged / "profile.json", profile.to_json().dump(1) + "\n");

@@ -123,6 +123,12 @@ TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
   EXPECT_NE(err.find("blob"), std::string::npos) << err;
   EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --floor wall"), 2);
   EXPECT_NE(err.find("--floor: 'wall', expected estimate or none"), std::string::npos) << err;
+  EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --gt x.json --no-gt"), 2);
+  EXPECT_NE(err.find("--gt and --no-gt exclude each other"), std::string::npos) << err;
+  EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --gt " +
+                 (dir() / "none.json").string()),
+            2);
+  EXPECT_NE(err.find("none.json"), std::string::npos) << err;
   // A detections file made for other frames' size.
   auto j = json(dir() / "dets.json");
   j["width"] = 640;
