@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "host/core/box3d.h"
+#include "host/io/upright_box.h"
 
 namespace odam::io {
 
@@ -15,17 +15,10 @@ namespace odam::io {
 Eigen::Matrix4d trs_matrix(const std::array<double, 3>& translation, const std::array<double, 4>& rotation_wxyz,
                            const std::array<double, 3>& scale);
 
-struct CadBox {
-  Box3D box;
-  double tilt_deg = 0;  // angle between the model's up axis (its y) and world +z
-};
-
 // The box of half extents `bbox` (model axes, centred at the model origin: the released
-// evaluation ignores the model's centre offset) under the affine map `model_to_world`. The
-// world-vertical one of the three box axes becomes z; the yaw is the world heading of the
-// axis after it in the cycle (depth, width, up), which is the model's depth axis when the model
-// stands upright, wrapped into [0, pi). Sizes are the box's own extents, so a small tilt keeps
-// them and is dropped.
-CadBox upright_box(const Eigen::Matrix4d& model_to_world, const std::array<double, 3>& bbox);
+// evaluation ignores the model's centre offset) under the affine map `model_to_world`, stood
+// upright by upright_box_of_axes: its yaw is the heading of the model's depth axis when the model
+// stands upright, and tilt_deg the angle of the model's up axis (its y) from world +z.
+UprightBox upright_box(const Eigen::Matrix4d& model_to_world, const std::array<double, 3>& bbox);
 
 }  // namespace odam::io

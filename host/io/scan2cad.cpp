@@ -89,7 +89,7 @@ Scan2CadScene read_scan2cad(const std::filesystem::path& annotations, const std:
       const std::array<double, 3> c = json_numbers<3>(json_member(models[m], "center", w), w / "center");
       model_to_world.block<3, 1>(0, 3) += model_to_world.block<3, 3>(0, 0) * Eigen::Vector3d(c[0], c[1], c[2]);
     }
-    const CadBox placed = upright_box(model_to_world, bbox);
+    const UprightBox placed = upright_box(model_to_world, bbox);
     const auto beyond = [](const std::array<double, 3>& v, double bound) {
       return !std::all_of(v.begin(), v.end(), [&](double x) { return std::abs(x) <= bound; });
     };
