@@ -5,8 +5,10 @@
 #include <string>
 
 #include "host/core/limits.h"
+#include "host/io/arkit_annotation.h"
 #include "host/io/atomic_file.h"
 #include "host/io/json_fields.h"
+#include "host/io/sequence.h"
 #include "runtime/error.h"
 
 namespace odam::eval {
@@ -112,6 +114,15 @@ nlohmann::ordered_json results_json(std::span<const Evaluation> results) {
 
 void write_results(const std::filesystem::path& path, std::span<const Evaluation> results) {
   io::write_file_atomically(path, results_json(results).dump(2) + "\n");
+}
+
+std::vector<GroundTruth> read_sequence_ground_truth(const io::Sequence& sequence) {
+  if (sequence.has_gt_objects()) return read_ground_truth(sequence.gt_objects_path());
+  std::vector<GroundTruth> out;
+  if (sequence.arkit_annotation().empty()) return out;
+  for (const io::ArkitBox& b : io::read_arkit_annotation(sequence.arkit_annotation()).boxes)
+    out.push_back({"", b.class_id, b.box});
+  return out;
 }
 
 }  // namespace odam::eval

@@ -10,6 +10,10 @@
 
 #include "host/eval/protocol.h"
 
+namespace odam::io {
+class Sequence;
+}
+
 namespace odam::eval {
 
 // map.json: {"objects": [{"class" and/or "class_id", "box": {"center", "size", "yaw"},
@@ -26,5 +30,10 @@ nlohmann::ordered_json results_json(std::span<const Evaluation> results);
 
 // results_json, written to a temporary name beside `path` and then renamed over it.
 void write_results(const std::filesystem::path& path, std::span<const Evaluation> results);
+
+// The sequence's ground truth: its gt/objects.json when there is one, else an ARKitScenes
+// capture's annotation (io/arkit_annotation.h; boxes of labels without an odam class left out),
+// else none.
+std::vector<GroundTruth> read_sequence_ground_truth(const io::Sequence& sequence);
 
 }  // namespace odam::eval

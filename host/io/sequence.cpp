@@ -11,6 +11,7 @@
 
 #include "host/core/error.h"
 #include "host/core/limits.h"
+#include "host/io/arkit_capture.h"
 #include "host/io/axis_alignment.h"
 #include "host/io/image.h"
 #include "host/io/image_header.h"
@@ -151,6 +152,10 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
     read_sens(sens, options);
     return;
   }
+  if (is_arkit_capture(dir)) {
+    read_arkit(read_arkit_capture(dir), options);
+    return;
+  }
   if (!fs::is_directory(dir)) throw Error(dir.string() + ": no such sequence directory");
   const std::map<uint32_t, fs::path> colour = colour_frames(dir);
   total_ = colour.size();
@@ -171,6 +176,10 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
     frames_.push_back({id, axis_alignment_ * pose, path, stem});
   }
   check_any_frame(dir);
+  read_frame_sizes();
+}
+
+void Sequence::read_frame_sizes() {
   first_declared_ = read_image_header(frames_.front().color);
   const cv::Mat first = decode(frames_.front().color, cv::IMREAD_COLOR, "colour image");
   width_ = uint32_t(first.cols);
@@ -261,6 +270,66 @@ void Sequence::read_sens(const fs::path& file, const SequenceOptions& options) {
   width_ = h.color_width;
   height_ = h.color_height;
   load_rgb(0);  // the first frame decodes, at the header's size
+}
+
+namespace {
+
+// Pixels: how far a frame's fx, fy, cx or cy may lie from the first selected frame's. ARKit
+// reports intrinsics per frame (they may move as the lens focuses) and odam projects with one K;
+// 2 px of a lowres_wide frame's focal length of about 212 px moves a point at the image's edge
+// by about 1 px. A larger spread is another camera or resolution, which one K would misplace, so
+// it is refused rather than averaged.
+constexpr double kMaxIntrinsicsSpread = 2;
+
+// The first frame's K, once every frame's .pincam agrees with it and with the frames' size.
+Eigen::Matrix3d one_intrinsics(const std::vector<const ArkitFrame*>& frames, uint32_t width, uint32_t height) {
+  const ArkitFrame& first = *frames.front();
+  check_intrinsics(first.intrinsics.k, first.pincam);
+  for (const ArkitFrame* f : frames) {
+    const Pincam& p = f->intrinsics;
+    if (p.width != width || p.height != height)
+      throw Error(f->pincam.string() + ": intrinsics of a " + std::to_string(p.width) + "x" + std::to_string(p.height) +
+                  " image, the frames are " + std::to_string(width) + "x" + std::to_string(height));
+    const double spread = (p.k - first.intrinsics.k).cwiseAbs().maxCoeff();
+    if (spread > kMaxIntrinsicsSpread) {
+      char text[96];
+      std::snprintf(text, sizeof text, ": fx fy cx cy differ from the first frame's by %.3g px, more than %g", spread,
+                    kMaxIntrinsicsSpread);
+      throw Error(f->pincam.string() + text + " (" + first.pincam.filename().string() +
+                  "); odam projects every frame with one K");
+    }
+  }
+  return first.intrinsics.k;
+}
+
+}  // namespace
+
+// The ARKitScenes counterpart of the constructor: the same frame selection, after the frames
+// without a trajectory sample.
+void Sequence::read_arkit(const ArkitCapture& capture, const SequenceOptions& options) {
+  dir_ = capture.dir;
+  arkit_annotation_ = capture.annotation;
+  total_ = capture.frames.size();
+  std::vector<const ArkitFrame*> kept;
+  size_t valid = 0;
+  for (size_t i = 0; i < total_; ++i) {
+    const ArkitFrame& f = capture.frames[i];
+    if (!f.camera_to_world) {
+      ++skipped_unmatched_;
+      continue;
+    }
+    if (!usable_pose(*f.camera_to_world, f.pose_source)) continue;
+    const bool selected = valid++ % options.stride == 0;
+    if (!selected || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
+    frames_.push_back({uint32_t(i), *f.camera_to_world, f.color, f.stem});
+    kept.push_back(&f);
+  }
+  if (skipped_unmatched_ == total_)
+    throw Error(capture.trajectory.string() + ": no sample within 5 ms of any of the " + std::to_string(total_) +
+                " lowres_wide frames (expected these frames' trajectory)");
+  check_any_frame(capture.trajectory);
+  read_frame_sizes();
+  k_ = one_intrinsics(kept, width_, height_);
 }
 
 }  // namespace odam::io

@@ -1,7 +1,8 @@
 #pragma once
 // A posed RGB sequence in the ScanNet export layout (docs/files.md, docs/data.md):
 // color/<i>.jpg|png, pose/<i>.txt (camera-to-world), intrinsic/intrinsic_color.txt, an optional
-// axis alignment, and optional ground truth under gt/.
+// axis alignment, and optional ground truth under gt/; or a ScanNet .sens file, or an
+// ARKitScenes capture (below).
 //
 // Frame selection, in this order: the colour frames sorted by their integer id; frames whose
 // pose holds inf or NaN dropped (counted by skipped_invalid()), and those whose camera lies
@@ -21,6 +22,7 @@
 namespace odam::io {
 
 class SensFile;
+struct ArkitCapture;
 
 struct SequenceOptions {
   uint32_t stride = 1;      // >= 1
@@ -50,6 +52,10 @@ class Sequence {
   // `dir` may also be a ScanNet .sens file, or a folder holding one and no color/: its frames,
   // poses and colour intrinsics are read from it in place (io/sens_file.h), frame i of the
   // file being frame id i, and its folder holds the optional alignment and gt/ as above.
+  // Or an ARKitScenes capture (io/arkit_capture.h): frame i of its lowres_wide frames in
+  // timestamp order is frame id i, with the pose of the trajectory sample within 5 ms (frames
+  // without one are skipped and counted by skipped_unmatched()), K from the selected frames'
+  // .pincam files, no axis alignment (its world is z up already), and gt/ in the capture folder.
   explicit Sequence(const std::filesystem::path& dir, const SequenceOptions& options = {});
 
   const std::filesystem::path& dir() const { return dir_; }
@@ -66,6 +72,8 @@ class Sequence {
   size_t total_frames() const { return total_; }       // colour frames found
   size_t skipped_invalid() const { return skipped_; }  // of those, with an inf/NaN pose
   size_t skipped_far() const { return skipped_far_; }  // of those, beyond kMaxDistance
+  // Of an ARKitScenes capture's frames, those without a trajectory sample within 5 ms.
+  size_t skipped_unmatched() const { return skipped_unmatched_; }
   // The first far pose's file (or "<file.sens> frame k"), for the warning; "" when none.
   const std::string& first_far_pose() const { return first_far_pose_; }
 
@@ -76,6 +84,9 @@ class Sequence {
 
   bool has_gt_objects() const;  // gt/objects.json exists
   std::filesystem::path gt_objects_path() const { return dir_ / "gt" / "objects.json"; }
+  // An ARKitScenes capture's <video_id>_3dod_annotation.json (io/arkit_annotation.h), or "" when
+  // the capture has none or the sequence is not a capture.
+  const std::filesystem::path& arkit_annotation() const { return arkit_annotation_; }
   bool has_instances() const;  // gt/instances/ exists
   std::filesystem::path instance_path(size_t k) const;
   // Frame k's gt/instances/<i>.png; throws Error when it is missing, not a single-channel
@@ -93,10 +104,14 @@ class Sequence {
   Eigen::Matrix4d axis_alignment_ = Eigen::Matrix4d::Identity();
   std::filesystem::path axis_alignment_file_;
   std::vector<SequenceFrame> frames_;
-  size_t total_ = 0, skipped_ = 0, skipped_far_ = 0;
+  size_t total_ = 0, skipped_ = 0, skipped_far_ = 0, skipped_unmatched_ = 0;
   std::string first_far_pose_;
+  std::filesystem::path arkit_annotation_;
   std::shared_ptr<const SensFile> sens_;  // the .sens the frames are in; null for the export layout
   void read_sens(const std::filesystem::path& file, const SequenceOptions& options);
+  void read_arkit(const ArkitCapture& capture, const SequenceOptions& options);
+  // The image size from the first frame's file, and every frame's header checked against it.
+  void read_frame_sizes();
   // Whether a frame with this pose is used: false (and counted) for a lost or far pose; throws
   // naming `where` when the pose is not rigid.
   bool usable_pose(const Eigen::Matrix4d& pose, const std::string& where);
