@@ -71,7 +71,7 @@ int cmd_run(const std::vector<std::string>& argv) {
   // Every input, and the output folder, before the first frame: a run fails before it starts.
   const io::Sequence sequence(a.positional[0], sequence_options(a));
   std::vector<eval::GroundTruth> gt;
-  if (sequence.has_gt_objects()) gt = eval::read_ground_truth(sequence.gt_objects_path());
+  gt = eval::read_sequence_ground_truth(sequence);
   std::optional<io::DetectionsFile> external;
   if (a.has("detections")) external = io::read_detections(a.get("detections"));
   pipeline::OutputFolder folder(out);  // written in full, then swapped in (commit below)

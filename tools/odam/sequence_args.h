@@ -16,7 +16,8 @@ inline constexpr const char* kSequenceOptionsHelp =
 io::SequenceOptions sequence_options(const Args& a);
 
 // "scene0011_00: 300 of 302 frames (2 skipped: inf/NaN pose), 1296x968, axis alignment from
-// scene0011_00.txt"
+// scene0011_00.txt"; for an ARKitScenes capture also the frames without a trajectory sample and,
+// when it is the ground truth, a summary of its annotation (reading it).
 std::string describe(const io::Sequence& sequence);
 
 }  // namespace odam::cli

@@ -23,8 +23,8 @@ int cmd_view(const std::vector<std::string>& argv) {
         "coloured by class, with the ground-truth boxes, the camera path and the evaluation table (docs/viewer.md).\n"
         "  --seq SEQ         the sequence the map was made from: its camera path, with a frustum per frame that shows\n"
         "                    the frame's overlay from MAP.json's folder (overlays/<frame>.jpg) or else its colour\n"
-        "                    image, referenced by relative paths. Its gt/objects.json is the ground truth unless "
-        "--gt.\n"
+        "                    image, referenced by relative paths. Its ground truth (gt/objects.json, or an\n"
+        "                    ARKitScenes capture's annotation) is shown unless --gt.\n"
         "  --gt GT.json      ground-truth boxes (docs/files.md): wireframes, and the evaluation table\n"
         "%s",
         kSequenceOptionsHelp);
@@ -42,8 +42,8 @@ int cmd_view(const std::vector<std::string>& argv) {
   std::vector<eval::GroundTruth> gt;
   if (a.has("gt"))
     gt = eval::read_ground_truth(a.get("gt"));
-  else if (sequence && sequence->has_gt_objects())
-    gt = eval::read_ground_truth(sequence->gt_objects_path());
+  else if (sequence)
+    gt = eval::read_sequence_ground_truth(*sequence);
 
   const auto named = map.meta.find("sequence");
   const std::string title = named != map.meta.end() && named->is_string() ? named->get<std::string>()
