@@ -3,6 +3,7 @@
 // the result JSON out. Malformed input throws Error naming the file and the key, e.g.
 // "GT.json: objects[3].size: expected 3 numbers".
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -10,6 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "host/eval/protocol.h"
+
+namespace odam::io {
+class Sequence;
+}
 
 namespace odam::eval {
 
@@ -32,5 +37,10 @@ nlohmann::ordered_json results_json(std::span<const Evaluation> results);
 
 // results_json, written to a temporary name beside `path` and then renamed over it.
 void write_results(const std::filesystem::path& path, std::span<const Evaluation> results);
+
+// The sequence's ground truth: its gt/objects.json when there is one, else an ARKitScenes
+// capture's annotation (io/arkit_annotation.h; boxes of labels without an odam class left out),
+// else nullopt (an annotation without boxes of odam's classes is an empty list, not none).
+std::optional<std::vector<GroundTruth>> read_sequence_ground_truth(const io::Sequence& sequence);
 
 }  // namespace odam::eval

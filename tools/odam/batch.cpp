@@ -110,7 +110,8 @@ int cmd_batch(const std::vector<std::string>& argv) {
         "Resumable: a scene whose OUT/<scene>/map.json exists is kept; one that was cut short left nothing and runs\n"
         "again. OUT/batch.json records the run options, and a batch with other options into the same OUT is refused.\n"
         "  --scan2cad FILE   score every scene against its Scan2CAD boxes (as odam gt-from-scan2cad, aligned by\n"
-        "                    ROOT/<scene>/<scene>.txt); without it, against each scene's own gt/objects.json\n"
+        "                    ROOT/<scene>/<scene>.txt); without it, against each scene's own (gt/objects.json,\n"
+        "                    or an ARKitScenes capture's annotation)\n"
         "  --model-center    with --scan2cad: boxes centred on the CAD model's bounding box\n"
         "  --jobs N          scenes run at once, each its own process (default 1)\n"
         "  --shard K/N       only the K-th of N parts of the list: its scenes K, K+N, K+2N, ... (1-based), so\n"
@@ -163,8 +164,8 @@ int cmd_batch(const std::vector<std::string>& argv) {
   const nlohmann::json settings = {
       {"run_options", forwarded},
       {"detections", a.has("detections") ? "--detections DIR/<scene>.json" : "the detector"},
-      {"ground_truth", annotations ? (a.has("model-center") ? "Scan2CAD, model centres" : "Scan2CAD")
-                                   : "each scene's gt/objects.json"}};
+      {"ground_truth",
+       annotations ? (a.has("model-center") ? "Scan2CAD, model centres" : "Scan2CAD") : "each scene's own"}};
   const pipeline::BatchFolder folder(a.get("out"));
   folder.claim(settings);
 

@@ -76,8 +76,8 @@ int cmd_run(const std::vector<std::string>& argv) {
   std::optional<std::vector<eval::GroundTruth>> gt;
   if (a.has("gt"))
     gt = eval::read_ground_truth(a.get("gt"));
-  else if (sequence.has_gt_objects() && !a.has("no-gt"))
-    gt = eval::read_ground_truth(sequence.gt_objects_path());
+  else if (!a.has("no-gt"))
+    gt = eval::read_sequence_ground_truth(sequence);
   std::optional<io::DetectionsFile> external;
   if (a.has("detections")) external = io::read_detections(a.get("detections"));
   pipeline::OutputFolder folder(out);  // written in full, then swapped in (commit below)
