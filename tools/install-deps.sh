@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libgtest-dev
   libopencv-dev libceres-dev
   python3 python3-torch python3-torchvision
+  libopenblas0-pthread                # PyTorch's BLAS in the benchmarks' baseline (docs/kernels.md, "Baselines")
   libjs-three                         # three.js, inlined into map.html (docs/viewer.md)
   chromium python3-pil python3-numpy  # map.html's test in a headless browser
 )

@@ -25,7 +25,8 @@ std::string default_bench_script() {
   return (std::filesystem::path(ODAM_PYTHON_TOOLS) / "bench_associator.py").string();
 }
 
-// Runs the PyTorch reference; returns its median ms (negative when unavailable, with the reason).
+// Runs the PyTorch reference; returns its median ms, with the BLAS it ran on in `report` (negative
+// when unavailable, with the reason).
 double pytorch_step_ms(const std::string& command, std::string& report) {
   std::unique_ptr<FILE, int (*)(FILE*)> p(popen((command + " 2>&1").c_str(), "r"), pclose);
   if (!p) {
@@ -42,6 +43,8 @@ double pytorch_step_ms(const std::string& command, std::string& report) {
     return -1;
   }
   report = out.substr(0, out.find('\n'));
+  if (const size_t blas = out.rfind("pytorch_blas "); blas != std::string::npos)
+    report = out.substr(blas + 13, out.find('\n', blas) - blas - 13);
   return std::atof(out.c_str() + at + 11);
 }
 
@@ -107,9 +110,10 @@ int bench_associate(const Args& a, int repeats) {
               dev.caps().name.c_str(), rt::tier_name(dev.tier()), kTracks, kDetections, associator::kWindow);
   std::printf("%-28s %9.1f ms per step (first %.1f ms: recording and pipelines), %zu dispatches\n", "Vulkan", ms, first,
               net.stream()->dispatch_count());
-  if (torch_ms >= 0)
+  if (torch_ms >= 0) {
     std::printf("%-28s %9.1f ms per step | x%.2f of PyTorch\n", "PyTorch CPU, 2 threads", torch_ms, torch_ms / ms);
-  else
+    std::printf("%-28s BLAS: %s\n", "", report.c_str());
+  } else
     std::printf("%-28s %s\n", "PyTorch CPU, 2 threads", report.c_str());
   return kExitOk;
 }

@@ -18,6 +18,7 @@ import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import odam_associator as oa  # noqa: E402
+from blas_backend import loaded_blas  # noqa: E402
 
 
 def random_observations(count, frame, g):
@@ -64,6 +65,7 @@ def main():
     first, rest = times[0], sorted(times[1:])
     print(f"PyTorch CPU ({torch.get_num_threads()} threads): {args.tracks} tracks x {args.detections} detections, "
           f"{args.history}-step histories: {rest[len(rest) // 2]:.1f} ms per step (first {first:.1f} ms)")
+    print(f"pytorch_blas {loaded_blas()}")
     print(f"pytorch_ms {rest[len(rest) // 2]:.3f} {first:.3f}")
 
 

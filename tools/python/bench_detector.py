@@ -17,6 +17,7 @@ import torch
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import make_detector_fixtures  # noqa: E402
 import odam_detr  # noqa: E402
+from blas_backend import loaded_blas  # noqa: E402
 
 
 def median_ms(fn, repeat):
@@ -49,6 +50,7 @@ def main():
         backbone, _ = median_ms(lambda: model.backbone[0](img), args.repeat)
     print(f"PyTorch {torch.__version__} CPU, {torch.get_num_threads()} threads, {args.width}x{args.height}, "
           f"full detector (ResNet-50, 6+6 layers, 100 queries)")
+    print(f"  BLAS: {loaded_blas()}")
     print("  runs (ms): " + " ".join(f"{t:.0f}" for t in runs))
     print(f"  {total:.0f} ms per image (median of {args.repeat}); backbone alone {backbone:.0f} ms, "
           f"transformer and heads about {total - backbone:.0f} ms")

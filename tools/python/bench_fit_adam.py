@@ -26,10 +26,15 @@ Usage: bench_fit_adam.py BENCH.json [--threads N]   (Debian's python3-torch)
 """
 import argparse
 import json
+import os
 import statistics
+import sys
 import time
 
 import torch
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blas_backend import loaded_blas  # noqa: E402
 
 
 def signed_pow(c, e):
@@ -110,7 +115,8 @@ def main():
             result = fit(data)
         times.append((time.perf_counter() - t0) * 1e3)
     result["ms"] = statistics.median(times[1:])
-    result["threads"] = f"(PyTorch {torch.__version__} CPU, {torch.get_num_threads()} thread(s); first run {times[0]:.0f} ms)"
+    result["threads"] = (f"(PyTorch {torch.__version__} CPU, {torch.get_num_threads()} thread(s), {loaded_blas()}; "
+                         f"first run {times[0]:.0f} ms)")
     print(f"PyTorch Adam: {result['ms']:.1f} ms per fit of {data['bench']['iterations']} iterations")
     print("adam_result " + json.dumps(result))
 
