@@ -23,12 +23,34 @@ Tensor::Tensor(Device& device, std::vector<int64_t> shape, DType dtype, std::str
   slice_ = device.memory().allocate(bytes());
 }
 
+Tensor Tensor::view(Device& device, const BufferSlice& within, VkDeviceSize offset, std::vector<int64_t> shape,
+                    DType dtype, std::string name) {
+  Tensor t;
+  t.shape_ = std::move(shape);
+  t.dtype_ = dtype;
+  t.name_ = std::move(name);
+  t.numel_ = 1;
+  for (auto d : t.shape_) {
+    if (d < 0) throw Error("tensor " + t.name_ + ": negative dimension in shape " + shape_string(t.shape_));
+    t.numel_ *= d;
+  }
+  if (offset % device.memory().alignment() != 0 || offset > within.size || t.bytes() > within.size - offset)
+    throw Error("tensor " + t.name_ + " " + shape_string(t.shape_) + ": a view of " + std::to_string(t.bytes()) +
+                " bytes at " + std::to_string(offset) + " does not fit an aligned place in " +
+                std::to_string(within.size) + " bytes");
+  t.device_ = &device;
+  t.owns_ = false;
+  t.slice_ = BufferSlice{within.buffer, within.offset + offset, t.bytes(), within.mapped, within.block};
+  return t;
+}
+
 Tensor::~Tensor() { reset(); }
 
 void Tensor::reset() {
-  if (device_) device_->memory().release(slice_);
+  if (device_ && owns_) device_->memory().release(slice_);
   device_ = nullptr;
   slice_ = {};
+  owns_ = true;
 }
 
 Tensor::Tensor(Tensor&& o) noexcept { *this = std::move(o); }
@@ -42,6 +64,7 @@ Tensor& Tensor::operator=(Tensor&& o) noexcept {
     numel_ = o.numel_;
     dtype_ = o.dtype_;
     name_ = std::move(o.name_);
+    owns_ = std::exchange(o.owns_, true);
   }
   return *this;
 }

@@ -17,6 +17,13 @@ class Tensor {
  public:
   Tensor() = default;
   Tensor(Device& device, std::vector<int64_t> shape, DType dtype = DType::F32, std::string name = {});
+  // A tensor in `bytes()` of memory that `within` already holds, `offset` bytes into it (a
+  // multiple of the allocator's alignment): it frees nothing, and its owner keeps `within` alive
+  // while it lives. Tensors whose lifetimes do not overlap can share memory this way
+  // (host/detector/activation_pool.h); the stream's hazard tracking works on byte ranges, so it
+  // orders their accesses as it orders any others. Throws Error when it does not fit.
+  static Tensor view(Device& device, const BufferSlice& within, VkDeviceSize offset, std::vector<int64_t> shape,
+                     DType dtype, std::string name);
   ~Tensor();
   Tensor(Tensor&& o) noexcept;
   Tensor& operator=(Tensor&& o) noexcept;
@@ -44,6 +51,7 @@ class Tensor {
   int64_t numel_ = 0;
   DType dtype_ = DType::F32;
   std::string name_;
+  bool owns_ = true;  // false for a view
 };
 
 std::string shape_string(const std::vector<int64_t>& shape);

@@ -10,7 +10,8 @@ namespace odam::detector {
 
 // Everything one input size needs; the stream is declared last, so it is destroyed first.
 struct Detector::Recording {
-  explicit Recording(rt::Device& device) : pool(device) {}
+  Recording(rt::Device& device, const ActivationPlan* plan)
+      : pool(device, plan ? std::optional<ActivationPlan>(*plan) : std::nullopt) {}
   uint32_t height = 0, width = 0;
   ActivationPool pool;
   rt::Tensor image;
@@ -33,7 +34,15 @@ size_t Detector::activation_bytes() const { return rec_ ? rec_->pool.bytes() + r
 
 void Detector::record(uint32_t height, uint32_t width) {
   rec_.reset();
-  auto rec = std::make_unique<Recording>(device_);
+  // The first pass's tensors are freed before the second's arena is made.
+  const std::vector<ActivationLifetime> lifetimes = record_pass(height, width, nullptr)->pool.lifetimes();
+  const ActivationPlan plan = plan_activations(lifetimes, device_.memory().alignment());
+  rec_ = record_pass(height, width, &plan);
+}
+
+std::unique_ptr<Detector::Recording> Detector::record_pass(uint32_t height, uint32_t width,
+                                                           const ActivationPlan* plan) {
+  auto rec = std::make_unique<Recording>(device_, plan);
   rec->height = height, rec->width = width;
   rec->image = rt::Tensor(device_, {1, height, width, 4}, rt::DType::F32, "image");
   rec->stream = std::make_unique<rt::Stream>(device_, rt::StreamOptions{options_.profile, options_.shapes});
@@ -49,7 +58,7 @@ void Detector::record(uint32_t height, uint32_t width) {
   r.encoder(weights_.encoder, src, pos, tokens);
   const rt::Tensor& hs = r.decoder(weights_.decoder, src, pos, tokens);
   rec->outputs = r.heads(weights_.heads, hs);
-  rec_ = std::move(rec);
+  return rec;
 }
 
 RawOutputs Detector::run(std::span<const float> image, uint32_t height, uint32_t width) {

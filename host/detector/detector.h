@@ -15,6 +15,8 @@
 
 namespace odam::detector {
 
+struct ActivationPlan;
+
 struct DetectorOptions {
   bool profile = false;  // per-dispatch GPU times in stream().timings()
   rt::ShapeMode shapes = rt::ShapeMode::Specialize;
@@ -46,7 +48,10 @@ class Detector {
 
  private:
   struct Recording;
+  // Records the network for this input size twice: once to learn its activations' lifetimes,
+  // then with them placed in one arena (activation_pool.h).
   void record(uint32_t height, uint32_t width);
+  std::unique_ptr<Recording> record_pass(uint32_t height, uint32_t width, const ActivationPlan* plan);
 
   rt::Device& device_;
   DetectorOptions options_;

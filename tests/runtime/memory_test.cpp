@@ -56,6 +56,47 @@ TEST(Allocator, FreedSpaceCoalescesAndIsReused) {
   EXPECT_EQ(big.slice().offset, 0u);
 }
 
+TEST(TensorView, ReadsAndWritesItsPartOfTheArenaAndFreesNothing) {
+  rt::Device d(options());
+  rt::Tensor arena(d, {4096});
+  const size_t align = d.memory().alignment();
+  arena.upload(std::vector<float>(4096, -1.0f));
+  const size_t in_use = d.memory().bytes_in_use();
+  {
+    rt::Tensor v = rt::Tensor::view(d, arena.slice(), 2 * align, {100}, rt::DType::F32, "v");
+    EXPECT_EQ(d.memory().bytes_in_use(), in_use);
+    v.upload(iota(100, 1));
+    EXPECT_EQ(v.download(), iota(100, 1));
+  }
+  EXPECT_EQ(d.memory().bytes_in_use(), in_use) << "a view frees nothing";
+  const std::vector<float> all = arena.download();
+  const size_t at = 2 * align / sizeof(float);
+  for (size_t i = 0; i < all.size(); ++i) ASSERT_EQ(all[i], i >= at && i < at + 100 ? float(i - at + 1) : -1.0f) << i;
+  EXPECT_THROW(rt::Tensor::view(d, arena.slice(), align / 2, {4}, rt::DType::F32, "misaligned"), rt::Error);
+  EXPECT_THROW(rt::Tensor::view(d, arena.slice(), align, {4096}, rt::DType::F32, "too big"), rt::Error);
+  EXPECT_EQ(d.validation_messages(), 0u);
+}
+
+TEST(TensorView, AStreamOrdersAWriteAfterTheReadsOfTheBytesItShares) {
+  // x and y share bytes: y's write must wait for the read of x (write after read), or the
+  // read sees y's values.
+  rt::Device d(options());
+  rt::Tensor arena(d, {1 << 16});
+  rt::Tensor x = rt::Tensor::view(d, arena.slice(), 0, {1 << 15}, rt::DType::F32, "x");
+  rt::Tensor y = rt::Tensor::view(d, arena.slice(), 0, {1 << 15}, rt::DType::F32, "y");
+  rt::Tensor src(d, {1 << 15}), copy(d, {1 << 15});
+  x.upload(iota(1 << 15, 1));
+  src.upload(std::vector<float>(1 << 15, -5.0f));
+  rt::Stream s(d);
+  rt::ops::eltwise(s, rt::ops::EltOp::Relu, x, nullptr, copy, "read x");
+  rt::ops::eltwise(s, rt::ops::EltOp::Relu, src, nullptr, y, "write y");
+  s.run();
+  EXPECT_EQ(copy.download(), iota(1 << 15, 1));
+  EXPECT_EQ(x.download(), std::vector<float>(1 << 15, 0.0f));  // relu(-5) through the shared bytes
+  EXPECT_GE(s.barrier_count(), 1u);
+  EXPECT_EQ(d.validation_messages(), 0u);
+}
+
 TEST(Transfers, DirectAndStagedRoundTripsAgree) {
   for (bool staging : {false, true}) {
     rt::DeviceOptions o = options();
