@@ -101,7 +101,7 @@ class BoxSidesCost {
       for (int s = 0; s < 4; ++s) {
         if (!view.kept[size_t(s)]) continue;
         const Vec3 q = r_co * point(extreme[size_t(s)]) + t_co;
-        out[s] = loss_.residual(side_pixel(k_, q, s) - view.box[size_t(s)]);
+        out[s] = loss_.side_residual(side_pixel(k_, q, s) - view.box[size_t(s)], s);
       }
     }
     return true;

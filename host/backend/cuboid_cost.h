@@ -60,8 +60,8 @@ class CuboidSidesCost {
       if (!any) continue;  // the box is wholly behind the near plane
       for (int s = 0; s < 4; ++s)
         if (view.kept[size_t(s)])
-          out[s] = loss_.residual(side_pixel(k_, clipped_point(corner, pick[size_t(s)], min_depth_), s) -
-                                  view.box[size_t(s)]);
+          out[s] = loss_.side_residual(
+              side_pixel(k_, clipped_point(corner, pick[size_t(s)], min_depth_), s) - view.box[size_t(s)], s);
     }
     return true;
   }

@@ -159,6 +159,7 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
   loss.sigma = std::sqrt(o.sigma2);
   loss.l1_weight = 1.0 / double(geometry.size());
   loss.cauchy_scale = o.cauchy_scale;
+  loss.short_weight = o.short_weight;
 
   // Parameter blocks, optimised in place.
   SuperQuadric& q = result.shape;

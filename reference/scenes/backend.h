@@ -179,6 +179,15 @@ inline void occlude(std::vector<View>& views, double fraction, uint32_t seed) {
   }
 }
 
+// Occlusion by one thing in front, as a table hides a chair: in a `fraction` of the views the
+// bottom 20-50% of the box is hidden, so its bottom side moves up in every one of them.
+inline void occlude_bottom(std::vector<View>& views, double fraction, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1), cut(0.2, 0.5);
+  for (View& v : views)
+    if (u(rng) < fraction) v.box[3] -= cut(rng) * (v.box[3] - v.box[1]);
+}
+
 // The average a detector would report: the true box off by `size_error` (relative, signs
 // alternating over the axes), `offset` m in position and `yaw_error` in yaw.
 inline mapping::TrackEstimate perturbed(const Box3D& truth, double size_error, double offset, double yaw_error) {

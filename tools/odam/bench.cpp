@@ -160,7 +160,8 @@ void bench_dispatch(rt::Device& dev, int repeats) {
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help", "quick", "fp16", "losses"}, {"device", "repeat", "weights", "config", "python"});
+  const Args a = parse(argv, {"help", "quick", "fp16", "losses"},
+                       {"device", "repeat", "weights", "config", "python", "short-weight"});
   const std::string what = a.positional.size() == 1 ? a.positional[0] : "";
   if (a.has("help") || (what != "kernels" && what != "associate" && what != "fit")) {
     if (!a.has("help")) {
@@ -178,7 +179,7 @@ int cmd_bench(const std::vector<std::string>& argv) {
         "Milliseconds per association step (60 tracks x 30 detections, 100-step histories) on the device,\n"
         "beside the PyTorch reference (tools/python/bench_associator.py, CPU, 2 threads) in the same run;\n"
         "random released-size weights from the reference unless --weights.\n"
-        "usage: odam bench fit [--python PY] [--repeat N] | --losses\n"
+        "usage: odam bench fit [--python PY] [--repeat N] | --losses [--short-weight W]\n"
         "Milliseconds per full back-end fit of one object (1000 surface points, 100 views) with Ceres, beside\n"
         "a PyTorch Adam implementation of the released loss (tools/python/bench_fit_adam.py) in the same run,\n"
         "with the 3D IoU of both results. --losses: the mean IoU of every loss and prior on simulated scans.\n");

@@ -79,35 +79,41 @@ nlohmann::json run_adam(const std::string& command, std::string& report) {
 }
 
 // The measurement behind the default loss (docs/backend.md): mean IoU over the 8 classes and 3
-// scans each, for every loss and prior, with exact boxes, 10 px box noise and 30% occluded boxes.
-int loss_table() {
+// scans each, for every loss and prior, with exact boxes, 10 px box noise, 30% of the boxes cut on
+// a random side, and 80% cut at the bottom (one occluder in front, seen from most views).
+int loss_table(double short_weight) {
   using namespace backend;
   const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
-  const char* conditions[] = {"exact boxes", "10 px noise", "30% occluded"};
-  std::printf("mean 3D IoU over 8 classes x 3 scans (30-58 views), start 20%% / 0.3 m / 30 degrees off\n");
-  std::printf("%-10s %-9s %12s %12s %12s %9s\n", "loss", "prior", conditions[0], conditions[1], conditions[2],
-              "ms/fit");
+  const char* conditions[] = {"exact boxes", "10 px noise", "30% occluded", "80% bottom cut"};
+  std::printf(
+      "mean 3D IoU over 8 classes x 3 scans (30-58 views), start 20%% / 0.3 m / 30 degrees off; short sides "
+      "weighted %g\n",
+      short_weight);
+  std::printf("%-10s %-9s %12s %12s %12s %14s %9s\n", "loss", "prior", conditions[0], conditions[1], conditions[2],
+              conditions[3], "ms/fit");
   for (const LossKind loss : {LossKind::Robust, LossKind::Gaussian, LossKind::L1})
     for (const PriorKind p : {PriorKind::Paper, PriorKind::Released, PriorKind::None}) {
       FitOptions o;
       o.loss = loss;
       o.prior = p;
-      double iou[3] = {0, 0, 0}, ms = 0;
+      o.short_weight = short_weight;
+      double iou[4] = {0, 0, 0, 0}, ms = 0;
       int fits = 0;
-      for (int c = 0; c < 3; ++c)
+      for (int c = 0; c < 4; ++c)
         for (int trial = 0; trial < 3; ++trial)
           for (int cls = 0; cls < 8; ++cls) {
             test::Simulated s = test::simulate_class(cls, 30 + 4 * cls, uint32_t(100 + cls + 17 * trial + 7 * c));
             if (c == 1) test::add_box_noise(s.views, 10, test::camera(), uint32_t(200 + cls + 13 * trial));
             if (c == 2) test::occlude(s.views, 0.3, uint32_t(300 + cls + 13 * trial));
+            if (c == 3) test::occlude_bottom(s.views, 0.8, uint32_t(400 + cls + 13 * trial));
             const auto t0 = std::chrono::steady_clock::now();
             const FitResult r = fit_object(uint32_t(cls), s.average, s.views, test::camera(), &prior, o);
             ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             iou[c] += odam::iou(r.box, s.truth) / 24;
             ++fits;
           }
-      std::printf("%-10s %-9s %12.3f %12.3f %12.3f %9.1f\n", std::string(name(loss)).c_str(),
-                  std::string(name(p)).c_str(), iou[0], iou[1], iou[2], ms / fits);
+      std::printf("%-10s %-9s %12.3f %12.3f %12.3f %14.3f %9.1f\n", std::string(name(loss)).c_str(),
+                  std::string(name(p)).c_str(), iou[0], iou[1], iou[2], iou[3], ms / fits);
     }
   return kExitOk;
 }
@@ -118,7 +124,7 @@ void row(const char* what, double ms, double iou) { std::printf("%-46s %9.1f ms 
 
 int bench_fit(const Args& a, int repeats) {
   using namespace backend;
-  if (a.has("losses")) return loss_table();
+  if (a.has("losses")) return loss_table(a.get_real("short-weight", 1, 0, 1, "a weight in [0, 1]"));
   const CameraModel cam = test::camera();
   test::Simulated s = test::simulate_class(int(kChair), kViews, 7);
   test::add_box_noise(s.views, 5, cam, 8);

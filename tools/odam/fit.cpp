@@ -19,7 +19,7 @@ namespace odam::cli {
 int cmd_fit(const std::vector<std::string>& argv) {
   const Args a = parse(argv, {"help", "full-rotation", "ascii-ply"},
                        {"input", "representation", "prior", "loss", "iterations", "points", "prior-file", "ply",
-                        "box-sigma", "anchor", "anchor-size-rel"});
+                        "box-sigma", "anchor", "anchor-size-rel", "short-weight"});
   if (a.has("help") || !a.has("input") || !a.positional.empty()) {
     if (!a.has("help"))
       std::fprintf(stderr, "odam fit: %s (usage on stdout)\n",
@@ -28,8 +28,8 @@ int cmd_fit(const std::vector<std::string>& argv) {
     std::printf(
         "usage: odam fit --input OBS.json [--representation superquadric|cuboid|rounded-cuboid|ellipsoid] [--prior "
         "paper|released|none]\n"
-        "                [--loss robust|gaussian|l1] [--box-sigma PX] [--anchor none|detections [--anchor-size-rel "
-        "R]]\n"
+        "                [--loss robust|gaussian|l1] [--box-sigma PX] [--short-weight W] [--anchor none|detections\n"
+        "                [--anchor-size-rel R]]\n"
         "                [--iterations N] [--points N] [--full-rotation] [--prior-file scale_prior.json]\n"
         "                [--ply objects.ply [--ascii-ply]]\n"
         "Fits one super-quadric per object of OBS.json ({\"K\", \"width\", \"height\", \"objects\": [{\"class\",\n"
