@@ -23,7 +23,11 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // The kinds of noise, each drawing from its own stream.
-enum Kind : uint64_t { kDrop = 1, kBox, kDepth, kSize, kYaw, kFlip, kSpurious };
+enum Kind : uint64_t { kDrop = 1, kBox, kDepth, kSize, kYaw, kFlip, kSpurious, kDepthBias, kSizeBias, kYawBias };
+
+// Where a frame id goes in the key of a per-frame stream, the per-object streams have this, which
+// no frame id (32 bits) can be.
+constexpr uint64_t kEveryFrame = uint64_t(1) << 40;
 
 // A factor 1 + sigma * N(0, 1), kept above 0.1 so a box never collapses or turns inside out.
 double relative(NoiseStream& s, double sigma) { return std::max(0.1, 1 + sigma * s.normal()); }
@@ -31,6 +35,7 @@ double relative(NoiseStream& s, double sigma) { return std::max(0.1, 1 + sigma *
 void perturb(Detection& d, const OracleNoise& n, const CameraModel& cam, uint64_t frame, int instance,
              OracleStats& stats) {
   const auto stream = [&](Kind kind) { return NoiseStream({n.seed, frame, uint64_t(instance), kind}); };
+  const auto object_stream = [&](Kind kind) { return NoiseStream({n.seed, kEveryFrame, uint64_t(instance), kind}); };
   if (n.box_px > 0) {
     NoiseStream s = stream(kBox);
     for (double& side : d.box) side += n.box_px * s.normal();
@@ -50,6 +55,19 @@ void perturb(Detection& d, const OracleNoise& n, const CameraModel& cam, uint64_
   if (n.yaw_deg > 0) {
     NoiseStream s = stream(kYaw);
     d.yaw = io::box_yaw(d.yaw + n.yaw_deg * kPi / 180 * s.normal());
+  }
+  if (n.depth_bias_rel > 0) {
+    NoiseStream s = object_stream(kDepthBias);
+    const double f = relative(s, n.depth_bias_rel);
+    for (double& c : d.center) c *= f;
+  }
+  if (n.size_bias_rel > 0) {
+    NoiseStream s = object_stream(kSizeBias);
+    for (double& size : d.size) size *= relative(s, n.size_bias_rel);
+  }
+  if (n.yaw_bias_deg > 0) {
+    NoiseStream s = object_stream(kYawBias);
+    d.yaw = io::box_yaw(d.yaw + n.yaw_bias_deg * kPi / 180 * s.normal());
   }
   if (n.flip_prob > 0) {
     NoiseStream s = stream(kFlip);

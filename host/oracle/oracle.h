@@ -4,8 +4,9 @@
 // 1, its instance id and the ground-truth box in the camera frame (centre, size, yaw_co, the
 // convention of host/mapping/tracks.h, so mapping::to_world gives the world box back, its yaw
 // modulo pi). Optional seeded noise on each part. The noise of a detection depends only on the
-// seed, the frame id, the instance id and the kind of noise, so changing one noise setting, the
-// stride or the frame range leaves the other draws as they were.
+// seed, the frame id, the instance id and the kind of noise (a correlated error on the seed, the
+// instance id and its kind), so changing one noise setting, the stride or the frame range leaves
+// the other draws as they were.
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
@@ -28,6 +29,12 @@ struct OracleNoise {
   double flip_prob = 0;      // chance of a flip to a uniformly drawn other evaluation class
   double drop_prob = 0;      // chance that a detection is dropped
   double spurious_rate = 0;  // mean number (Poisson, <= 30) of spurious detections per frame
+  // Correlated errors, as a trained detector makes them: its error on an object is much the same
+  // from every view. Each is drawn once per instance (the same in every frame) and applied on
+  // top of the per-frame noise above.
+  double depth_bias_rel = 0;  // sigma of the object's relative depth error
+  double size_bias_rel = 0;   // sigma of the object's relative error of each size
+  double yaw_bias_deg = 0;    // sigma (degrees) of the object's yaw error
   uint64_t seed = 0;
 };
 

@@ -29,6 +29,9 @@ oracle::OracleOptions oracle_options(const Args& a) {
   o.noise.depth_rel = a.get_real("depth-rel", 0, 0, kAny, kSigma);
   o.noise.size_rel = a.get_real("size-rel", 0, 0, kAny, kSigma);
   o.noise.yaw_deg = a.get_real("yaw-deg", 0, 0, kAny, kSigma);
+  o.noise.depth_bias_rel = a.get_real("depth-bias-rel", 0, 0, kAny, kSigma);
+  o.noise.size_bias_rel = a.get_real("size-bias-rel", 0, 0, kAny, kSigma);
+  o.noise.yaw_bias_deg = a.get_real("yaw-bias-deg", 0, 0, kAny, kSigma);
   o.noise.flip_prob = a.get_real("flip-prob", 0, 0, 1, kProbability);
   o.noise.drop_prob = a.get_real("drop-prob", 0, 0, 1, kProbability);
   o.noise.spurious_rate = a.get_real("spurious-rate", 0, 0, 30, "a mean count per frame in [0, 30]");
@@ -37,18 +40,30 @@ oracle::OracleOptions oracle_options(const Args& a) {
 
 nlohmann::json meta_of(const io::Sequence& s, const oracle::OracleOptions& o) {
   const oracle::OracleNoise& n = o.noise;
-  return {{"source", "odam oracle"},  {"sequence", s.name()},     {"min_pixels", o.min_pixels},
-          {"seed", n.seed},           {"amodal", o.amodal},       {"box_px", n.box_px},
-          {"depth_rel", n.depth_rel}, {"size_rel", n.size_rel},   {"yaw_deg", n.yaw_deg},
-          {"flip_prob", n.flip_prob}, {"drop_prob", n.drop_prob}, {"spurious_rate", n.spurious_rate}};
+  return {{"source", "odam oracle"},
+          {"sequence", s.name()},
+          {"min_pixels", o.min_pixels},
+          {"seed", n.seed},
+          {"amodal", o.amodal},
+          {"box_px", n.box_px},
+          {"depth_rel", n.depth_rel},
+          {"size_rel", n.size_rel},
+          {"yaw_deg", n.yaw_deg},
+          {"flip_prob", n.flip_prob},
+          {"drop_prob", n.drop_prob},
+          {"spurious_rate", n.spurious_rate},
+          {"depth_bias_rel", n.depth_bias_rel},
+          {"size_bias_rel", n.size_bias_rel},
+          {"yaw_bias_deg", n.yaw_bias_deg}};
 }
 
 }  // namespace
 
 int cmd_oracle(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help", "amodal"},
-                       {"out", "min-pixels", "seed", "box-px", "depth-rel", "size-rel", "yaw-deg", "flip-prob",
-                        "drop-prob", "spurious-rate", "stride", "max-frames"});
+  const Args a =
+      parse(argv, {"help", "amodal"},
+            {"out", "min-pixels", "seed", "box-px", "depth-rel", "size-rel", "yaw-deg", "flip-prob", "drop-prob",
+             "spurious-rate", "depth-bias-rel", "size-bias-rel", "yaw-bias-deg", "stride", "max-frames"});
   if (a.has("help")) {
     std::printf(
         "usage: odam oracle SEQ --out dets.json [noise options] [--stride N] [--max-frames N]\n"
@@ -66,6 +81,9 @@ int cmd_oracle(const std::vector<std::string>& argv) {
         "  --flip-prob P       probability of a flip to a random other class\n"
         "  --drop-prob P       probability that a detection is dropped\n"
         "  --spurious-rate R   mean number of spurious detections per frame (random box and class, instance 0)\n"
+        "  --depth-bias-rel S, --size-bias-rel S, --yaw-bias-deg S\n"
+        "                      correlated errors, as a trained detector makes them: drawn once per object (the\n"
+        "                      same in every frame, sigmas as above) and added to the per-frame noise\n"
         "%s",
         kSequenceOptionsHelp);
     return kExitOk;

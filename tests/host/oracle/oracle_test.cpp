@@ -231,6 +231,64 @@ TEST(Oracle, NoiseIsDeterministicPerSeedFrameAndInstance) {
   }
 }
 
+TEST(Oracle, CorrelatedErrorsAreTheSameInEveryFrameAndDifferBetweenObjects) {
+  OracleOptions o;
+  o.noise = {.depth_bias_rel = 0.2, .size_bias_rel = 0.1, .yaw_bias_deg = 10, .seed = 3};
+  const CameraModel cam = mapping::test::camera();
+  const io::InstanceImage image = paint(640, 480, kRects);
+  const Eigen::Matrix4d t_wc = camera_pose();
+  Oracle biased(objects(), o, cam), exact(objects(), {}, cam);
+  const io::FrameDetections truth = exact.frame(0, image, t_wc), first = biased.frame(0, image, t_wc);
+  ASSERT_EQ(first.detections.size(), truth.detections.size());
+  std::vector<double> depth_factor;
+  for (size_t i = 0; i < truth.detections.size(); ++i)
+    depth_factor.push_back(first.detections[i].center[2] / truth.detections[i].center[2]);
+  // Each object keeps its own error, frame after frame; the centre stays on its ray.
+  for (uint32_t frame = 1; frame < 20; ++frame) {
+    const io::FrameDetections f = biased.frame(frame, image, t_wc);
+    ASSERT_EQ(f.detections.size(), truth.detections.size());
+    for (size_t i = 0; i < f.detections.size(); ++i) {
+      const Detection &d = f.detections[i], &t = truth.detections[i];
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(d.center[size_t(a)], depth_factor[i] * t.center[size_t(a)], 1e-12);
+        EXPECT_DOUBLE_EQ(d.size[size_t(a)], first.detections[i].size[size_t(a)]);
+      }
+      EXPECT_DOUBLE_EQ(d.yaw, first.detections[i].yaw);
+      EXPECT_EQ(d.box, t.box);  // the boxes are untouched
+    }
+  }
+  // Six objects, six different errors, of about the configured spread.
+  std::sort(depth_factor.begin(), depth_factor.end());
+  EXPECT_EQ(std::adjacent_find(depth_factor.begin(), depth_factor.end()), depth_factor.end());
+  EXPECT_GT(depth_factor.back() - depth_factor.front(), 0.05);
+  EXPECT_LT(depth_factor.back() - depth_factor.front(), 1.6);  // 8 sigmas
+}
+
+TEST(Oracle, CorrelatedErrorsAddToThePerFrameNoiseWithoutChangingItsDraws) {
+  // With per-frame depth noise and a depth bias, the ratio to the per-frame-only detection is
+  // the object's bias: the same in every frame.
+  OracleOptions per_frame;
+  per_frame.noise = {.depth_rel = 0.1, .seed = 5};
+  OracleOptions both = per_frame;
+  both.noise.depth_bias_rel = 0.2;
+  const CameraModel cam = mapping::test::camera();
+  const io::InstanceImage image = paint(640, 480, kRects);
+  const Eigen::Matrix4d t_wc = camera_pose();
+  Oracle a(objects(), per_frame, cam), b(objects(), both, cam);
+  std::vector<double> ratio;
+  for (uint32_t frame = 0; frame < 10; ++frame) {
+    const io::FrameDetections fa = a.frame(frame, image, t_wc), fb = b.frame(frame, image, t_wc);
+    ASSERT_EQ(fa.detections.size(), fb.detections.size());
+    for (size_t i = 0; i < fa.detections.size(); ++i) {
+      const double r = fb.detections[i].center[2] / fa.detections[i].center[2];
+      if (frame == 0)
+        ratio.push_back(r);
+      else
+        EXPECT_NEAR(r, ratio[i], 1e-12) << "object " << i << ", frame " << frame;
+    }
+  }
+}
+
 class OracleSequence : public test::ScratchDirTest {};
 
 TEST_F(OracleSequence, ReadsInstancesAndGroundTruthFromTheSequence) {
