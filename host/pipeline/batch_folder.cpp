@@ -51,7 +51,7 @@ nlohmann::json BatchFolder::settings() const {
   return j;
 }
 
-BatchScores score_scenes(const std::vector<fs::path>& scene_folders) {
+BatchScores score_scenes(const std::vector<fs::path>& scene_folders, const eval::AnnotationNoise& noise) {
   BatchScores out;
   std::vector<eval::Prediction> all_pred;
   std::vector<eval::GroundTruth> all_gt;
@@ -64,6 +64,7 @@ BatchScores score_scenes(const std::vector<fs::path>& scene_folders) {
     if (fs::exists(folder / "gt.json")) {
       std::vector<eval::GroundTruth> gt = eval::read_ground_truth(folder / "gt.json");
       for (auto& g : gt) g.scene = s.scene;
+      eval::perturb(gt, noise);
       s.gt_boxes = gt.size();
       s.evaluation = eval::score_boxes(pred, gt);
       all_pred.insert(all_pred.end(), pred.begin(), pred.end());

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "host/eval/annotation_noise.h"
 #include "host/eval/protocol.h"
 
 namespace odam::pipeline {
@@ -52,9 +53,11 @@ struct BatchScores {
   size_t scored = 0;  // scenes with ground truth
 };
 
-// Scores finished scene folders by their map.json and gt.json (its absence: no ground truth).
-// Throws Error naming the file on a missing or malformed map.
-BatchScores score_scenes(const std::vector<std::filesystem::path>& scene_folders);
+// Scores finished scene folders by their map.json and gt.json (its absence: no ground truth),
+// the ground truth perturbed by `noise` (none by default). Throws Error naming the file on a
+// missing or malformed map.
+BatchScores score_scenes(const std::vector<std::filesystem::path>& scene_folders,
+                         const eval::AnnotationNoise& noise = {});
 
 // A row per scene, then the pooled tables (eval::format_table).
 std::string format_scores(const BatchScores& scores);

@@ -20,6 +20,7 @@
 #include "host/io/scene_list.h"
 #include "host/pipeline/batch_folder.h"
 #include "tools/odam/child_process.h"
+#include "tools/odam/gt_noise_args.h"
 #include "tools/odam/run_models.h"
 #include "tools/odam/scan2cad_gt.h"
 #include "tools/odam/sequence_args.h"
@@ -33,7 +34,8 @@ using Clock = std::chrono::steady_clock;
 
 // The options of odam batch itself; every other one goes to each scene's odam run.
 const std::vector<std::string> kBatchFlags = {"help", "merge", "model-center"};
-const std::vector<std::string> kBatchValued = {"root", "out", "scan2cad", "jobs", "shard", "detections", "json"};
+const std::vector<std::string> kBatchValued = {"root",       "out",  "scan2cad", "jobs",   "shard",
+                                               "detections", "json", "gt-noise", "gt-seed"};
 const std::vector<std::string> kRunValued = {"stride", "max-frames", "overlays"};
 
 bool is_batch_option(const std::string& key) {
@@ -54,9 +56,9 @@ std::vector<std::string> run_options(const Args& a) {
 
 std::string first_of(const std::vector<std::string>& v) { return v.size() > 1 ? v[0] + ", ..." : v[0]; }
 
-// Pools `folders`, prints the table, and returns it with its JSON.
-pipeline::BatchScores report(const std::vector<fs::path>& folders) {
-  const pipeline::BatchScores scores = pipeline::score_scenes(folders);
+// Pools `folders`, prints the table, and returns it.
+pipeline::BatchScores report(const std::vector<fs::path>& folders, const eval::AnnotationNoise& noise) {
+  const pipeline::BatchScores scores = pipeline::score_scenes(folders, noise);
   std::printf("%s", pipeline::format_scores(scores).c_str());
   return scores;
 }
@@ -84,7 +86,7 @@ int merge(const Args& a) {
     }
   }
   std::printf("%zu batch folder(s), %zu finished scene(s)\n\n", a.positional.size(), folders.size());
-  const pipeline::BatchScores scores = report(folders);
+  const pipeline::BatchScores scores = report(folders, gt_noise(a));
   if (a.has("json")) io::write_file_atomically(a.get("json"), pipeline::scores_json(scores).dump(1) + "\n");
   return kExitOk;
 }
@@ -120,7 +122,9 @@ int cmd_batch(const std::vector<std::string>& argv) {
         "  --detections DIR  per-scene detections DIR/<scene>.json (odam oracle's format) instead of the detector\n"
         "  --merge DIR...    pool the finished scenes of batch folders run with the same settings (each scene once)\n"
         "  --json FILE       with --merge: also write the pooled scores as JSON\n"
-        "Every other option (--preset, --association, --stride, --short-side, ...) goes to odam run unchanged.\n");
+        "%s"
+        "Every other option (--preset, --association, --stride, --short-side, ...) goes to odam run unchanged.\n",
+        kGtNoiseHelp);
     return kExitOk;
   }
   if (a.has("merge")) return merge(a);
@@ -131,6 +135,7 @@ int cmd_batch(const std::vector<std::string>& argv) {
     if (!a.has(k)) throw std::invalid_argument(std::string("--") + k + " DIR is required (see --help)");
   if (a.has("model-center") && !a.has("scan2cad")) throw std::invalid_argument("--model-center goes with --scan2cad");
   const int jobs = a.get_int_in("jobs", 1, 1, 64);
+  const eval::AnnotationNoise noise = gt_noise(a);
   const io::Shard shard = a.has("shard") ? io::parse_shard(a.get("shard")) : io::Shard{};
   // The run options are checked here, once, rather than failing every scene the same way.
   (void)pipeline_settings(a);
@@ -241,7 +246,7 @@ int cmd_batch(const std::vector<std::string>& argv) {
   for (const std::string& s : scenes)
     if (folder.finished(s)) finished.push_back(folder.scene(s));
   std::printf("%zu of %zu scene(s) finished\n\n", finished.size(), scenes.size());
-  const pipeline::BatchScores scores = report(finished);
+  const pipeline::BatchScores scores = report(finished, noise);
   const std::string name =
       a.has("shard") ? "pooled." + std::to_string(shard.k) + "-of-" + std::to_string(shard.n) : std::string("pooled");
   io::write_file_atomically(folder.dir() / (name + ".md"), pipeline::format_scores(scores));

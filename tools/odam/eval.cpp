@@ -16,6 +16,7 @@
 #include "host/io/atomic_file.h"
 #include "host/io/number_text.h"
 #include "tools/odam/cli.h"
+#include "tools/odam/gt_noise_args.h"
 
 namespace odam::cli {
 namespace {
@@ -49,6 +50,7 @@ nlohmann::ordered_json score_boxes(const Args& a) {
   std::vector<eval::Prediction> pred = eval::read_predictions(a.get("pred"));
   std::vector<eval::GroundTruth> gt = eval::read_ground_truth(a.get("gt"));
   eval::reconcile_scenes(pred, gt);
+  eval::perturb(gt, gt_noise(a));
   std::vector<eval::Evaluation> results;
   for (const double t : thresholds) results.push_back(eval::evaluate(pred, gt, t, protocol));
 
@@ -79,7 +81,7 @@ nlohmann::ordered_json score_association(const std::string& path) {
 }  // namespace
 
 int cmd_eval(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help"}, {"pred", "gt", "iou", "protocol", "json", "assignments"});
+  const Args a = parse(argv, {"help"}, {"pred", "gt", "iou", "protocol", "json", "assignments", "gt-noise", "gt-seed"});
   if (a.has("help")) {
     std::printf(
         "usage: odam eval --pred map.json --gt GT.json [--iou 0.25,0.5] [--protocol released|best]\n"
@@ -96,14 +98,16 @@ int cmd_eval(const std::vector<std::string>& argv) {
         "                       its matching accuracy and, per ground-truth object, IDF1, ID switches and\n"
         "                       fragmentations; needs detections with ground-truth instances (docs/evaluation.md)\n"
         "  --json OUT           also write the counts and ratios (fractions; see above for precision) as JSON\n"
-        "Classes other than the 8 evaluation classes are left out, and counted in the output.\n");
+        "%s"
+        "Classes other than the 8 evaluation classes are left out, and counted in the output.\n",
+        kGtNoiseHelp);
     return kExitOk;
   }
   if (!a.positional.empty()) throw std::invalid_argument("unexpected argument '" + a.positional.front() + "'");
   const bool boxes = a.has("pred") || a.has("gt") || !a.has("assignments");
   if (boxes && !a.has("pred")) throw std::invalid_argument("--pred map.json is required");
   if (boxes && !a.has("gt")) throw std::invalid_argument("--gt GT.json is required");
-  for (const char* k : {"iou", "protocol"})
+  for (const char* k : {"iou", "protocol", "gt-noise", "gt-seed"})
     if (!boxes && a.has(k))
       throw std::invalid_argument(std::string("--") + k + " scores boxes: give --pred and --gt too");
 

@@ -59,6 +59,26 @@ TEST_F(EvalCli, PrintsTheTableAndWritesJson) {
   EXPECT_DOUBLE_EQ(j["thresholds"]["0.5"]["average"]["f1"].get<double>(), 4.0 / 7);
 }
 
+TEST_F(EvalCli, GtNoisePerturbsTheGroundTruthScoredAgainst) {
+  const auto gt = write("GT.json", kGt), map = write("map.json", kMap);
+  const std::string args = "eval --pred " + map.string() + " --gt " + gt.string();
+  ASSERT_EQ(odam(args), 0) << err;
+  const std::string exact = out;
+  ASSERT_EQ(odam(args + " --gt-noise 0,0,0 --gt-seed 3"), 0) << err;
+  EXPECT_EQ(out, exact);
+  // Centres off by 5 m (sigma) on each axis leave no 1 m box overlapping its prediction.
+  ASSERT_EQ(odam(args + " --gt-noise 5,0,0"), 0) << err;
+  EXPECT_TRUE(std::regex_search(out, std::regex(R"(
+average +0\.0 +0\.0 +0\.0 +0 +4 +3\n)")))
+      << out;
+  for (const std::string bad : {"1,2", "-1,0,0", "0,200,0", "a,b,c"}) {
+    EXPECT_EQ(odam(args + " --gt-noise " + bad), 2) << bad;
+    EXPECT_NE(err.find("--gt-noise expects C,Y,S"), std::string::npos) << err;
+  }
+  EXPECT_EQ(odam(args + " --gt-seed 2"), 2);
+  EXPECT_NE(err.find("--gt-seed goes with --gt-noise"), std::string::npos) << err;
+}
+
 TEST_F(EvalCli, ThresholdsAndProtocolAreOptions) {
   const auto gt = write("GT.json", kGt), map = write("map.json", kMap);
   ASSERT_EQ(odam("eval --pred " + map.string() + " --gt " + gt.string() + " --iou 0.4 --protocol best"), 0) << err;
