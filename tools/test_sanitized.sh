@@ -29,6 +29,17 @@ else
 fi
 # abort_on_error=0: a report ends the process with an exit code, which ctest shows as a failure.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1
+# lavapipe stays loaded until the process ends. Mesa 22.3.6-1+deb12u2 allocates 128 bytes once,
+# in vkCreateInstance and keeps them while it is loaded; when the loader unloads the driver at
+# vkDestroyInstance, LeakSanitizer reports the block, with "<unknown module>"
+# frames that no suppression can name (leak_probe clean showed it, destroying everything).
+# Loaded, the block stays reachable and is not a leak, while a VkBuffer that odam forgets is still
+# reported (leak_probe vulkan). verify_asan_link_order=0 lets the preload sit before ASan's runtime.
+lvp=$(sed -n 's/.*"library_path": *"\([^"]*\)".*/\1/p' /usr/share/vulkan/icd.d/lvp_icd.*.json 2>/dev/null | head -1)
+if [ -n "$lvp" ] && [ -f "$lvp" ]; then
+  export LD_PRELOAD="$lvp${LD_PRELOAD:+:$LD_PRELOAD}"
+  ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0"
+fi
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ODAM_VALIDATION=1  # also for the python tests' odam runs; a test that sets it keeps its own
