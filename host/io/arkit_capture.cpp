@@ -130,12 +130,7 @@ const fs::path* pincam_of(const std::map<int64_t, fs::path>& pincams, int64_t ms
 bool is_arkit_capture(const fs::path& dir) { return layout_of(dir).has_value(); }
 
 Pincam read_pincam(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path.string() + ": cannot open the .pincam file");
-  std::vector<double> v;
-  std::string text;
-  for (size_t line = 1; std::getline(in, text); ++line)
-    for (const double x : parse_numbers(text, path.string(), line)) v.push_back(x);
+  const std::vector<double> v = read_numbers(path, ".pincam file");
   if (v.size() != 6)
     throw Error(path.string() + ": " + std::to_string(v.size()) + " numbers, expected 6 (width height fx fy cx cy)");
   if (!std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))

@@ -1,6 +1,5 @@
 #include "host/io/intrinsics.h"
 
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -10,12 +9,7 @@
 namespace odam::io {
 
 Eigen::Matrix3d read_intrinsics(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path.string() + ": cannot open the intrinsics file");
-  std::vector<double> v;
-  std::string text;
-  for (size_t line = 1; std::getline(in, text); ++line)
-    for (const double x : parse_numbers(text, path.string(), line)) v.push_back(x);
+  const std::vector<double> v = read_numbers(path, "intrinsics file");
   if (v.size() != 16 && v.size() != 9)
     throw Error(path.string() + ": " + std::to_string(v.size()) +
                 " numbers, expected 16 (a 4x4 intrinsic_color.txt) or 9 (a 3x3 K)");

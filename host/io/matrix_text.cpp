@@ -24,6 +24,16 @@ std::vector<double> parse_numbers(std::string_view text, const std::string& file
   }
 }
 
+std::vector<double> read_numbers(const std::filesystem::path& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw Error(path.string() + ": cannot open the " + what);
+  std::vector<double> v;
+  std::string text;
+  for (size_t line = 1; std::getline(in, text); ++line)
+    for (const double x : parse_numbers(text, path.string(), line)) v.push_back(x);
+  return v;
+}
+
 Eigen::Matrix4d read_matrix_rows(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::ifstream in(path);

@@ -13,6 +13,11 @@ namespace odam::io {
 // -inf). Throws Error "<file>: line <n>: 'x' is not a number".
 std::vector<double> parse_numbers(std::string_view text, const std::string& file, size_t line);
 
+// Every number of a small text file, line after line (intrinsics, .pincam). Throws Error
+// "<file>: cannot open the <what>" when it cannot be read, and parse_numbers' error on a word
+// that is not a number.
+std::vector<double> read_numbers(const std::filesystem::path& path, const std::string& what);
+
 // Four non-blank lines of four numbers each; blank lines are ignored. Non-finite entries are
 // returned as they are (the caller decides whether to skip the frame).
 Eigen::Matrix4d read_matrix_rows(const std::filesystem::path& path);

@@ -110,6 +110,11 @@ io::RgbImage decode_sens_frame(const SensFile& sens, uint32_t index) {
 
 }  // namespace
 
+bool Sequence::selected(size_t& usable, const SequenceOptions& options) const {
+  const bool every_stride_th = usable++ % options.stride == 0;
+  return every_stride_th && (options.max_frames == 0 || frames_.size() < options.max_frames);
+}
+
 bool Sequence::usable_pose(const Eigen::Matrix4d& pose, const std::string& where) {
   if (!pose.allFinite()) {
     ++skipped_;
@@ -159,8 +164,7 @@ Sequence::Sequence(const fs::path& dir, const SequenceOptions& options) : dir_(d
       throw Error(pose_file.string() + ": no such pose file (every color/<i> needs pose/<i>.txt)");
     const Eigen::Matrix4d pose = read_matrix_rows(pose_file);
     if (!usable_pose(pose, pose_file.string())) continue;
-    const bool kept = valid++ % options.stride == 0;
-    if (!kept || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
+    if (!selected(valid, options)) continue;
     frames_.push_back({id, axis_alignment_ * pose, path, stem});
   }
   check_any_frame(dir);
@@ -250,8 +254,7 @@ void Sequence::read_sens(const fs::path& file, const SequenceOptions& options) {
   for (size_t i = 0; i < total_; ++i) {
     const Eigen::Matrix4d& pose = sens_->frames()[i].camera_to_world;
     if (!usable_pose(pose, file.string() + " frame " + std::to_string(i))) continue;
-    const bool kept = valid++ % options.stride == 0;
-    if (!kept || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
+    if (!selected(valid, options)) continue;
     frames_.push_back({uint32_t(i), axis_alignment_ * pose, file, std::to_string(i)});
   }
   check_any_frame(file);
@@ -307,8 +310,7 @@ void Sequence::read_arkit(const ArkitCapture& capture, const SequenceOptions& op
       continue;
     }
     if (!usable_pose(*f.camera_to_world, f.pose_source)) continue;
-    const bool selected = valid++ % options.stride == 0;
-    if (!selected || (options.max_frames > 0 && frames_.size() == options.max_frames)) continue;
+    if (!selected(valid, options)) continue;
     frames_.push_back({uint32_t(i), *f.camera_to_world, f.color, f.stem});
     kept.push_back(&f);
   }

@@ -115,6 +115,9 @@ class Sequence {
   // Whether a frame with this pose is used: false (and counted) for a lost or far pose; throws
   // naming `where` when the pose is not rigid.
   bool usable_pose(const Eigen::Matrix4d& pose, const std::string& where);
+  // Whether the next usable frame is selected: every stride-th one (counted in `usable`, which
+  // it advances), while fewer than max_frames are.
+  bool selected(size_t& usable, const SequenceOptions& options) const;
   // Throws when every pose was lost or far.
   void check_any_frame(const std::filesystem::path& where) const;
 };

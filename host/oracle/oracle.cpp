@@ -1,6 +1,7 @@
 #include "host/oracle/oracle.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -32,6 +33,26 @@ constexpr uint64_t kEveryFrame = uint64_t(1) << 40;
 // A factor 1 + sigma * N(0, 1), kept above 0.1 so a box never collapses or turns inside out.
 double relative(NoiseStream& s, double sigma) { return std::max(0.1, 1 + sigma * s.normal()); }
 
+// The 3D errors of one detection: its depth (the centre along its ray), each size and the yaw,
+// of sigmas {relative, relative, degrees}, each drawn from the stream of its kind.
+template <typename Stream>
+void perturb_3d(Detection& d, const std::array<double, 3>& sigma, const std::array<Kind, 3>& kinds,
+                const Stream& stream) {
+  if (sigma[0] > 0) {
+    NoiseStream s = stream(kinds[0]);
+    const double f = relative(s, sigma[0]);
+    for (double& c : d.center) c *= f;
+  }
+  if (sigma[1] > 0) {
+    NoiseStream s = stream(kinds[1]);
+    for (double& size : d.size) size *= relative(s, sigma[1]);
+  }
+  if (sigma[2] > 0) {
+    NoiseStream s = stream(kinds[2]);
+    d.yaw = io::box_yaw(d.yaw + sigma[2] * kPi / 180 * s.normal());
+  }
+}
+
 void perturb(Detection& d, const OracleNoise& n, const CameraModel& cam, uint64_t frame, int instance,
              OracleStats& stats) {
   const auto stream = [&](Kind kind) { return NoiseStream({n.seed, frame, uint64_t(instance), kind}); };
@@ -43,32 +64,8 @@ void perturb(Detection& d, const OracleNoise& n, const CameraModel& cam, uint64_
     d.box = {std::clamp(std::min(d.box[0], d.box[2]), 0.0, w), std::clamp(std::min(d.box[1], d.box[3]), 0.0, h),
              std::clamp(std::max(d.box[0], d.box[2]), 0.0, w), std::clamp(std::max(d.box[1], d.box[3]), 0.0, h)};
   }
-  if (n.depth_rel > 0) {
-    NoiseStream s = stream(kDepth);
-    const double f = relative(s, n.depth_rel);
-    for (double& c : d.center) c *= f;
-  }
-  if (n.size_rel > 0) {
-    NoiseStream s = stream(kSize);
-    for (double& size : d.size) size *= relative(s, n.size_rel);
-  }
-  if (n.yaw_deg > 0) {
-    NoiseStream s = stream(kYaw);
-    d.yaw = io::box_yaw(d.yaw + n.yaw_deg * kPi / 180 * s.normal());
-  }
-  if (n.depth_bias_rel > 0) {
-    NoiseStream s = object_stream(kDepthBias);
-    const double f = relative(s, n.depth_bias_rel);
-    for (double& c : d.center) c *= f;
-  }
-  if (n.size_bias_rel > 0) {
-    NoiseStream s = object_stream(kSizeBias);
-    for (double& size : d.size) size *= relative(s, n.size_bias_rel);
-  }
-  if (n.yaw_bias_deg > 0) {
-    NoiseStream s = object_stream(kYawBias);
-    d.yaw = io::box_yaw(d.yaw + n.yaw_bias_deg * kPi / 180 * s.normal());
-  }
+  perturb_3d(d, {n.depth_rel, n.size_rel, n.yaw_deg}, {kDepth, kSize, kYaw}, stream);
+  perturb_3d(d, {n.depth_bias_rel, n.size_bias_rel, n.yaw_bias_deg}, {kDepthBias, kSizeBias, kYawBias}, object_stream);
   if (n.flip_prob > 0) {
     NoiseStream s = stream(kFlip);
     if (s.uniform() < n.flip_prob) {
