@@ -60,6 +60,10 @@ std::vector<std::string> comma_list(const std::string& value) {
   }
 }
 
+std::string first_of(const std::vector<std::string>& names) {
+  return names.size() > 1 ? names[0] + ", ..." : names.empty() ? "" : names[0];
+}
+
 Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,
            const std::vector<std::string>& valued) {
   Args a;

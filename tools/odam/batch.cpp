@@ -14,7 +14,6 @@
 #include "host/core/error.h"
 #include "host/eval/files.h"
 #include "host/io/atomic_file.h"
-#include "host/io/axis_alignment.h"
 #include "host/io/file.h"
 #include "host/io/scan2cad.h"
 #include "host/io/scene_list.h"
@@ -54,15 +53,6 @@ std::vector<std::string> run_options(const Args& a) {
   return out;
 }
 
-std::string first_of(const std::vector<std::string>& v) { return v.size() > 1 ? v[0] + ", ..." : v[0]; }
-
-// Pools `folders`, prints the table, and returns it.
-pipeline::BatchScores report(const std::vector<fs::path>& folders, const eval::AnnotationNoise& noise) {
-  const pipeline::BatchScores scores = pipeline::score_scenes(folders, noise);
-  std::printf("%s", pipeline::format_scores(scores).c_str());
-  return scores;
-}
-
 int merge(const Args& a) {
   if (a.positional.empty())
     throw std::invalid_argument("--merge expects the batch folders to pool (odam batch --merge DIR...)");
@@ -86,7 +76,8 @@ int merge(const Args& a) {
     }
   }
   std::printf("%zu batch folder(s), %zu finished scene(s)\n\n", a.positional.size(), folders.size());
-  const pipeline::BatchScores scores = report(folders, gt_noise(a));
+  const pipeline::BatchScores scores = pipeline::score_scenes(folders, gt_noise(a));
+  std::printf("%s", pipeline::format_scores(scores).c_str());
   if (a.has("json")) io::write_file_atomically(a.get("json"), pipeline::scores_json(scores).dump(1) + "\n");
   return kExitOk;
 }
@@ -192,9 +183,9 @@ int cmd_batch(const std::vector<std::string>& argv) {
         absent.push_back(s);
         continue;
       }
-      io::Scan2CadOptions o{.model_center = a.has("model-center")};
-      io::find_axis_alignment(root / s, s, o.axis_alignment);
-      eval::write_ground_truth(gt_dir / (s + ".json"), s, scan2cad_ground_truth(*annotations, s, o).boxes);
+      eval::write_ground_truth(
+          gt_dir / (s + ".json"), s,
+          scene_folder_ground_truth(*annotations, s, root / s, {.model_center = a.has("model-center")}).boxes);
     }
     if (!absent.empty())
       std::fprintf(stderr, "odam batch: no Scan2CAD entry for %zu scene(s) (%s): they run but are not scored\n",
@@ -246,10 +237,12 @@ int cmd_batch(const std::vector<std::string>& argv) {
   for (const std::string& s : scenes)
     if (folder.finished(s)) finished.push_back(folder.scene(s));
   std::printf("%zu of %zu scene(s) finished\n\n", finished.size(), scenes.size());
-  const pipeline::BatchScores scores = report(finished, noise);
+  const pipeline::BatchScores scores = pipeline::score_scenes(finished, noise);
+  const std::string table = pipeline::format_scores(scores);
+  std::printf("%s", table.c_str());
   const std::string name =
       a.has("shard") ? "pooled." + std::to_string(shard.k) + "-of-" + std::to_string(shard.n) : std::string("pooled");
-  io::write_file_atomically(folder.dir() / (name + ".md"), pipeline::format_scores(scores));
+  io::write_file_atomically(folder.dir() / (name + ".md"), table);
   io::write_file_atomically(folder.dir() / (name + ".json"), pipeline::scores_json(scores).dump(1) + "\n");
   if (!failed.empty())
     std::printf("\n%zu scene(s) failed: %s (each OUT/<scene>/run.log says why; run the batch again to retry them)\n",

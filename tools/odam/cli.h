@@ -44,6 +44,9 @@ struct Args {
 // so that callers can refuse them.
 std::vector<std::string> comma_list(const std::string& value);
 
+// "a" or "a, ...": the first of some names and whether there are more, for one-line messages.
+std::string first_of(const std::vector<std::string>& names);
+
 // `flags` take no value; `valued` take one. Throws std::invalid_argument on anything else.
 Args parse(const std::vector<std::string>& argv, const std::vector<std::string>& flags,
            const std::vector<std::string>& valued);

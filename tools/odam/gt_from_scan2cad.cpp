@@ -52,19 +52,17 @@ int list_of_scenes(const Args& a, const io::Scan2CadAnnotations& annotations, co
       absent.push_back(scene);
       continue;
     }
-    io::Scan2CadOptions o = options;
-    if (io::find_axis_alignment(root / scene, scene, o.axis_alignment).empty()) unaligned.push_back(scene);
-    const SceneGroundTruth gt = scan2cad_ground_truth(annotations, scene, o);
+    const SceneGroundTruth gt = scene_folder_ground_truth(annotations, scene, root / scene, options);
+    if (gt.alignment.empty()) unaligned.push_back(scene);
     eval::write_ground_truth(out / (scene + ".json"), scene, gt.boxes);
     std::printf("%s\n", describe(scene, gt).c_str());
   }
-  const auto first = [](const std::vector<std::string>& v) { return v.size() > 1 ? v[0] + ", ..." : v[0]; };
   if (!unaligned.empty())
     std::printf("no axis alignment under %s for %zu scene(s) (%s): their boxes stay in the scan's frame\n",
-                root.c_str(), unaligned.size(), first(unaligned).c_str());
+                root.c_str(), unaligned.size(), first_of(unaligned).c_str());
   if (!absent.empty())
     std::printf("no Scan2CAD entry for %zu scene(s) (%s): no GT written for them\n", absent.size(),
-                first(absent).c_str());
+                first_of(absent).c_str());
   std::printf("wrote %zu GT file(s) to %s\n", scenes.size() - absent.size(), out.c_str());
   return kExitOk;
 }

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "host/core/classes.h"
+#include "host/io/axis_alignment.h"
 
 namespace odam::cli {
 
@@ -12,6 +13,14 @@ SceneGroundTruth scan2cad_ground_truth(const io::Scan2CadAnnotations& annotation
   out.scan2cad = annotations.scene(scene, options);
   for (const io::Scan2CadBox& b : out.scan2cad.boxes) out.boxes.push_back({scene, b.class_id, b.box});
   return out;
+}
+
+SceneGroundTruth scene_folder_ground_truth(const io::Scan2CadAnnotations& annotations, const std::string& scene,
+                                           const std::filesystem::path& folder, io::Scan2CadOptions options) {
+  const std::filesystem::path alignment = io::find_axis_alignment(folder, scene, options.axis_alignment);
+  SceneGroundTruth gt = scan2cad_ground_truth(annotations, scene, options);
+  gt.alignment = alignment;
+  return gt;
 }
 
 std::string describe(const std::string& scene, const SceneGroundTruth& gt) {
