@@ -6,6 +6,7 @@
 
 #include "host/eval/files.h"
 #include "host/io/detections_file.h"
+#include "tests/host/io/scan2cad_chair.h"
 #include "tests/host/io/tiny_sequence.h"
 #include "tests/host/mapping/scene.h"
 #include "tests/support/cli_test.h"
@@ -78,13 +79,8 @@ TEST_F(DataCli, OracleBadInputExitsWithTwoAndOneLine) {
   EXPECT_FALSE(std::filesystem::exists(dir() / "x.json"));
 }
 
-// One chair, under the scan's usual -90 degree turn about x ((x, y, z) -> (x, -z, y) back into the
-// scan): at (1, 0.5, -2) it lands at (1, 2, 0.5); its depth axis (model z) points along scan -y,
-// yaw 90 degrees; size 2 * bbox along model (z, x, y).
-constexpr const char* kChair = R"([{"id_scan": "scene0007_00",
-  "trs": {"translation": [0, 0, 0], "rotation": [0.7071067811865476, -0.7071067811865476, 0, 0], "scale": [1, 1, 1]},
-  "aligned_models": [{"catid_cad": "03001627", "bbox": [0.3, 0.45, 0.25], "center": [0, 0, 0],
-    "trs": {"translation": [1, 0.5, -2], "rotation": [1, 0, 0, 0], "scale": [1, 1, 1]}}]}])";
+// One chair, at (1, 2, 0.5) in the aligned world (tests/host/io/scan2cad_chair.h).
+const std::string kChair = test::scan2cad_chair("scene0007_00");
 
 TEST_F(DataCli, GtFromScan2CadWritesBoxesOdamEvalReads) {
   const auto ann = write("full_annotations.json", kChair);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "tests/host/io/scan2cad_chair.h"
 #include "tests/support/cli_test.h"
 
 namespace odam {
@@ -152,13 +153,9 @@ TEST_F(BatchCli, AFailedSceneIsReportedAndTheOthersStillRun) {
   EXPECT_TRUE(fs::exists(dir() / "out" / "synth5_0000" / "map.json"));
 }
 
-// One chair for synth5_0000, under the scan's usual -90 degree turn about x (as in
-// tests/host/io/data_cli_test.cpp): it lands at (1, 2, 0.5), size (0.5, 0.6, 0.9), yaw 90 degrees,
-// with the identity alignment the synthetic rooms have.
-constexpr const char* kScan2Cad = R"([{"id_scan": "synth5_0000",
-  "trs": {"translation": [0, 0, 0], "rotation": [0.7071067811865476, -0.7071067811865476, 0, 0], "scale": [1, 1, 1]},
-  "aligned_models": [{"catid_cad": "03001627", "bbox": [0.3, 0.45, 0.25], "center": [0, 0, 0],
-    "trs": {"translation": [1, 0.5, -2], "rotation": [1, 0, 0, 0], "scale": [1, 1, 1]}}]}])";
+// One chair for synth5_0000 (tests/host/io/scan2cad_chair.h): with the identity alignment the
+// synthetic rooms have, it lands at (1, 2, 0.5), size (0.5, 0.6, 0.9), yaw 90 degrees.
+const std::string kScan2Cad = test::scan2cad_chair("synth5_0000");
 
 TEST_F(BatchCli, Scan2CadBoxesAreEachScenesGroundTruth) {
   const auto annotations = write("full_annotations.json", kScan2Cad);
