@@ -8,6 +8,11 @@
 //     chunk by chunk with shuffles (rgba32f texels when rows are 4-float aligned, else r32f);
 //     keys go in blocks of KB with one rescale per block.
 //   portable tier: K/V tiles of TILE_K keys are staged in shared memory, read as broadcasts.
+// HAS_MASK 1: a key-padding mask (non-zero ignores the key). HAS_MASK 2: key weights, each key
+// counting as many times as its weight (0 ignores it), so one row can stand for identical ones.
+// SEGMENTED: batch item b is the packed self-attention sequence segb[2b] (first row), segb[2b + 1]
+// (rows) of q, k, v and out; its queries attend over its own rows only. The grid's x covers the
+// longest sequence; workgroups past a shorter one return at once.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
@@ -26,13 +31,14 @@ layout(constant_id = 11) const uint SPEC_V_STRIDE = 0;
 // Register arrays are sized by HEAD_DIM; the default only has to compile.
 layout(constant_id = 12) const uint HEAD_DIM = 32;
 layout(constant_id = 13) const uint INTERLEAVED = 0;  // channel d * heads + h, else h * HEAD_DIM + d
-layout(constant_id = 14) const uint HAS_MASK = 0;
+layout(constant_id = 14) const uint HAS_MASK = 0;  // 0 none, 1 key-padding mask, 2 key weights
 layout(constant_id = 15) const float SCALE = 1.0;
+layout(constant_id = 16) const uint SEGMENTED = 0;
 #ifdef TIER_CPU
-layout(constant_id = 16) const uint VEC4 = 0;  // K/V rows through the rgba32f views
-layout(constant_id = 17) const uint SG = 8;    // subgroup size
+layout(constant_id = 17) const uint VEC4 = 0;  // K/V rows through the rgba32f views
+layout(constant_id = 18) const uint SG = 8;    // subgroup size
 #else
-layout(constant_id = 16) const uint TILE_K = 64;  // keys per shared-memory tile
+layout(constant_id = 17) const uint TILE_K = 64;  // keys per shared-memory tile
 #endif
 
 layout(push_constant) uniform Push {
@@ -51,9 +57,11 @@ layout(binding = 3, rgba32f) uniform readonly imageBuffer kb4;
 layout(binding = 4, rgba32f) uniform readonly imageBuffer vb4;
 DECLARE_INPUT(5, maskb);
 DECLARE_OUTPUT(6, dst);
+DECLARE_INPUT(7, segb);
 #else
 DECLARE_INPUT(3, maskb);
 DECLARE_OUTPUT(4, dst);
+DECLARE_INPUT(5, segb);
 #endif
 
 uint heads;
@@ -99,7 +107,7 @@ float m = M0, l = 0.0;  // running max (base 2) and sum of exp2(score - m)
 // Keys jb .. jb + KB - 1, those past kv_len ignored. Lanes run in lockstep, so the accumulator
 // is rescaled once per block rather than whenever some lane's max grows.
 void attend_block(uint h, uint jb) {
-  float s[KB];
+  float s[KB], w[KB];
   bool keep[KB];
   float mb = m;
   [[unroll]] for (uint t = 0; t < KB; ++t) {
@@ -108,7 +116,12 @@ void attend_block(uint h, uint jb) {
     float qk = 0.0;
     [[unroll]] for (uint c = 0; c < D4; ++c) qk += dot(q[c], row_chunk(c));
     keep[t] = jb + t < kv_len;
-    if (HAS_MASK != 0u) keep[t] = keep[t] && LOAD(maskb, key0 + j) == 0.0;
+    w[t] = 1.0;
+    if (HAS_MASK == 1u) keep[t] = keep[t] && LOAD(maskb, key0 + j) == 0.0;
+    if (HAS_MASK == 2u) {
+      w[t] = LOAD(maskb, key0 + j);
+      keep[t] = keep[t] && w[t] > 0.0;
+    }
     s[t] = keep[t] ? qk : M0;
     mb = max(mb, s[t]);
   }
@@ -116,7 +129,7 @@ void attend_block(uint h, uint jb) {
   l *= rescale;
   [[unroll]] for (uint c = 0; c < D4; ++c) acc[c] *= rescale;
   [[unroll]] for (uint t = 0; t < KB; ++t) {
-    const float p = keep[t] ? exp2(s[t] - mb) : 0.0;
+    const float p = keep[t] ? w[t] * exp2(s[t] - mb) : 0.0;
     l += p;
     load_v_row(v_off + (key0 + min(jb + t, kv_len - 1u)) * v_stride, h);
     [[unroll]] for (uint c = 0; c < D4; ++c) acc[c] += p * row_chunk(c);
@@ -127,7 +140,9 @@ void attend_block(uint h, uint jb) {
 // Key jj of the staged tile. The accumulator is rescaled only when this query's max grows,
 // which soon becomes rare; a masked key is skipped by the whole workgroup.
 void attend_key(uint jj, uint j) {
-  if (HAS_MASK != 0u && LOAD(maskb, key0 + j) != 0.0) return;
+  if (HAS_MASK == 1u && LOAD(maskb, key0 + j) != 0.0) return;
+  const float w = HAS_MASK == 2u ? LOAD(maskb, key0 + j) : 1.0;
+  if (!(w > 0.0)) return;
   float qk = 0.0;
   [[unroll]] for (uint c = 0; c < D4; ++c) qk += dot(q[c], ks[jj * D4 + c]);
   if (qk > m) {
@@ -136,14 +151,14 @@ void attend_key(uint jj, uint j) {
     [[unroll]] for (uint c = 0; c < D4; ++c) acc[c] *= rescale;
     m = qk;
   }
-  const float p = exp2(qk - m);
+  const float p = w * exp2(qk - m);
   l += p;
   [[unroll]] for (uint c = 0; c < D4; ++c) acc[c] += p * vs[jj * D4 + c];
 }
 #endif
 
 void main() {
-  const uint q_len = SHAPE(SPEC_Q_LEN, pc.q_len);
+  uint q_len = SHAPE(SPEC_Q_LEN, pc.q_len);
   kv_len = SHAPE(SPEC_KV_LEN, pc.kv_len);
   heads = SHAPE(SPEC_HEADS, pc.heads);
   const uint q_off = SHAPE(SPEC_Q_OFF, pc.q_off), q_stride = SHAPE(SPEC_Q_STRIDE, pc.q_stride);
@@ -153,15 +168,22 @@ void main() {
   v_stride = SHAPE(SPEC_V_STRIDE, pc.v_stride);
   const uint h = gl_WorkGroupID.y, b = gl_WorkGroupID.z;
   const uint i = gl_WorkGroupID.x * WG_X + gl_LocalInvocationID.x;
+  // Rows of this batch item's queries (and keys) begin at row0 (q, out) and key0 (k, v).
+  uint row0 = b * q_len;
+  key0 = b * kv_len;
+  if (SEGMENTED != 0u) {
+    row0 = key0 = uint(LOAD(segb, 2u * b));
+    q_len = kv_len = uint(LOAD(segb, 2u * b + 1u));
+    if (gl_WorkGroupID.x * WG_X >= q_len) return;  // the whole workgroup: uniform, before any barrier
+  }
 #ifdef TIER_CPU
   if (i - gl_SubgroupInvocationID >= q_len) return;  // the whole subgroup is past the last query
 #endif
   // Other tail invocations compute a duplicate query and store nothing: the cpu tier's shuffles
   // need the whole subgroup, the portable tier's barriers the whole workgroup.
   const uint qi = min(i, q_len - 1u);
-  key0 = b * kv_len;
 
-  const uint qrow = q_off + (b * q_len + qi) * q_stride;
+  const uint qrow = q_off + (row0 + qi) * q_stride;
   [[unroll]] for (uint c = 0; c < D4; ++c) {
     vec4 v = vec4(0.0);
     [[unroll]] for (uint e = 0; e < 4u; ++e)
@@ -194,7 +216,7 @@ void main() {
 #endif
   if (i >= q_len) return;
   const float inv = l > 0.0 ? 1.0 / l : 0.0;  // every key masked: zeros
-  const uint orow = (b * q_len + i) * heads * HEAD_DIM;
+  const uint orow = (row0 + i) * heads * HEAD_DIM;
   [[unroll]] for (uint c = 0; c < D4; ++c)
     [[unroll]] for (uint e = 0; e < 4u; ++e)
       if (4u * c + e < HEAD_DIM) STORE(dst, orow + channel(h, 4u * c + e), acc[c][e] * inv);

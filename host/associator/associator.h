@@ -37,6 +37,11 @@ struct AssociatorOptions {
   // Pushed shapes: one pipeline per kernel whatever the numbers of tracks and detections,
   // which change every frame.
   rt::ShapeMode shapes = rt::ShapeMode::Push;
+  // The fuser over packed windows (pack_windows): each track's observations and one row for all
+  // its padding rows, so a short track costs its length, not kWindow rows. The same outputs up to
+  // rounding (tests/host/associator/packed_test.cpp); false runs the released padded windows,
+  // m x kWindow rows, the reference the parity tests check against PyTorch.
+  bool packed = true;
 };
 
 class Associator {
@@ -55,6 +60,14 @@ class Associator {
   // kMaxDetections) columns before the dustbin. Re-records when m or that n changes.
   LogAssignment run(std::span<const Track> tracks, std::span<const Observation> detections);
 
+  // Times of the last run on the host, milliseconds: windowing and uploads (with recording when
+  // the shapes changed), the submission to the fence, and the download.
+  struct HostTimes {
+    double prepare_ms = 0, record_ms = 0, run_ms = 0, download_ms = 0;
+    bool recorded = false;
+  };
+  const HostTimes& host_times() const { return times_; }
+
   // The stream of the last run; null before the first.
   const rt::Stream* stream() const;
 
@@ -64,6 +77,7 @@ class Associator {
   AssociatorOptions options_;
   std::unique_ptr<Weights> weights_;
   std::unique_ptr<Recording> rec_;
+  HostTimes times_;
 };
 
 }  // namespace odam::associator

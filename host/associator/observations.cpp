@@ -34,6 +34,24 @@ std::vector<float> window_tracks(std::span<const Track> tracks) {
   return out;
 }
 
+PackedWindows pack_windows(std::span<const Track> tracks) {
+  PackedWindows p;
+  for (const Track& track : tracks) {
+    const size_t keep = std::min<size_t>(track.size(), kWindow);
+    p.segments.push_back(float(p.weights.size()));
+    p.segments.push_back(float(keep + (keep < kWindow ? 1 : 0)));
+    for (size_t r = track.size() - keep; r < track.size(); ++r) {
+      p.rows.insert(p.rows.end(), track[r].begin(), track[r].end());
+      p.weights.push_back(1.0f);
+    }
+    if (keep < kWindow) {
+      p.rows.insert(p.rows.end(), kObsDim, kPad);
+      p.weights.push_back(float(kWindow - keep));
+    }
+  }
+  return p;
+}
+
 std::vector<float> collate_detections(std::span<const Observation> detections) {
   std::vector<float> out(size_t(kMaxDetections) * kObsDim, kPad);
   const size_t keep = std::min<size_t>(detections.size(), kMaxDetections);

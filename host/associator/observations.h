@@ -35,6 +35,20 @@ Observation observation_row(const ObservationValues& v);
 // frame id, and the pool averages.
 std::vector<float> window_tracks(std::span<const Track> tracks);
 
+// The same windows packed for the fuser without their padding (AssociatorOptions::packed):
+// each track's last kWindow observations, then, when it has fewer, one kPad row standing for all
+// kWindow - rows of its padding rows. That changes nothing but rounding: the padding rows of a
+// track enter the fuser identical, and as the fuser sees no position they stay identical through
+// every layer; a key counted w times in the softmax and a row weighted w in the pool are the w
+// rows. Tracks follow each other in order.
+struct PackedWindows {
+  std::vector<float> rows;      // [row_count, kObsDim]
+  std::vector<float> segments;  // [tracks, 2]: first row, rows (observations plus the padding row)
+  std::vector<float> weights;   // [row_count]: 1 for an observation, the padding rows for a padding row
+  uint32_t row_count() const { return uint32_t(weights.size()); }
+};
+PackedWindows pack_windows(std::span<const Track> tracks);
+
 // [kMaxDetections, kObsDim]: the first kMaxDetections detections, then kPad rows. The padding
 // rows go through every layer unmasked, as released, so they change the real rows' outputs.
 std::vector<float> collate_detections(std::span<const Observation> detections);

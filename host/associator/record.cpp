@@ -1,5 +1,6 @@
 #include "host/associator/record.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/ops/attention.h"
@@ -47,8 +48,9 @@ struct Recorder {
 }  // namespace
 
 std::unique_ptr<Recording> record(rt::Device& device, const Weights& weights, const AssociatorConfig& config,
-                                  uint32_t m, uint32_t n, rt::StreamOptions options) {
-  auto rec = std::make_unique<Recording>(device, m, n, config);
+                                  uint32_t m, uint32_t n, rt::StreamOptions options, bool packed,
+                                  uint32_t history_rows) {
+  auto rec = std::make_unique<Recording>(device, m, n, config, packed, history_rows);
   rec->stream = std::make_unique<rt::Stream>(device, options);
   const uint32_t d = config.descriptor_dim;
   Recorder r{*rec->stream, weights, d};
@@ -58,10 +60,22 @@ std::unique_ptr<Recording> record(rt::Device& device, const Weights& weights, co
   for (size_t l = 0; l < weights.fuser.size(); ++l) {
     const std::string p = "fuser." + std::to_string(l);
     r.linear(hist.x, weights.fuser[l].qkv, hist.qkv, hist.rows, nullptr, false, p + ".qkv");
-    r.attend(hist, hist, m, kWindow, kWindow, p);
+    if (packed) {
+      const rt::ops::AttentionShape shape{m, 0, 0, kHeads, d / kHeads, rt::ops::HeadLayout::Interleaved};
+      rt::ops::segmented_attention(*rec->stream, {&hist.qkv, 0, 3 * d}, {&hist.qkv, d, 3 * d},
+                                   {&hist.qkv, 2 * d, 3 * d},
+                                   {&rec->segments, &rec->key_weights, hist.rows, std::min(kWindow, hist.rows)},
+                                   hist.message, shape, p + ".attention");
+    } else {
+      r.attend(hist, hist, m, kWindow, kWindow, p);
+    }
     r.update(weights.fuser[l], hist, p);
   }
-  rt::ops::mean_rows(*rec->stream, hist.x, t.x, m, kWindow, d, "history.average_pool");
+  if (packed)
+    rt::ops::segment_mean(*rec->stream, hist.x, rec->segments, rec->key_weights, t.x, m, hist.rows, d,
+                          1.0f / float(kWindow), "history.average_pool");
+  else
+    rt::ops::mean_rows(*rec->stream, hist.x, t.x, m, kWindow, d, "history.average_pool");
   r.encode(det, "detections");
 
   // Every detection row, padding included and unmasked, as released.

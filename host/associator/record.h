@@ -39,11 +39,17 @@ struct Side {
 
 // Everything one (m, n) needs; the stream is declared last, so it is destroyed first. The
 // detection side has kMaxDetections rows whatever n; final_proj and the scores read its first n.
+// The history has m x kWindow rows (the released padded windows) or, packed, `history_rows`
+// (pack_windows' rows, and more that belong to no track: a capacity, so that the recording
+// survives a few frames of growing tracks), with the tracks' segments and key weights.
 struct Recording {
-  Recording(rt::Device& dev, uint32_t m_, uint32_t n_, const AssociatorConfig& c)
+  Recording(rt::Device& dev, uint32_t m_, uint32_t n_, const AssociatorConfig& c, bool packed_, uint32_t history_rows)
       : m(m_),
         n(n_),
-        history(dev, m_ * kWindow, c.descriptor_dim, c, true, "history"),
+        packed(packed_),
+        history(dev, packed_ ? history_rows : m_ * kWindow, c.descriptor_dim, c, true, "history"),
+        segments(dev, {m_, 2}, rt::DType::F32, "history.segments"),
+        key_weights(dev, {packed_ ? history_rows : 1u}, rt::DType::F32, "history.key_weights"),
         tracks(dev, m_, c.descriptor_dim, c, false, "tracks"),
         detections(dev, kMaxDetections, c.descriptor_dim, c, true, "detections"),
         proj0(dev, {m_, c.descriptor_dim}, rt::DType::F32, "tracks.final_proj"),
@@ -52,13 +58,18 @@ struct Recording {
         potentials(dev, {m_ + 1 + n_ + 1}, rt::DType::F32, "sinkhorn.potentials"),
         out(dev, {m_ + 1, n_ + 1}, rt::DType::F32, "log_assignment") {}
   uint32_t m, n;
-  Side history, tracks, detections;
+  bool packed;
+  Side history;
+  rt::Tensor segments, key_weights;  // packed only
+  Side tracks, detections;
   rt::Tensor proj0, proj1, scores, potentials, out;
   std::unique_ptr<rt::Stream> stream;
 };
 
-// Records the whole graph for (m, n) with the stream options given.
+// Records the whole graph for (m, n) with the stream options given: the released padded windows
+// (history_rows unused) or the packed ones over history_rows rows.
 std::unique_ptr<Recording> record(rt::Device& device, const Weights& weights, const AssociatorConfig& config,
-                                  uint32_t m, uint32_t n, rt::StreamOptions options);
+                                  uint32_t m, uint32_t n, rt::StreamOptions options, bool packed = false,
+                                  uint32_t history_rows = 0);
 
 }  // namespace odam::associator

@@ -36,4 +36,19 @@ struct AttentionShape {
 void attention(Stream& s, AttnInput q, AttnInput k, AttnInput v, const Tensor* key_padding_mask, Tensor& out,
                const AttentionShape& shape, const std::string& name = "attention");
 
+// Self-attention over packed sequences of different lengths, all in one dispatch (ODAM's fuser
+// over the tracks' windows with their identical padding rows folded into one). Sequence b is rows
+// segments[2b] .. segments[2b] + segments[2b + 1] - 1 of q, k, v and out (floats holding whole
+// numbers; every sequence at least one row, at most max_len); its queries attend over its own
+// rows, each key counting key_weights[row] times (a float > 0). q, k, v and out have `rows` rows;
+// out rows that belong to no sequence are not written. shape.batch is the number of sequences;
+// its q_len and kv_len are unused.
+struct AttentionSegments {
+  const Tensor* segments = nullptr;     // [batch, 2]
+  const Tensor* key_weights = nullptr;  // [rows]
+  uint32_t rows = 0, max_len = 0;
+};
+void segmented_attention(Stream& s, AttnInput q, AttnInput k, AttnInput v, const AttentionSegments& segments,
+                         Tensor& out, const AttentionShape& shape, const std::string& name = "attention");
+
 }  // namespace odam::rt::ops

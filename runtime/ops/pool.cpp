@@ -73,4 +73,32 @@ void mean_rows(Stream& s, const Tensor& in, Tensor& out, uint32_t batch, uint32_
   s.dispatch(k, {Arg(in, Access::Read), Arg(out, Access::Write)}, push, grid_1d(s, int64_t(batch) * cols, local), name);
 }
 
+void segment_mean(Stream& s, const Tensor& in, const Tensor& segments, const Tensor& weights, Tensor& out,
+                  uint32_t batch, uint32_t rows, uint32_t cols, float scale, const std::string& name) {
+  if (batch == 0 || rows == 0 || cols == 0)
+    throw Error(name + ": empty shape " + std::to_string(batch) + " sequences of " + std::to_string(rows) + "x" +
+                std::to_string(cols));
+  expect_numel("segment_mean", in, int64_t(rows) * cols);
+  expect_numel("segment_mean", segments, int64_t(batch) * 2);
+  expect_numel("segment_mean", weights, int64_t(rows));
+  expect_numel("segment_mean", out, int64_t(batch) * cols);
+  for (const Tensor* t : {&in, &segments, &weights, static_cast<const Tensor*>(&out)})
+    expect_dtype("segment_mean", *t, DType::F32);
+
+  const uint32_t local = 256;
+  const BindingKind r = input_kind(s);
+  const Kernel& k =
+      s.device().pipelines().get({variant(s, "segment_mean"),
+                                  {r, r, r, BindingKind::Storage},
+                                  8,
+                                  {local, 1, 1},
+                                  {shape_constant(s, batch), shape_constant(s, cols), spec_float(scale)}});
+  struct {
+    uint32_t batch, cols;
+  } push{batch, cols};
+  s.dispatch(k,
+             {Arg(in, Access::Read), Arg(segments, Access::Read), Arg(weights, Access::Read), Arg(out, Access::Write)},
+             push, grid_1d(s, int64_t(batch) * cols, local), name);
+}
+
 }  // namespace odam::rt::ops

@@ -26,4 +26,10 @@ void maxpool2d(Stream& s, const Tensor& in, Tensor& out, const Pool2dShape& shap
 void mean_rows(Stream& s, const Tensor& in, Tensor& out, uint32_t batch, uint32_t rows, uint32_t cols,
                const std::string& name = "meanpool");
 
+// out[b, c] = scale * sum over the rows r of sequence b of weights[r] * in[r, c]; in [rows, cols],
+// segments [batch, 2] (first row, rows; floats holding whole numbers), weights [rows], out
+// [batch, cols]. fp32 storage.
+void segment_mean(Stream& s, const Tensor& in, const Tensor& segments, const Tensor& weights, Tensor& out,
+                  uint32_t batch, uint32_t rows, uint32_t cols, float scale, const std::string& name = "segment_mean");
+
 }  // namespace odam::rt::ops

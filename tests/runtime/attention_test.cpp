@@ -122,6 +122,53 @@ TEST_P(AttentionTest, ColumnBlocksOfOneProjection) {
                "cross " + describe(c));
 }
 
+// Packed sequences of different lengths in one dispatch, each key weighted: the same as each
+// sequence alone with every key repeated as often as its weight (ODAM's fuser folding a track's
+// identical padding rows into one). Rows past the last sequence are left alone.
+TEST_P(AttentionTest, SegmentedMatchesRepeatedKeys) {
+  const uint32_t heads = 4;
+  for (const uint32_t head_dim : {8u, 64u}) {
+    const uint32_t lengths[] = {1, 2, 37, 100, 5, 33};
+    const uint32_t ch = heads * head_dim, spare = 3;
+    uint32_t rows = spare;
+    std::vector<float> segments;
+    for (uint32_t l : lengths) segments.insert(segments.end(), {float(rows - spare), float(l)}), rows += l;
+    // q | k | v as column blocks of one [rows, 3 ch] projection, as the fuser has them.
+    const auto qkv = random_values(size_t(rows) * 3 * ch, 7 + head_dim, -2, 2);
+    std::vector<float> weights(rows, 1.0f);
+    for (size_t b = 0; b < std::size(lengths); ++b)
+      weights[size_t(segments[2 * b] + segments[2 * b + 1]) - 1] = float(b + 1);  // the last row of each counts b + 1
+    auto t = tensor(qkv, {rows, 3 * ch}, "qkv");
+    auto tseg = tensor(segments, {int64_t(std::size(lengths)), 2}, "segments");
+    auto tw = tensor(weights, {rows}, "weights");
+    auto out = tensor(std::vector<float>(size_t(rows) * ch, 7.0f), {rows, ch}, "out");
+    rt::Stream s(device(), stream_options());
+    const rt::ops::AttentionShape sh{uint32_t(std::size(lengths)), 0, 0, heads, head_dim, HeadLayout::Interleaved};
+    rt::ops::segmented_attention(s, {&t, 0, 3 * ch}, {&t, ch, 3 * ch}, {&t, 2 * ch, 3 * ch}, {&tseg, &tw, rows, 100},
+                                 out, sh);
+    s.run();
+    const std::vector<float> got = out.download();
+    for (size_t b = 0; b < std::size(lengths); ++b) {
+      const uint32_t first = uint32_t(segments[2 * b]), len = lengths[b];
+      std::vector<float> q, k, v;
+      for (uint32_t r = first; r < first + len; ++r) {
+        const float* row = &qkv[size_t(r) * 3 * ch];
+        q.insert(q.end(), row, row + ch);
+        for (int rep = 0; rep < int(weights[r]); ++rep) {
+          k.insert(k.end(), row + ch, row + 2 * ch);
+          v.insert(v.end(), row + 2 * ch, row + 3 * ch);
+        }
+      }
+      const int kv = int(k.size() / ch);
+      const std::vector<double> want =
+          ref::attention({&q}, {&k}, {&v}, {}, {1, int(len), kv, int(heads), int(head_dim), true, 0});
+      expect_close(std::vector<float>(got.begin() + long(first) * ch, got.begin() + long(first + len) * ch), want, kTol,
+                   "sequence " + std::to_string(b) + " head_dim " + std::to_string(head_dim));
+    }
+    for (size_t i = size_t(rows - spare) * ch; i < got.size(); ++i) ASSERT_EQ(got[i], 7.0f) << "row of no sequence";
+  }
+}
+
 TEST_P(AttentionTest, RejectsBadArguments) {
   auto a = zeros({4, 64}, "a");
   auto out = zeros({4, 64}, "out");

@@ -90,6 +90,25 @@ TEST_P(PoolTest, PoolsChainWithBarrier) {
                mean_tolerance(dtype()), "chain");
 }
 
+// The weighted mean over packed sequences (ODAM's pool of a track's packed window), fp32 only.
+TEST_P(PoolTest, SegmentMeanMatchesReference) {
+  if (dtype() != rt::DType::F32) GTEST_SKIP() << "segment_mean is fp32 only";
+  const uint32_t cols = 67, rows = 60;
+  const std::vector<float> segments{0, 1, 1, 40, 41, 2, 43, 17};  // rows 0..59
+  const auto x = random_values(size_t(rows) * cols, 3, -4, 4);
+  const auto w = random_values(rows, 4, 0, 50);
+  auto in = tensor(x, {rows, cols}, "in"), seg = tensor(segments, {4, 2}, "segments"), tw = tensor(w, {rows}, "w");
+  auto out = zeros({4, cols});
+  rt::Stream s(device(), stream_options());
+  rt::ops::segment_mean(s, in, seg, tw, out, 4, rows, cols, 0.01f);
+  s.run();
+  std::vector<double> want(4 * cols, 0.0);
+  for (uint32_t b = 0; b < 4; ++b)
+    for (uint32_t r = uint32_t(segments[2 * b]); r < uint32_t(segments[2 * b] + segments[2 * b + 1]); ++r)
+      for (uint32_t c = 0; c < cols; ++c) want[b * cols + c] += 0.01 * double(w[r]) * double(x[size_t(r) * cols + c]);
+  expect_close(out.download(), want, 1e-4, "segment_mean");
+}
+
 TEST_P(PoolTest, RejectsBadArguments) {
   auto in = zeros({1, 4, 4, 2}, "in");
   auto out = zeros({1, 2, 2, 2});

@@ -160,8 +160,8 @@ void bench_dispatch(rt::Device& dev, int repeats) {
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, {"help", "quick", "fp16", "losses"},
-                       {"device", "repeat", "weights", "config", "python", "short-weight"});
+  const Args a = parse(argv, {"help", "quick", "fp16", "losses", "profile"},
+                       {"device", "repeat", "weights", "config", "python", "short-weight", "tracks"});
   const std::string what = a.positional.size() == 1 ? a.positional[0] : "";
   if (a.has("help") || (what != "kernels" && what != "associate" && what != "fit")) {
     if (!a.has("help")) {
@@ -175,10 +175,13 @@ int cmd_bench(const std::vector<std::string>& argv) {
         "GFLOP/s of gemm, conv and attention at DETR-R50 shapes (800x1071 input) on the device, beside\n"
         "Eigen on 2 threads in the same run, and the per-dispatch overhead. --quick uses fewer shapes;\n"
         "--fp16 stores gemm/conv operands as fp16 where the portable tier runs ($ODAM_TIER=portable).\n"
-        "usage: odam bench associate [--weights W [--config YAML]] [--python PY] [--device NAME|INDEX] [--repeat N]\n"
-        "Milliseconds per association step (60 tracks x 30 detections, 100-step histories) on the device,\n"
-        "beside the PyTorch reference (tools/python/bench_associator.py, CPU, 2 threads) in the same run;\n"
-        "random released-size weights from the reference unless --weights.\n"
+        "usage: odam bench associate [--tracks N] [--profile] [--weights W [--config YAML]] [--python PY]\n"
+        "                            [--device NAME|INDEX] [--repeat N]\n"
+        "Milliseconds per association step (N tracks, default 60, x 30 detections) on the device, with the\n"
+        "released padded windows and the packed ones, for 100-step histories and for tracks as long as the\n"
+        "bundled sample's, beside the PyTorch reference (tools/python/bench_associator.py, CPU, 2 threads)\n"
+        "in the same run; random released-size weights from the reference unless --weights. --profile: GPU\n"
+        "time per stage and the host's share.\n"
         "usage: odam bench fit [--python PY] [--repeat N] | --losses [--short-weight W]\n"
         "Milliseconds per full back-end fit of one object (1000 surface points, 100 views) with Ceres, beside\n"
         "a PyTorch Adam implementation of the released loss (tools/python/bench_fit_adam.py) in the same run,\n"

@@ -4,7 +4,9 @@
 // that against the released formulas). The released sizes (default) run all problems in the
 // cpu tier and the smaller ones in the portable tier; the small configuration (its sizes and
 // layer lists from config.yaml) runs in both tiers and with specialised shapes; the bundled
-// weights (assets/associator.pth) run 1, 7, 30 and 31 detections in the cpu tier.
+// weights (assets/associator.pth) run 1, 7, 30 and 31 detections in the cpu tier. Every check
+// runs the released padded windows (the reference of tests/host/associator/packed_test.cpp) and
+// the packed ones (the default), each against PyTorch.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -33,19 +35,23 @@ void check(const std::string& config, rt::Tier tier, const std::set<std::string>
   rt::Device& dev = test::test_device(tier);
   const uint64_t messages = dev.validation_messages();
   const AssociatorConfig cfg = read_config(dir / "config.yaml");
-  Associator net(dev, io::read_checkpoint(dir / "associator.pth"), cfg, options);
-  for (const auto& name : problems(dir, skip)) {
-    const Problem p = read_problem((dir / (name + ".in.json")).string());
-    const nlohmann::json want = test::read_fixture_json(dir / (name + ".out.json"));
-    const LogAssignment z = net.run(p.tracks, p.detections);
-    const double err = test::log_assignment_error(z, want);
-    EXPECT_LE(err, test::kAssociatorTolerance) << config << "/" << name;
-    const std::vector<int> matches = mapping::decide_matches(z, cfg.match_threshold);
-    EXPECT_EQ(matches, want.at("matches").get<std::vector<int>>()) << config << "/" << name;
-    size_t matched = 0;
-    for (int t : matches) matched += t >= 0;
-    std::printf("    %s/%-7s %ux%u  max abs error %.2e, %zu matched, %zu dispatches\n", config.c_str(), name.c_str(),
-                z.m, z.n, err, matched, net.stream()->dispatch_count());
+  const io::Checkpoint ckpt = io::read_checkpoint(dir / "associator.pth");
+  for (const bool packed : {false, true}) {
+    options.packed = packed;
+    Associator net(dev, ckpt, cfg, options);
+    for (const auto& name : problems(dir, skip)) {
+      const Problem p = read_problem((dir / (name + ".in.json")).string());
+      const nlohmann::json want = test::read_fixture_json(dir / (name + ".out.json"));
+      const LogAssignment z = net.run(p.tracks, p.detections);
+      const double err = test::log_assignment_error(z, want);
+      EXPECT_LE(err, test::kAssociatorTolerance) << config << "/" << name;
+      const std::vector<int> matches = mapping::decide_matches(z, cfg.match_threshold);
+      EXPECT_EQ(matches, want.at("matches").get<std::vector<int>>()) << config << "/" << name;
+      size_t matched = 0;
+      for (int t : matches) matched += t >= 0;
+      std::printf("    %s/%-7s %ux%u  %s windows: max abs error %.2e, %zu matched, %zu dispatches\n", config.c_str(),
+                  name.c_str(), z.m, z.n, packed ? "packed" : "padded", err, matched, net.stream()->dispatch_count());
+    }
   }
   EXPECT_EQ(dev.validation_messages(), messages) << "Vulkan validation reported problems";
 }
