@@ -185,6 +185,7 @@ int bench_associate(const Args& a, int repeats) {
       net.run(tracks, dets);  // records, builds pipelines
       std::map<std::string, double> stages;
       std::vector<std::string> order;
+      std::vector<rt::DispatchTiming> each;  // summed over the runs
       associator::Associator::HostTimes host{};
       double gpu = 0, decide_ms = 0;
       for (int i = 0; i < repeats; ++i) {
@@ -194,7 +195,11 @@ int bench_associate(const Args& a, int repeats) {
         decide_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         const auto& h = net.host_times();
         host.prepare_ms += h.prepare_ms, host.run_ms += h.run_ms, host.download_ms += h.download_ms;
-        for (const auto& d : net.stream()->timings()) {
+        const auto& timings = net.stream()->timings();
+        if (each.empty()) each = std::vector<rt::DispatchTiming>(timings.size());
+        for (size_t j = 0; j < timings.size() && j < each.size(); ++j)
+          each[j].name = timings[j].name, each[j].gpu_ms += timings[j].gpu_ms;
+        for (const auto& d : timings) {
           const std::string st = stage_of(d.name);
           if (!stages.count(st)) order.push_back(st);
           stages[st] += d.gpu_ms;
@@ -205,6 +210,9 @@ int bench_associate(const Args& a, int repeats) {
                   packed ? "packed windows" : "padded windows", repeats);
       for (const auto& st : order) std::printf("    %-40s %9.2f ms GPU\n", st.c_str(), stages[st] / repeats);
       std::printf("    %-40s %9.2f ms GPU\n", "all dispatches", gpu / repeats);
+      std::sort(each.begin(), each.end(), [](const auto& x, const auto& y) { return x.gpu_ms > y.gpu_ms; });
+      for (size_t j = 0; j < std::min<size_t>(6, each.size()); ++j)
+        std::printf("      %-38s %9.2f ms GPU\n", each[j].name.c_str(), each[j].gpu_ms / repeats);
       std::printf("    %-40s %9.2f ms host\n", "windowing, packing, uploads", host.prepare_ms / repeats);
       std::printf("    %-40s %9.2f ms host\n", "submit to fence", host.run_ms / repeats);
       std::printf("    %-40s %9.2f ms host\n", "download", host.download_ms / repeats);

@@ -12,7 +12,7 @@
 
 namespace odam::cli {
 
-const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights"};
+const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights", "gnn-padded-windows"};
 const std::vector<std::string> kModelValued = {
     "preset",     "detector",  "associator", "config",          "association", "representation",
     "prior",      "loss",      "short-side", "max-size",        "device",      "scale-prior",
@@ -26,6 +26,8 @@ const char* const kModelOptionsHelp =
     "                        associator is the bundled one, else the released defaults\n"
     "  --association gnn|iou the association GNN (released, paper) or the 3D-IoU rule (odam: it maps better\n"
     "                        with the bundled models, docs/pipeline.md)\n"
+    "  --gnn-padded-windows  the GNN's fuser over the released padded windows (100 rows a track) instead of\n"
+    "                        the packed ones: the same result to rounding, slower (docs/associator.md)\n"
     "  --representation R    superquadric (released, paper), cuboid (odam: an exact box, whose corners bound\n"
     "                        its image as the detector's boxes do, docs/backend.md), rounded-cuboid (the\n"
     "                        super-quadric held at e = 0.2) or ellipsoid\n"
@@ -94,7 +96,9 @@ void RunModels::load_associator(const Args& a, bool always) {
     config = associator::read_config(a.get("config"));
   else if (bundled && std::filesystem::exists(path.parent_path() / "associator.yaml"))
     config = associator::read_config(path.parent_path() / "associator.yaml");
-  associator = std::make_unique<associator::Associator>(*device, io::read_checkpoint(path), config);
+  associator::AssociatorOptions options;
+  options.packed = !a.has("gnn-padded-windows");
+  associator = std::make_unique<associator::Associator>(*device, io::read_checkpoint(path), config, options);
 }
 
 const backend::ScalePrior* RunModels::prior_or_null() const {
