@@ -10,9 +10,11 @@
 //   portable tier: K/V tiles of TILE_K keys are staged in shared memory, read as broadcasts.
 // HAS_MASK 1: a key-padding mask (non-zero ignores the key). HAS_MASK 2: key weights, each key
 // counting as many times as its weight (0 ignores it), so one row can stand for identical ones.
-// SEGMENTED: batch item b is the packed self-attention sequence segb[2b] (first row), segb[2b + 1]
-// (rows) of q, k, v and out; its queries attend over its own rows only. The grid's x covers the
-// longest sequence; workgroups past a shorter one return at once.
+// SEGMENTED: batch item b is a block of up to QBLOCK queries of a packed self-attention sequence:
+// rows segb[3b] (first row) .. + segb[3b + 1] (rows) of q, k, v and out, the block's queries from
+// row segb[3b + 2] of the sequence on; they attend over the sequence's rows only. An item of 0
+// rows does nothing. Blocks rather than whole sequences, so that a short sequence costs one
+// workgroup per head, not as many as the longest needs.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
@@ -34,6 +36,7 @@ layout(constant_id = 13) const uint INTERLEAVED = 0;  // channel d * heads + h, 
 layout(constant_id = 14) const uint HAS_MASK = 0;  // 0 none, 1 key-padding mask, 2 key weights
 layout(constant_id = 15) const float SCALE = 1.0;
 layout(constant_id = 16) const uint SEGMENTED = 0;
+const uint QBLOCK = 32u;  // queries per segmented item: rt::ops::kSegmentQueries
 #ifdef TIER_CPU
 layout(constant_id = 17) const uint VEC4 = 0;  // K/V rows through the rgba32f views
 layout(constant_id = 18) const uint SG = 8;    // subgroup size
@@ -167,14 +170,18 @@ void main() {
   v_off = SHAPE(SPEC_V_OFF, pc.v_off);
   v_stride = SHAPE(SPEC_V_STRIDE, pc.v_stride);
   const uint h = gl_WorkGroupID.y, b = gl_WorkGroupID.z;
-  const uint i = gl_WorkGroupID.x * WG_X + gl_LocalInvocationID.x;
+  uint i = gl_WorkGroupID.x * WG_X + gl_LocalInvocationID.x;
   // Rows of this batch item's queries (and keys) begin at row0 (q, out) and key0 (k, v).
   uint row0 = b * q_len;
   key0 = b * kv_len;
   if (SEGMENTED != 0u) {
-    row0 = key0 = uint(LOAD(segb, 2u * b));
-    q_len = kv_len = uint(LOAD(segb, 2u * b + 1u));
-    if (gl_WorkGroupID.x * WG_X >= q_len) return;  // the whole workgroup: uniform, before any barrier
+    row0 = key0 = uint(LOAD(segb, 3u * b));
+    kv_len = uint(LOAD(segb, 3u * b + 1u));
+    const uint q0 = uint(LOAD(segb, 3u * b + 2u));
+    // The whole workgroup at once (uniform, before any barrier): an empty item, or past the block.
+    if (kv_len == 0u || q0 >= kv_len || gl_WorkGroupID.x * WG_X >= min(kv_len - q0, QBLOCK)) return;
+    i += q0;
+    q_len = min(kv_len, q0 + QBLOCK);
   }
 #ifdef TIER_CPU
   if (i - gl_SubgroupInvocationID >= q_len) return;  // the whole subgroup is past the last query

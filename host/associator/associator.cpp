@@ -84,6 +84,7 @@ LogAssignment Associator::run(std::span<const Track> tracks, std::span<const Obs
     split_observations(packed.rows, rows, held, ids, features);
     packed.weights.resize(held, 0.0f);  // rows of no track
     rec_->segments.upload(packed.segments);
+    rec_->query_blocks.upload(rt::ops::segment_query_blocks(packed.segments, query_block_count(m, held)));
     rec_->key_weights.upload(packed.weights);
   } else {
     split_observations(window, rows, rows, ids, features);

@@ -61,10 +61,10 @@ std::unique_ptr<Recording> record(rt::Device& device, const Weights& weights, co
     const std::string p = "fuser." + std::to_string(l);
     r.linear(hist.x, weights.fuser[l].qkv, hist.qkv, hist.rows, nullptr, false, p + ".qkv");
     if (packed) {
-      const rt::ops::AttentionShape shape{m, 0, 0, kHeads, d / kHeads, rt::ops::HeadLayout::Interleaved};
+      const rt::ops::AttentionShape shape{query_block_count(m, hist.rows), 0, 0, kHeads, d / kHeads,
+                                          rt::ops::HeadLayout::Interleaved};
       rt::ops::segmented_attention(*rec->stream, {&hist.qkv, 0, 3 * d}, {&hist.qkv, d, 3 * d},
-                                   {&hist.qkv, 2 * d, 3 * d},
-                                   {&rec->segments, &rec->key_weights, hist.rows, std::min(kWindow, hist.rows)},
+                                   {&hist.qkv, 2 * d, 3 * d}, {&rec->query_blocks, &rec->key_weights, hist.rows},
                                    hist.message, shape, p + ".attention");
     } else {
       r.attend(hist, hist, m, kWindow, kWindow, p);

@@ -9,6 +9,7 @@
 #include "host/associator/config.h"
 #include "host/associator/weights.h"
 #include "runtime/device.h"
+#include "runtime/ops/attention.h"
 #include "runtime/stream.h"
 #include "runtime/tensor.h"
 
@@ -37,6 +38,10 @@ struct Side {
   }
 };
 
+// Items of the packed fuser's attention table (rt::ops::segment_query_blocks) for m tracks in
+// `rows` rows: enough for any lengths.
+inline uint32_t query_block_count(uint32_t m, uint32_t rows) { return m + rows / rt::ops::kSegmentQueries; }
+
 // Everything one (m, n) needs; the stream is declared last, so it is destroyed first. The
 // detection side has kMaxDetections rows whatever n; final_proj and the scores read its first n.
 // The history has m x kWindow rows (the released padded windows) or, packed, `history_rows`
@@ -49,6 +54,8 @@ struct Recording {
         packed(packed_),
         history(dev, packed_ ? history_rows : m_ * kWindow, c.descriptor_dim, c, true, "history"),
         segments(dev, {m_, 2}, rt::DType::F32, "history.segments"),
+        query_blocks(dev, {int64_t(query_block_count(m_, packed_ ? history_rows : 0)), 3}, rt::DType::F32,
+                     "history.query_blocks"),
         key_weights(dev, {packed_ ? history_rows : 1u}, rt::DType::F32, "history.key_weights"),
         tracks(dev, m_, c.descriptor_dim, c, false, "tracks"),
         detections(dev, kMaxDetections, c.descriptor_dim, c, true, "detections"),
@@ -60,7 +67,7 @@ struct Recording {
   uint32_t m, n;
   bool packed;
   Side history;
-  rt::Tensor segments, key_weights;  // packed only
+  rt::Tensor segments, query_blocks, key_weights;  // packed only
   Side tracks, detections;
   rt::Tensor proj0, proj1, scores, potentials, out;
   std::unique_ptr<rt::Stream> stream;

@@ -139,24 +139,34 @@ void attention(Stream& s, AttnInput q, AttnInput k, AttnInput v, const Tensor* k
 void segmented_attention(Stream& s, AttnInput q, AttnInput k, AttnInput v, const AttentionSegments& seg, Tensor& out,
                          const AttentionShape& shape, const std::string& name) {
   check_shape(shape, name);
-  if (!seg.segments || !seg.key_weights) throw Error(name + ": segmented attention needs segments and key weights");
-  if (seg.rows == 0 || seg.max_len == 0 || seg.max_len > seg.rows)
-    throw Error(name + ": " + std::to_string(seg.rows) + " rows with sequences of up to " +
-                std::to_string(seg.max_len) + ", expected 1 <= max_len <= rows");
+  if (!seg.blocks || !seg.key_weights) throw Error(name + ": segmented attention needs blocks and key weights");
+  if (seg.rows == 0) throw Error(name + ": segmented attention over no rows");
   const uint64_t channels = uint64_t(shape.heads) * shape.head_dim;
   const Operand oq = check_operand(name, "q", q, seg.rows, channels);
   const Operand ok = check_operand(name, "k", k, seg.rows, channels);
   const Operand ov = check_operand(name, "v", v, seg.rows, channels);
   expect_numel("segmented_attention", out, int64_t(uint64_t(seg.rows) * channels));
   expect_dtype("segmented_attention", out, DType::F32);
-  expect_numel("segmented_attention", *seg.segments, int64_t(shape.batch) * 2);
-  expect_dtype("segmented_attention", *seg.segments, DType::F32);
+  expect_numel("segmented_attention", *seg.blocks, int64_t(shape.batch) * 3);
+  expect_dtype("segmented_attention", *seg.blocks, DType::F32);
   expect_numel("segmented_attention", *seg.key_weights, int64_t(seg.rows));
   expect_dtype("segmented_attention", *seg.key_weights, DType::F32);
-  check_no_overlap({oq.t, ok.t, ov.t, seg.segments, seg.key_weights}, out, name);
+  check_no_overlap({oq.t, ok.t, ov.t, seg.blocks, seg.key_weights}, out, name);
   AttentionShape sh = shape;
-  sh.q_len = sh.kv_len = seg.max_len;  // the grid; the shader reads each sequence's length
-  record(s, oq, ok, ov, KeyMode::Weights, seg.key_weights, seg.segments, out, sh, name);
+  sh.q_len = sh.kv_len = kSegmentQueries;  // the grid; the shader reads each item's rows
+  record(s, oq, ok, ov, KeyMode::Weights, seg.key_weights, seg.blocks, out, sh, name);
+}
+
+std::vector<float> segment_query_blocks(const std::vector<float>& sequences, size_t items) {
+  std::vector<float> blocks;
+  for (size_t b = 0; b + 1 < sequences.size(); b += 2)
+    for (uint32_t q = 0; q < uint32_t(sequences[b + 1]); q += kSegmentQueries)
+      blocks.insert(blocks.end(), {sequences[b], sequences[b + 1], float(q)});
+  if (blocks.size() > items * 3)
+    throw Error("segment_query_blocks: " + std::to_string(blocks.size() / 3) + " blocks for a table of " +
+                std::to_string(items));
+  blocks.resize(items * 3, 0.0f);
+  return blocks;
 }
 
 }  // namespace odam::rt::ops

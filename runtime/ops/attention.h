@@ -3,6 +3,7 @@
 // dispatch, online softmax: nothing of size q_len x kv_len is written). fp32 storage.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "runtime/stream.h"
 #include "runtime/tensor.h"
@@ -37,17 +38,22 @@ void attention(Stream& s, AttnInput q, AttnInput k, AttnInput v, const Tensor* k
                const AttentionShape& shape, const std::string& name = "attention");
 
 // Self-attention over packed sequences of different lengths, all in one dispatch (ODAM's fuser
-// over the tracks' windows with their identical padding rows folded into one). Sequence b is rows
-// segments[2b] .. segments[2b] + segments[2b + 1] - 1 of q, k, v and out (floats holding whole
-// numbers; every sequence at least one row, at most max_len); its queries attend over its own
-// rows, each key counting key_weights[row] times (a float > 0). q, k, v and out have `rows` rows;
-// out rows that belong to no sequence are not written. shape.batch is the number of sequences;
-// its q_len and kv_len are unused.
+// over the tracks' windows with their identical padding rows folded into one). The table lists
+// blocks of at most kSegmentQueries queries (segment_query_blocks): item b is the sequence of rows
+// blocks[3b] .. blocks[3b] + blocks[3b + 1] - 1 of q, k, v and out and its queries from row
+// blocks[3b + 2] of it on (floats holding whole numbers; an item of 0 rows does nothing). The
+// queries attend over their sequence's rows, each key counting key_weights[row] times (a float
+// > 0). q, k, v and out have `rows` rows; out rows that belong to no sequence are not written.
+// shape.batch is the number of items; its q_len and kv_len are unused.
+constexpr uint32_t kSegmentQueries = 32;
 struct AttentionSegments {
-  const Tensor* segments = nullptr;     // [batch, 2]
+  const Tensor* blocks = nullptr;       // [batch, 3]
   const Tensor* key_weights = nullptr;  // [rows]
-  uint32_t rows = 0, max_len = 0;
+  uint32_t rows = 0;
 };
+// The table for sequences given as (first row, rows) pairs, padded with empty items to `items`
+// (at least the blocks needed: at most sequences + rows / kSegmentQueries).
+std::vector<float> segment_query_blocks(const std::vector<float>& sequences, size_t items);
 void segmented_attention(Stream& s, AttnInput q, AttnInput k, AttnInput v, const AttentionSegments& segments,
                          Tensor& out, const AttentionShape& shape, const std::string& name = "attention");
 

@@ -139,13 +139,18 @@ TEST_P(AttentionTest, SegmentedMatchesRepeatedKeys) {
     for (size_t b = 0; b < std::size(lengths); ++b)
       weights[size_t(segments[2 * b] + segments[2 * b + 1]) - 1] = float(b + 1);  // the last row of each counts b + 1
     auto t = tensor(qkv, {rows, 3 * ch}, "qkv");
-    auto tseg = tensor(segments, {int64_t(std::size(lengths)), 2}, "segments");
+    // Blocks of 32 queries (11 here), then two empty items.
+    const std::vector<float> blocks = rt::ops::segment_query_blocks(segments, 13);
+    EXPECT_EQ(blocks[10 * 3 + 1], 33.0f);  // the last sequence's second block: its 33rd query
+    EXPECT_EQ(blocks[10 * 3 + 2], 32.0f);
+    EXPECT_EQ(blocks[11 * 3 + 1], 0.0f);
+    auto tseg = tensor(blocks, {13, 3}, "blocks");
     auto tw = tensor(weights, {rows}, "weights");
     auto out = tensor(std::vector<float>(size_t(rows) * ch, 7.0f), {rows, ch}, "out");
     rt::Stream s(device(), stream_options());
-    const rt::ops::AttentionShape sh{uint32_t(std::size(lengths)), 0, 0, heads, head_dim, HeadLayout::Interleaved};
-    rt::ops::segmented_attention(s, {&t, 0, 3 * ch}, {&t, ch, 3 * ch}, {&t, 2 * ch, 3 * ch}, {&tseg, &tw, rows, 100},
-                                 out, sh);
+    const rt::ops::AttentionShape sh{13, 0, 0, heads, head_dim, HeadLayout::Interleaved};
+    rt::ops::segmented_attention(s, {&t, 0, 3 * ch}, {&t, ch, 3 * ch}, {&t, 2 * ch, 3 * ch}, {&tseg, &tw, rows}, out,
+                                 sh);
     s.run();
     const std::vector<float> got = out.download();
     for (size_t b = 0; b < std::size(lengths); ++b) {
