@@ -16,6 +16,7 @@
 #include "runtime/ops/eltwise.h"
 #include "runtime/ops/gemm.h"
 #include "runtime/ops/op_support.h"
+#include "runtime/ops/winograd.h"
 #include "runtime/stream.h"
 #include "tools/odam/bench_timing.h"
 #include "tools/odam/cli.h"
@@ -44,7 +45,7 @@ double max_rel_err(const std::vector<float>& got, const float* want, size_t n) {
 }
 
 void row(const char* what, double flops, double dev_ms, double gpu_ms, double eigen_ms, double err) {
-  std::printf("%-38s %8.2f ms %8.2f GFLOP/s %9.2f ms(gpu) | eigen %8.2f ms %8.2f GFLOP/s | x%.2f of eigen | err %.1e\n",
+  std::printf("%-52s %8.2f ms %8.2f GFLOP/s %9.2f ms(gpu) | eigen %8.2f ms %8.2f GFLOP/s | x%.2f of eigen | err %.1e\n",
               what, dev_ms, flops / dev_ms * 1e-6, gpu_ms, eigen_ms, flops / eigen_ms * 1e-6, eigen_ms / dev_ms, err);
 }
 
@@ -76,6 +77,31 @@ void bench_gemm(rt::Device& dev, const char* what, uint32_t M, uint32_t N, uint3
   row(what, 2.0 * M * N * K, ms, gpu, eig, max_rel_err(tc.download(), C.data(), C.size()));
 }
 
+// Eigen's baseline for a convolution: im2col into a buffer, then one product (timed together).
+MatF eigen_im2col_conv(const rt::ops::Conv2dShape& c, const std::vector<float>& x, const std::vector<float>& w,
+                       int repeats, double* ms) {
+  const uint32_t oh = c.out_height(), ow = c.out_width(), k = c.kernel_h, cin = c.in_channels;
+  const uint32_t K = k * k * cin;
+  MatF cols(size_t(oh) * ow, K), out;
+  const Eigen::Map<const MatF> Wm(w.data(), c.out_channels, K);
+  *ms = median_ms(repeats, [&] {
+    for (uint32_t y = 0; y < oh; ++y)
+      for (uint32_t xo = 0; xo < ow; ++xo)
+        for (uint32_t ky = 0; ky < k; ++ky)
+          for (uint32_t kx = 0; kx < k; ++kx) {
+            const int iy = int(y * c.stride + ky * c.dilation) - int(c.pad);
+            const int ix = int(xo * c.stride + kx * c.dilation) - int(c.pad);
+            float* dst = &cols(y * ow + xo, (ky * k + kx) * cin);
+            if (iy < 0 || ix < 0 || iy >= int(c.height) || ix >= int(c.width))
+              std::fill(dst, dst + cin, 0.0f);
+            else
+              std::copy_n(&x[(size_t(iy) * c.width + ix) * cin], cin, dst);
+          }
+    out.noalias() = cols * Wm.transpose();
+  });
+  return out;
+}
+
 void bench_conv(rt::Device& dev, const char* what, uint32_t H, uint32_t W, uint32_t cin, uint32_t cout, uint32_t k,
                 uint32_t stride, int repeats) {
   const uint32_t pad = k / 2;
@@ -91,24 +117,51 @@ void bench_conv(rt::Device& dev, const char* what, uint32_t H, uint32_t W, uint3
   rt::ops::conv2d(s, tx, tw, to, c, {}, "conv", rt::ops::BLayout::Packed4);
   const auto [ms, gpu] = time_stream(s, repeats);
 
-  // Baseline: im2col into a buffer, then one Eigen product (timed together).
-  MatF cols(size_t(oh) * ow, K), out;
-  const Eigen::Map<const MatF> Wm(w.data(), cout, K);
-  const double eig = median_ms(repeats, [&] {
-    for (uint32_t y = 0; y < oh; ++y)
-      for (uint32_t xo = 0; xo < ow; ++xo)
-        for (uint32_t ky = 0; ky < k; ++ky)
-          for (uint32_t kx = 0; kx < k; ++kx) {
-            const int iy = int(y * stride + ky) - int(pad), ix = int(xo * stride + kx) - int(pad);
-            float* dst = &cols(y * ow + xo, (ky * k + kx) * cin);
-            if (iy < 0 || ix < 0 || iy >= int(H) || ix >= int(W))
-              std::fill(dst, dst + cin, 0.0f);
-            else
-              std::copy_n(&x[(size_t(iy) * W + ix) * cin], cin, dst);
-          }
-    out.noalias() = cols * Wm.transpose();
-  });
+  double eig = 0;
+  const MatF out = eigen_im2col_conv(c, x, w, repeats, &eig);
   row(what, 2.0 * oh * ow * cout * K, ms, gpu, eig, max_rel_err(to.download(), out.data(), out.size()));
+}
+
+// A stride-1 3x3 convolution ("same" padding) three ways in one run: the implicit gemm, Winograd
+// F(2x2, 3x3) and F(4x4, 3x3) (fp32 storage only), each beside the same Eigen im2col + gemm.
+// GFLOP/s count the direct convolution's 2 * OH * OW * COUT * 9 * CIN for all of them.
+void bench_conv3x3(rt::Device& dev, const std::string& what, uint32_t H, uint32_t W, uint32_t cin, uint32_t cout,
+                   uint32_t dil, int repeats) {
+  const rt::ops::Conv2dShape c{1, H, W, cin, cout, 3, 3, 1, dil, dil};
+  const uint32_t oh = c.out_height(), ow = c.out_width(), K = 9 * cin;
+  const double flops = 2.0 * oh * ow * cout * K;
+  const auto x = random_vec(size_t(H) * W * cin, 3), w = random_vec(size_t(cout) * K, 4);
+  double eig = 0;
+  const MatF want = eigen_im2col_conv(c, x, w, repeats, &eig);
+  const rt::DType dt = rt::ops::storage_type(dev, true);
+  rt::Tensor tx(dev, {1, H, W, cin}, dt), to(dev, {1, oh, ow, cout}, dt);
+  tx.upload(x);
+  {
+    rt::Tensor tw(dev, {int64_t(cout + 3) / 4 * 4 * K}, dt);
+    tw.upload(rt::ops::pack_b4(w, cout, K));
+    rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
+    rt::ops::conv2d(s, tx, tw, to, c, {}, "conv", rt::ops::BLayout::Packed4);
+    const auto [ms, gpu] = time_stream(s, repeats);
+    row((what + ", implicit gemm").c_str(), flops, ms, gpu, eig, max_rel_err(to.download(), want.data(), want.size()));
+  }
+  if (dt != rt::DType::F32) return;
+  for (uint32_t m : {2u, 4u}) {
+    const auto tiling = rt::ops::winograd_tiling(c, m);
+    const auto u = rt::ops::winograd_weights(w, cout, cin, m, rt::ops::BLayout::Packed4);
+    rt::Tensor tu(dev, {int64_t(u.size())}), tv(dev, {tiling.v_numel}), tm(dev, {tiling.m_numel});
+    tu.upload(u);
+    rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
+    rt::ops::conv2d_winograd(s, tx, tu, tv, tm, to, c, m, {}, "wino", rt::ops::BLayout::Packed4);
+    const auto [ms, gpu] = time_stream(s, repeats);
+    row((what + ", winograd F(" + std::to_string(m) + "x" + std::to_string(m) + ",3x3)").c_str(), flops, ms, gpu, eig,
+        max_rel_err(to.download(), want.data(), want.size()));
+    std::string stages;
+    for (const auto& t : s.timings()) {
+      const auto dot = t.name.rfind('.');
+      stages += (stages.empty() ? "" : ", ") + t.name.substr(dot + 1) + " " + std::to_string(t.gpu_ms).substr(0, 6);
+    }
+    if (!stages.empty()) std::printf("  %-50s gpu ms by stage: %s\n", "", stages.c_str());
+  }
 }
 
 void bench_attention(rt::Device& dev, const char* what, uint32_t tokens, uint32_t heads, uint32_t head_dim,
@@ -153,7 +206,7 @@ void bench_dispatch(rt::Device& dev, int repeats) {
   rt::ops::eltwise(empty, rt::ops::EltOp::Add, a, &a, b);
   const double one = median_ms(repeats, [&] { empty.run(); });
   const double many = median_ms(repeats, [&] { chain.run(); });
-  std::printf("%-38s %8.1f us per dispatch (%d dependent dispatches: %.2f ms; a 1-dispatch submission: %.3f ms)\n",
+  std::printf("%-52s %8.1f us per dispatch (%d dependent dispatches: %.2f ms; a 1-dispatch submission: %.3f ms)\n",
               "dispatch overhead", (many - one) / (kDispatches - 1) * 1e3, kDispatches, many, one);
 }
 
@@ -202,7 +255,8 @@ int cmd_bench(const std::vector<std::string>& argv) {
   bench_gemm(dev, "gemm 1000x256x2048 FFN down, packed", 1000, 256, 2048, BLayout::Packed4, repeats);
   bench_gemm(dev, "gemm 1000x2048x256 FFN up, packed", 1000, 2048, 256, BLayout::Packed4, repeats);
   if (!a.has("quick")) bench_gemm(dev, "gemm 850x768x256 in_proj, packed", 850, 768, 256, BLayout::Packed4, repeats);
-  bench_conv(dev, "conv3x3 256->256 @50x67 layer3, packed", 50, 67, 256, 256, 3, 1, repeats);
+  bench_conv3x3(dev, "conv3x3 256->256 @50x67 layer3", 50, 67, 256, 256, 1, repeats);
+  if (!a.has("quick")) bench_conv3x3(dev, "conv3x3 512->512 d2 @50x67 layer4", 50, 67, 512, 512, 2, repeats);
   bench_conv(dev, "conv1x1 1024->256 @50x67, packed", 50, 67, 1024, 256, 1, 1, repeats);
   if (!a.has("quick")) bench_conv(dev, "conv1x1 2048->256 @25x34 input_proj", 25, 34, 2048, 256, 1, 1, repeats);
   bench_attention(dev, "attention 850 tokens 8x32 (encoder)", 850, 8, 32, repeats);
