@@ -1,6 +1,7 @@
 #include "host/detector/recorder.h"
 
 #include "runtime/ops/conv2d.h"
+#include "runtime/ops/winograd.h"
 
 namespace odam::detector {
 
@@ -10,8 +11,17 @@ FeatureMap Recorder::conv(const nn::Conv& c, const FeatureMap& in, bool relu, co
                                    c.kernel, c.kernel,  c.stride, c.pad,       c.dilation};
   FeatureMap out{accumulate ? accumulate->tensor : nullptr, shape.out_height(), shape.out_width(), c.out};
   if (!out.tensor) out.tensor = &pool.acquire({1, out.height, out.width, out.channels}, name);
-  rt::ops::conv2d(stream, *in.tensor, c.weight, *out.tensor, shape, {&c.bias, accumulate ? out.tensor : nullptr, relu},
-                  name, layout);
+  const rt::ops::Epilogue epi{&c.bias, accumulate ? out.tensor : nullptr, relu};
+  if (c.winograd) {  // the transformed input and the products live only through this convolution
+    const rt::ops::WinogradTiling t = rt::ops::winograd_tiling(shape, c.winograd);
+    rt::Tensor& v = pool.acquire({t.v_numel}, name + ".winograd_v");
+    rt::Tensor& m = pool.acquire({t.m_numel}, name + ".winograd_m");
+    rt::ops::conv2d_winograd(stream, *in.tensor, c.weight, v, m, *out.tensor, shape, c.winograd, epi, name, layout);
+    pool.release(v);
+    pool.release(m);
+  } else {
+    rt::ops::conv2d(stream, *in.tensor, c.weight, *out.tensor, shape, epi, name, layout);
+  }
   return out;
 }
 

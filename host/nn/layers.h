@@ -11,10 +11,12 @@
 
 namespace odam::nn {
 
-// A convolution with its batch norm folded in: weight [out][kernel][kernel][in] (or packed).
+// A convolution with its batch norm folded in: weight [out][kernel][kernel][in] (or packed), or,
+// when winograd is 2 or 4, its Winograd F(winograd, 3) weights (rt::ops::winograd_weights).
 struct Conv {
   rt::Tensor weight, bias;
   uint32_t in = 0, out = 0, kernel = 1, stride = 1, pad = 0, dilation = 1;
+  uint32_t winograd = 0;  // the Winograd output tile, 0 for the implicit gemm
 };
 
 // x W^T (+ bias): weight N x K as nn.Linear's (or packed); bias empty when the bias comes in

@@ -1,6 +1,7 @@
 #include "host/nn/weight_upload.h"
 
 #include "runtime/ops/conv2d.h"
+#include "runtime/ops/winograd.h"
 
 namespace odam::nn {
 
@@ -54,7 +55,17 @@ Conv WeightUploader::conv(const std::string& conv, const std::string& bn, uint32
       rt::ops::fold_batchnorm(w.as_float(), out, in, k, k, bn.empty() ? nullptr : &norm, bias, pad_in);
   Conv c;
   c.in = f.in_channels, c.out = out, c.kernel = k, c.stride = stride, c.pad = pad, c.dilation = dilation;
-  c.weight = matrix(f.weight, out, k * k * f.in_channels, conv + ".weight");
+  // Stride-1 3x3 convolutions go through Winograd where resolve_conv_algorithm picks it (the
+  // cpu tier; $ODAM_CONV forces either way); only the weights that path reads are uploaded.
+  const rt::ops::ConvAlgorithm algo =
+      rt::ops::resolve_conv_algorithm(device_, rt::ops::conv_algorithm_from_env(), k, k, stride, weight_type_);
+  c.winograd = rt::ops::winograd_tile(algo);
+  if (c.winograd) {
+    const auto u = rt::ops::winograd_weights(f.weight, out, f.in_channels, c.winograd, layout_);
+    c.weight = tensor(u, {int64_t(u.size())}, conv + ".weight.winograd");
+  } else {
+    c.weight = matrix(f.weight, out, k * k * f.in_channels, conv + ".weight");
+  }
   c.bias = tensor(f.bias, {out}, conv + ".bias");
   return c;
 }

@@ -35,7 +35,8 @@ class WeightUploader {
                 const std::string& name) const;
   Norm norm(const std::string& key) const;
   // `conv`.weight (OIHW, square kernel) with the FrozenBatchNorm `bn` folded in (eps 1e-5), or
-  // with `conv`.bias when bn is empty; input channels zero-padded to a multiple of pad_in.
+  // with `conv`.bias when bn is empty; input channels zero-padded to a multiple of pad_in. Stride-1
+  // 3x3 convolutions get Winograd weights where rt::ops::resolve_conv_algorithm picks Winograd.
   Conv conv(const std::string& conv, const std::string& bn, uint32_t stride, uint32_t pad, uint32_t pad_in = 1,
             uint32_t dilation = 1) const;
 

@@ -107,7 +107,9 @@ TEST(DetectorParity, TinyFp16WeightsPortableTier) { check_fp16_weights("tiny", r
 TEST(DetectorParity, FullFp16WeightsCpuTier) { check_fp16_weights("full", rt::Tier::CpuDriver); }
 
 TEST(DetectorParity, FullCpuTier) {
-  EXPECT_LT(check_config("full", rt::Tier::CpuDriver), 200u) << "dispatches of the ResNet-50 6+6 network";
+  // 181 with every convolution an implicit gemm; on the cpu tier the 13 stride-1 3x3 convolutions
+  // run as Winograd, 3 dispatches each (input transform, gemm, output transform): 207.
+  EXPECT_LT(check_config("full", rt::Tier::CpuDriver), 210u) << "dispatches of the ResNet-50 6+6 network";
 }
 
 }  // namespace
