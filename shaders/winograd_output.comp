@@ -6,22 +6,32 @@
 #include "common.glsl"
 #include "winograd.glsl"
 
+// Bindings 4..6 view the output, the residual and the bias as vec4s (VEC: C % 4 == 0).
 #ifdef TIER_CPU
 layout(binding = 0, rgba32f) uniform readonly imageBuffer M4;
 layout(binding = 1, r32f) uniform readonly imageBuffer BIAS;
 layout(binding = 2, r32f) uniform readonly imageBuffer RES;
+layout(binding = 5, rgba32f) uniform readonly imageBuffer RES4;
+layout(binding = 6, rgba32f) uniform readonly imageBuffer BIAS4;
 float bias_at(uint i) { return imageLoad(BIAS, int(i)).x; }
 float res_at(uint i) { return imageLoad(RES, int(i)).x; }
 vec4 m_at(uint i) { return imageLoad(M4, int(i)); }
+vec4 res4_at(uint i) { return imageLoad(RES4, int(i)); }
+vec4 bias4_at(uint i) { return imageLoad(BIAS4, int(i)); }
 #else
 layout(std430, binding = 0) readonly buffer M4_ssbo { vec4 M4[]; };
 layout(std430, binding = 1) readonly buffer BIAS_ssbo { float BIAS[]; };
 layout(std430, binding = 2) readonly buffer RES_ssbo { float RES[]; };
+layout(std430, binding = 5) readonly buffer RES4_ssbo { vec4 RES4[]; };
+layout(std430, binding = 6) readonly buffer BIAS4_ssbo { vec4 BIAS4[]; };
 float bias_at(uint i) { return BIAS[i]; }
 float res_at(uint i) { return RES[i]; }
 vec4 m_at(uint i) { return M4[i]; }
+vec4 res4_at(uint i) { return RES4[i]; }
+vec4 bias4_at(uint i) { return BIAS4[i]; }
 #endif
 layout(std430, binding = 3) writeonly buffer Y_ssbo { float Y[]; };
+layout(std430, binding = 4) writeonly buffer Y4_ssbo { vec4 Y4[]; };
 
 // The 1D transform A^T x: TILE_M outputs from ALPHA inputs, each input summed once.
 void at(inout vec4 x[8]) {
@@ -49,7 +59,8 @@ void main() {
     for (uint j = 0u; j < TILE_M; ++j) r[xi][j] = row[j];
   }
   vec4 bias = vec4(0.0);
-  if (HAS_BIAS)
+  if (HAS_BIAS && VEC) bias = bias4_at(tl.c0 >> 2);
+  else if (HAS_BIAS)
     for (uint c = 0u; c < 4u; ++c) bias[c] = tl.c0 + c < C ? bias_at(tl.c0 + c) : 0.0;
   for (uint j = 0u; j < TILE_M; ++j) {
     vec4 col[8];
@@ -60,6 +71,13 @@ void main() {
       const uint oy = tl.oy0 + i * dil;
       if (oy >= OH || ox >= OW) continue;
       const uint base = ((tl.n * OH + oy) * OW + ox) * C + tl.c0;
+      if (VEC) {
+        vec4 v = col[i] + bias;
+        if (HAS_RESIDUAL) v += res4_at(base >> 2);
+        if (RELU) v = max(v, vec4(0.0));
+        Y4[base >> 2] = v;
+        continue;
+      }
       for (uint c = 0u; c < 4u; ++c) {
         if (tl.c0 + c >= C) break;
         float v = col[i][c] + bias[c];

@@ -183,14 +183,19 @@ void conv2d_winograd(Stream& s, const Tensor& input, const Tensor& u, Tensor& v,
     const std::vector<uint32_t> constants = {
         m,         sc(c.batch),    sc(oh),        sc(ow),        sc(c.out_channels),
         sc(c.pad), sc(c.dilation), sc(t.tiles_y), sc(t.tiles_x), flags};
-    const BindingKind m4 = cpu ? BindingKind::TexelRGBA32F : BindingKind::Storage;
+    const BindingKind f4 = cpu ? BindingKind::TexelRGBA32F : BindingKind::Storage;
     const BindingKind f1 = cpu ? BindingKind::TexelR32F : BindingKind::Storage;
-    const Kernel& k = s.device().pipelines().get(
-        {variant(s, "winograd_output"), {m4, f1, f1, BindingKind::Storage}, sizeof(push), {kLocal, 1, 1}, constants});
+    const Kernel& k = s.device().pipelines().get({variant(s, "winograd_output"),
+                                                  {f4, f1, f1, BindingKind::Storage, BindingKind::Storage, f4, f4},
+                                                  sizeof(push),
+                                                  {kLocal, 1, 1},
+                                                  constants});
     const Tensor& bias = epi.bias ? *epi.bias : prod;
     const Tensor& res = epi.residual ? *epi.residual : prod;
     const Access out_access = epi.residual == &out ? Access::ReadWrite : Access::Write;
-    s.dispatch(k, {Arg(prod, Access::Read), Arg(bias, Access::Read), Arg(res, Access::Read), Arg(out, out_access)},
+    s.dispatch(k,
+               {Arg(prod, Access::Read), Arg(bias, Access::Read), Arg(res, Access::Read), Arg(out, out_access),
+                Arg(out, out_access), Arg(res, Access::Read), Arg(bias, Access::Read)},
                push, grid_1d(s, int64_t(t.tiles) * (cout4 / 4), kLocal), name + ".output_transform");
   }
 }
