@@ -260,6 +260,21 @@ TEST_P(WinogradTest, RejectsWhatItCannotCompute) {
   EXPECT_THROW(rt::ops::conv2d_winograd(s, x, u, small, mm, out, ok, 4), rt::Error);
 }
 
+TEST_P(WinogradTest, AutoPicksF4OnTheCpuTierOnly) {
+  using rt::ops::ConvAlgorithm;
+  const bool cpu = device().tier() == rt::Tier::CpuDriver;
+  EXPECT_EQ(rt::ops::resolve_conv_algorithm(device(), ConvAlgorithm::Auto, 3, 3, 1),
+            cpu ? ConvAlgorithm::Winograd4 : ConvAlgorithm::ImplicitGemm);
+  EXPECT_EQ(rt::ops::resolve_conv_algorithm(device(), ConvAlgorithm::Winograd2, 3, 3, 1), ConvAlgorithm::Winograd2);
+  EXPECT_EQ(rt::ops::resolve_conv_algorithm(device(), ConvAlgorithm::ImplicitGemm, 3, 3, 1),
+            ConvAlgorithm::ImplicitGemm);
+  // Where Winograd does not apply, or the weights are fp16, even a forced Winograd is the gemm.
+  EXPECT_EQ(rt::ops::resolve_conv_algorithm(device(), ConvAlgorithm::Winograd4, 3, 3, 2), ConvAlgorithm::ImplicitGemm);
+  EXPECT_EQ(rt::ops::resolve_conv_algorithm(device(), ConvAlgorithm::Winograd4, 1, 1, 1), ConvAlgorithm::ImplicitGemm);
+  EXPECT_EQ(rt::ops::resolve_conv_algorithm(device(), ConvAlgorithm::Auto, 3, 3, 1, rt::DType::F16),
+            ConvAlgorithm::ImplicitGemm);
+}
+
 INSTANTIATE_TEST_SUITE_P(Configs, WinogradTest, ::testing::ValuesIn(fp32_configs()), config_name);
 
 // The transform matrices of the test are a Winograd triple, and winograd_weights is G g G^T

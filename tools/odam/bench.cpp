@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <random>
 #include <stdexcept>
 
@@ -122,45 +123,73 @@ void bench_conv(rt::Device& dev, const char* what, uint32_t H, uint32_t W, uint3
   row(what, 2.0 * oh * ow * cout * K, ms, gpu, eig, max_rel_err(to.download(), out.data(), out.size()));
 }
 
-// A stride-1 3x3 convolution ("same" padding) three ways in one run: the implicit gemm, Winograd
-// F(2x2, 3x3) and F(4x4, 3x3) (fp32 storage only), each beside the same Eigen im2col + gemm.
-// GFLOP/s count the direct convolution's 2 * OH * OW * COUT * 9 * CIN for all of them.
+// A stride-1 3x3 convolution ("same" padding) three ways: the implicit gemm, Winograd F(2x2, 3x3)
+// and F(4x4, 3x3) (fp32 storage only), beside Eigen's im2col + gemm. The four run in turn,
+// round after round, and each reports its median, so a load that comes and goes on the machine
+// weighs on all of them alike. GFLOP/s count the direct convolution's 2 * OH * OW * COUT * 9 * CIN.
 void bench_conv3x3(rt::Device& dev, const std::string& what, uint32_t H, uint32_t W, uint32_t cin, uint32_t cout,
                    uint32_t dil, int repeats) {
   const rt::ops::Conv2dShape c{1, H, W, cin, cout, 3, 3, 1, dil, dil};
   const uint32_t oh = c.out_height(), ow = c.out_width(), K = 9 * cin;
   const double flops = 2.0 * oh * ow * cout * K;
   const auto x = random_vec(size_t(H) * W * cin, 3), w = random_vec(size_t(cout) * K, 4);
-  double eig = 0;
-  const MatF want = eigen_im2col_conv(c, x, w, repeats, &eig);
   const rt::DType dt = rt::ops::storage_type(dev, true);
-  rt::Tensor tx(dev, {1, H, W, cin}, dt), to(dev, {1, oh, ow, cout}, dt);
+  rt::Tensor tx(dev, {1, H, W, cin}, dt), tw(dev, {int64_t(cout + 3) / 4 * 4 * K}, dt);
   tx.upload(x);
-  {
-    rt::Tensor tw(dev, {int64_t(cout + 3) / 4 * 4 * K}, dt);
-    tw.upload(rt::ops::pack_b4(w, cout, K));
-    rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
-    rt::ops::conv2d(s, tx, tw, to, c, {}, "conv", rt::ops::BLayout::Packed4);
-    const auto [ms, gpu] = time_stream(s, repeats);
-    row((what + ", implicit gemm").c_str(), flops, ms, gpu, eig, max_rel_err(to.download(), want.data(), want.size()));
-  }
-  if (dt != rt::DType::F32) return;
+  tw.upload(rt::ops::pack_b4(w, cout, K));
+
+  struct Method {
+    std::string name;
+    std::unique_ptr<rt::Stream> stream;
+    std::unique_ptr<rt::Tensor> out, u, v, m;
+    std::vector<double> ms;
+  };
+  std::vector<Method> methods;
+  methods.push_back({what + ", implicit gemm", std::make_unique<rt::Stream>(dev, rt::StreamOptions{true})});
+  methods.back().out = std::make_unique<rt::Tensor>(dev, std::vector<int64_t>{1, oh, ow, cout}, dt);
+  rt::ops::conv2d(*methods.back().stream, tx, tw, *methods.back().out, c, {}, "conv", rt::ops::BLayout::Packed4);
   for (uint32_t m : {2u, 4u}) {
+    if (dt != rt::DType::F32) break;
     const auto tiling = rt::ops::winograd_tiling(c, m);
     const auto u = rt::ops::winograd_weights(w, cout, cin, m, rt::ops::BLayout::Packed4);
-    rt::Tensor tu(dev, {int64_t(u.size())}), tv(dev, {tiling.v_numel}), tm(dev, {tiling.m_numel});
-    tu.upload(u);
-    rt::Stream s(dev, {true, rt::ShapeMode::Specialize});
-    rt::ops::conv2d_winograd(s, tx, tu, tv, tm, to, c, m, {}, "wino", rt::ops::BLayout::Packed4);
-    const auto [ms, gpu] = time_stream(s, repeats);
-    row((what + ", winograd F(" + std::to_string(m) + "x" + std::to_string(m) + ",3x3)").c_str(), flops, ms, gpu, eig,
-        max_rel_err(to.download(), want.data(), want.size()));
+    Method e{what + ", winograd F(" + std::to_string(m) + "x" + std::to_string(m) + ",3x3)",
+             std::make_unique<rt::Stream>(dev, rt::StreamOptions{true})};
+    e.out = std::make_unique<rt::Tensor>(dev, std::vector<int64_t>{1, oh, ow, cout});
+    e.u = std::make_unique<rt::Tensor>(dev, std::vector<int64_t>{int64_t(u.size())});
+    e.v = std::make_unique<rt::Tensor>(dev, std::vector<int64_t>{tiling.v_numel});
+    e.m = std::make_unique<rt::Tensor>(dev, std::vector<int64_t>{tiling.m_numel});
+    e.u->upload(u);
+    rt::ops::conv2d_winograd(*e.stream, tx, *e.u, *e.v, *e.m, *e.out, c, m, {}, "wino", rt::ops::BLayout::Packed4);
+    methods.push_back(std::move(e));
+  }
+
+  MatF want;
+  std::vector<double> eig;
+  for (int round = -1; round < repeats; ++round) {  // round -1 warms up
+    double ms = 0;
+    want = eigen_im2col_conv(c, x, w, 1, &ms);
+    if (round >= 0) eig.push_back(ms);
+    for (auto& e : methods) {
+      const auto t0 = std::chrono::steady_clock::now();
+      e.stream->run();
+      if (round >= 0)
+        e.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  for (auto& e : methods) {
+    row(e.name.c_str(), flops, median(e.ms), e.stream->gpu_ms(), median(eig),
+        max_rel_err(e.out->download(), want.data(), want.size()));
+    if (!e.u) continue;
     std::string stages;
-    for (const auto& t : s.timings()) {
+    for (const auto& t : e.stream->timings()) {
       const auto dot = t.name.rfind('.');
       stages += (stages.empty() ? "" : ", ") + t.name.substr(dot + 1) + " " + std::to_string(t.gpu_ms).substr(0, 6);
     }
-    if (!stages.empty()) std::printf("  %-50s gpu ms by stage: %s\n", "", stages.c_str());
+    if (!stages.empty()) std::printf("  %-50s gpu ms by stage (last run): %s\n", "", stages.c_str());
   }
 }
 
