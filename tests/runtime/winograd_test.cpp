@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 
 #include "runtime/error.h"
 #include "runtime/ops/winograd.h"
@@ -207,23 +208,30 @@ class WinogradTest : public KernelTest {
   }
 };
 
-TEST_P(WinogradTest, OddSizesPaddingAndDilation) {
-  // {h, w, cin, cout, pad, dil}: sizes that are no multiple of the tile, an exact multiple, cin
-  // and cout not multiples of 4 (scalar channel loads and stores), no padding, "same" padding at
-  // dilations 2 and 4 (DC5's layer4 is 3x3 d2 p2), padding other than the dilation, and an output
-  // smaller than one dilated tile.
+// {h, w, cin, cout, pad, dil}: sizes that are no multiple of the tile, an exact multiple, cin and
+// cout not multiples of 4 (scalar channel loads and stores), no padding, "same" padding at
+// dilations 2 and 4 (DC5's layer4 is 3x3 d2 p2), padding other than the dilation, and an output
+// smaller than one dilated tile. One test per tile, so ctest can run them side by side.
+void odd_sizes(const std::function<double(const Problem&, BLayout, uint32_t)>& check) {
   const uint32_t cases[][6] = {{9, 11, 8, 12, 1, 1},  {8, 8, 4, 4, 1, 1},   {13, 10, 5, 6, 1, 1},
                                {7, 9, 8, 8, 0, 1},    {10, 9, 8, 13, 2, 2}, {8, 11, 5, 6, 2, 2},
                                {17, 15, 12, 8, 4, 4}, {11, 7, 4, 8, 1, 2},  {6, 5, 4, 3, 4, 4}};
   uint32_t seed = 10;
-  for (uint32_t m : {2u, 4u})
-    for (const auto& c : cases) {
-      Problem p;
-      p.h = c[0], p.w = c[1], p.cin = c[2], p.cout = c[3], p.pad = c[4], p.dil = c[5];
-      check(p, m, BLayout::Packed4, seed += 4);
-      p.bias = true;
-      check(p, m, BLayout::NK, seed += 4);
-    }
+  for (const auto& c : cases) {
+    Problem p;
+    p.h = c[0], p.w = c[1], p.cin = c[2], p.cout = c[3], p.pad = c[4], p.dil = c[5];
+    check(p, BLayout::Packed4, seed += 4);
+    p.bias = true;
+    check(p, BLayout::NK, seed += 4);
+  }
+}
+
+TEST_P(WinogradTest, OddSizesPaddingAndDilationF2) {
+  odd_sizes([&](const Problem& p, BLayout layout, uint32_t seed) { return check(p, 2, layout, seed); });
+}
+
+TEST_P(WinogradTest, OddSizesPaddingAndDilationF4) {
+  odd_sizes([&](const Problem& p, BLayout layout, uint32_t seed) { return check(p, 4, layout, seed + 1000); });
 }
 
 TEST_P(WinogradTest, BatchBiasResidualRelu) {
