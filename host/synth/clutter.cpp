@@ -127,6 +127,21 @@ Mesh table_item(const V& s, Rng& rng) {
   return m;
 }
 
+// Cardboard boxes on the floor: one, or a smaller one stacked on a larger, slightly turned.
+Mesh carton(const V& s, Rng& rng) {
+  Mesh m;
+  const Surface card = make_surface(m, rng.chance(0.7) ? srgb(175, 135, 90) : paint_colour(rng));
+  const bool stacked = rng.chance(0.4);
+  const float h = stacked ? s.z() * float(rng.uniform(0.5, 0.65)) : s.z();
+  add_box(m, -V(s.x(), s.y(), 0) / 2, V(s.x() / 2, s.y() / 2, h), card);
+  if (stacked) {
+    const float k = float(rng.uniform(0.6, 0.85));
+    const Eigen::Isometry3f turn = at(0, 0, h) * Eigen::AngleAxisf(float(rng.uniform(-0.4, 0.4)), V::UnitZ());
+    add_box(m, -V(k * s.x(), k * s.y(), 0) / 2, V(k * s.x() / 2, k * s.y() / 2, s.z() - h), card, turn);
+  }
+  return m;
+}
+
 }  // namespace
 
 Mesh build_clutter(const Clutter& item) {
@@ -139,6 +154,7 @@ Mesh build_clutter(const Clutter& item) {
     case ClutterKind::Door: return door(item.size, rng);
     case ClutterKind::Window: return window(item.size, rng);
     case ClutterKind::TableItem: return table_item(item.size, rng);
+    case ClutterKind::Carton: return carton(item.size, rng);
   }
   return {};
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "host/synth/furniture.h"
 #include "host/synth/random.h"
@@ -16,13 +18,20 @@ constexpr float kPi = std::numbers::pi_v<float>;
 constexpr int kDisplay = 0, kTable = 1, kBathtub = 2, kTrashbin = 3, kSofa = 4, kChair = 5, kCabinet = 6,
               kBookshelf = 7;
 constexpr int kMaxObjects = 12;
-constexpr float kClearance = 0.04f;   // between footprints of neighbouring objects
-constexpr float kWallSlack = 0.002f;  // how close to a wall a footprint may come
+constexpr float kClearance = 0.04f;        // between footprints of neighbouring objects
+constexpr float kHeavyClearance = 0.005f;  // the same in heavy rooms: pieces packed together
+constexpr float kWallSlack = 0.002f;       // how close to a wall a footprint may come
 
 // Places objects one by one, each only where it fits in the room and clears everything else.
 class Placer {
  public:
-  Placer(RoomLayout& room, Rng& rng) : room_(room), rng_(rng) {}
+  Placer(RoomLayout& room, Rng& rng, Occlusion occlusion)
+      : room_(room),
+        rng_(rng),
+        heavy_(occlusion == Occlusion::Heavy),
+        clearance_(heavy_ ? kHeavyClearance : kClearance) {}
+
+  bool heavy() const { return heavy_; }
 
   bool full() const { return room_.objects.size() >= kMaxObjects; }
 
@@ -39,11 +48,11 @@ class Placer {
       const bool stacked = o.base.z() > 0 || other.base.z() > 0;
       if (stacked && (o.base.z() >= other.base.z() + other.size.z() || other.base.z() >= o.base.z() + o.size.z()))
         continue;
-      if (overlaps(f, other.footprint(), kClearance / 2)) return std::nullopt;
+      if (overlaps(f, other.footprint(), clearance_ / 2)) return std::nullopt;
     }
     if (o.base.z() == 0)
       for (const auto& c : room_.clutter)
-        if (c.kind != ClutterKind::Rug && c.base.z() == 0 && overlaps(f, c.footprint(), kClearance / 2))
+        if (c.kind != ClutterKind::Rug && c.base.z() == 0 && overlaps(f, c.footprint(), clearance_ / 2))
           return std::nullopt;
     o.instance = int(room_.objects.size()) + 1;
     room_.objects.push_back(o);
@@ -55,9 +64,9 @@ class Placer {
     if (!inside(f, {kWallSlack, kWallSlack}, room_.extent.head<2>() - Eigen::Vector2f(kWallSlack, kWallSlack)))
       return false;
     for (const auto& o : room_.objects)
-      if (overlaps(f, o.footprint(), kClearance / 2)) return false;
+      if (overlaps(f, o.footprint(), clearance_ / 2)) return false;
     for (const auto& other : room_.clutter)
-      if (other.kind != ClutterKind::Rug && overlaps(f, other.footprint(), kClearance / 2)) return false;
+      if (other.kind != ClutterKind::Rug && overlaps(f, other.footprint(), clearance_ / 2)) return false;
     room_.clutter.push_back(c);
     return true;
   }
@@ -128,6 +137,8 @@ class Placer {
  private:
   RoomLayout& room_;
   Rng& rng_;
+  bool heavy_;
+  float clearance_;
 };
 
 // Tries a few poses from `make` until one fits.
@@ -141,6 +152,13 @@ std::optional<PlacedObject> try_place(Placer& p, Make make, int tries = 25) {
 PlacedObject wall_pose(Placer& p, int class_id, const Eigen::Vector3f& size) {
   return p.against_wall(class_id, size, p.rng().integer(0, 3), float(p.rng().uniform()),
                         float(p.rng().uniform(0.01, 0.06)));
+}
+
+// How far a chair's front stands off its table's edge: a gap, or in heavy rooms, pushed under the
+// top by a quarter to a half of its depth (its back, at the far end, stays clear of the top). The
+// table is then the chair's support: their footprints may overlap.
+float chair_setback(Placer& p, const Eigen::Vector3f& chair, double gap_lo, double gap_hi) {
+  return p.heavy() ? -float(p.rng().uniform(0.25, 0.55)) * chair.x() : float(p.rng().uniform(gap_lo, gap_hi));
 }
 
 // Chairs around a table, identical, facing it.
@@ -162,11 +180,11 @@ void dining_set(Placer& p) {
   for (int i = 0; i < per_side; ++i)
     for (int side = 0; side < 2; ++side) {
       const float y = -hy + 2 * hy * (float(i) + 0.5f) / float(per_side);
-      const float x = hx + float(rng.uniform(0.02, 0.15)) + chair.x() / 2;
+      const float x = hx + chair_setback(p, chair, 0.02, 0.15) + chair.x() / 2;
       slots.push_back(side ? std::pair{Eigen::Vector2f(-x, y), 0.f} : std::pair{Eigen::Vector2f(x, y), kPi});
     }
   for (int end = 0; end < 2; ++end) {
-    const float y = hy + float(rng.uniform(0.02, 0.15)) + chair.x() / 2;
+    const float y = hy + chair_setback(p, chair, 0.02, 0.15) + chair.x() / 2;
     slots.push_back({Eigen::Vector2f(0, end ? y : -y), end ? -kPi / 2 : kPi / 2});
   }
   const int want = rng.integer(2, std::min(6, int(slots.size())));
@@ -175,7 +193,7 @@ void dining_set(Placer& p) {
     auto o = Placer::relative(*table, kChair, chair, offset + Eigen::Vector2f(0, float(rng.normal(0, 0.03))),
                               yaw + float(rng.normal(0, 0.12)));
     o.style = style;
-    p.add(o);
+    p.add(o, p.heavy() ? table->instance : -1);
   }
 }
 
@@ -205,11 +223,11 @@ void desk_set(Placer& p) {
   }
   if (rng.chance(0.7)) {
     const Eigen::Vector3f chair = p.size_of(kChair);
-    auto o =
-        Placer::relative(*desk, kChair, chair, {desk_size.x() / 2 + chair.x() / 2 + float(rng.uniform(0.05, 0.3)), 0},
-                         kPi + float(rng.normal(0, 0.3)));
+    auto o = Placer::relative(*desk, kChair, chair,
+                              {desk_size.x() / 2 + chair.x() / 2 + chair_setback(p, chair, 0.05, 0.3), 0},
+                              kPi + float(rng.normal(0, p.heavy() ? 0.1 : 0.3)));
     o.style = rng.next();
-    p.add(o);
+    p.add(o, p.heavy() ? desk->instance : -1);
   }
 }
 
@@ -254,11 +272,11 @@ void wall_row(Placer& p, int class_id) {
   for (int attempt = 0; attempt < 20; ++attempt) {
     const int w = rng.integer(0, 3);
     const float free = p.free_length(w, size.y());
-    const float gap = float(rng.uniform(0.0, 0.03));
+    const float gap = float(rng.uniform(0.0, p.heavy() ? 0.005 : 0.03));
     const float span = float(n - 1) * (size.y() + gap);  // from the first piece's place to the last's
     if (span > free) continue;
     const float start = float(rng.uniform()) * (free - span);
-    const float off_wall = float(rng.uniform(0.01, 0.04));
+    const float off_wall = float(p.heavy() ? rng.uniform(0.005, 0.015) : rng.uniform(0.01, 0.04));
     std::vector<PlacedObject> row;
     bool ok = true;
     for (int i = 0; i < n && ok; ++i) {
@@ -376,6 +394,28 @@ void dress_floor(Placer& p) {
   }
 }
 
+// Heavy rooms: cartons on the floor just in front of objects, hiding their lower parts.
+void dress_floor_heavy(Placer& p) {
+  Rng& rng = p.rng();
+  std::vector<PlacedObject> standing;
+  for (const PlacedObject& o : p.room().objects)
+    if (o.base.z() == 0) standing.push_back(o);
+  if (standing.empty()) return;
+  const int n = rng.integer(3, 7);
+  for (int k = 0; k < n; ++k)
+    for (int t = 0; t < 10; ++t) {
+      const PlacedObject& o = standing[size_t(rng.integer(0, int(standing.size()) - 1))];
+      const Eigen::Vector3f size(float(rng.uniform(0.25, 0.6)), float(rng.uniform(0.25, 0.6)),
+                                 float(rng.uniform(0.25, 0.7)));
+      const Eigen::Vector2f offset(o.size.x() / 2 + size.x() / 2 + float(rng.uniform(0.01, 0.25)),
+                                   float(rng.uniform(-0.4, 0.4)) * o.size.y());
+      const Eigen::Vector2f at = o.footprint().world(offset);
+      if (p.add_clutter(
+              {ClutterKind::Carton, size, {at.x(), at.y(), 0}, o.yaw + float(rng.normal(0, 0.3)), rng.next()}))
+        break;
+    }
+}
+
 // Books, cups, boxes and laptops on the tables, clear of the displays and of each other.
 void dress_tables(Placer& p) {
   Rng& rng = p.rng();
@@ -383,7 +423,7 @@ void dress_tables(Placer& p) {
   const std::vector<PlacedObject> objects = room.objects;
   for (const PlacedObject& table : objects) {
     if (table.class_id != kTable) continue;
-    const int n = rng.integer(0, 4);
+    const int n = p.heavy() ? rng.integer(3, 7) : rng.integer(0, 4);
     std::vector<Footprint> taken;
     for (const auto& o : objects)
       if (o.base.z() > 0 && std::abs(o.base.z() - table.size.z()) < 1e-4f &&
@@ -423,12 +463,12 @@ void dress_tables(Placer& p) {
 }
 
 // One draw of a room (generate_layout keeps the first that leaves room to walk).
-RoomLayout draw_layout(uint64_t seed) {
+RoomLayout draw_layout(uint64_t seed, Occlusion occlusion) {
   Rng rng(seed);
   RoomLayout room;
   room.extent = {float(rng.uniform(3.6, 7.0)), float(rng.uniform(3.2, 6.0)), float(rng.uniform(2.5, 3.0))};
   room.finish = rng.next();
-  Placer p(room, rng);
+  Placer p(room, rng, occlusion);
   dress(p);
   // Groups by weight until the room holds its share of objects (4 to 12).
   const int target = rng.integer(4, kMaxObjects);
@@ -455,6 +495,7 @@ RoomLayout draw_layout(uint64_t seed) {
     }
   }
   dress_floor(p);
+  if (p.heavy()) dress_floor_heavy(p);
   dress_tables(p);
   return room;
 }
@@ -471,10 +512,10 @@ bool leaves_room_to_walk(const RoomLayout& room) {
 
 }  // namespace
 
-RoomLayout generate_layout(uint64_t seed) {
+RoomLayout generate_layout(uint64_t seed, Occlusion occlusion) {
   RoomLayout room;
   for (uint64_t attempt = 0; attempt < 100; ++attempt) {
-    room = draw_layout(child_seed(seed, attempt));
+    room = draw_layout(child_seed(seed, attempt), occlusion);
     if (room.objects.size() >= 4 && leaves_room_to_walk(room)) return room;
   }
   return room;
@@ -494,8 +535,17 @@ std::vector<Footprint> floor_obstacles(const RoomLayout& room) {
   for (const auto& o : room.objects)
     if (o.base.z() == 0) out.push_back(o.footprint());
   for (const auto& c : room.clutter)
-    if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp) out.push_back(c.footprint());
+    if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp || c.kind == ClutterKind::Carton)
+      out.push_back(c.footprint());
   return out;
+}
+
+std::string_view name(Occlusion o) { return o == Occlusion::Heavy ? "heavy" : "normal"; }
+
+Occlusion parse_occlusion(std::string_view s) {
+  if (s == "normal") return Occlusion::Normal;
+  if (s == "heavy") return Occlusion::Heavy;
+  throw std::invalid_argument("--occlusion: '" + std::string(s) + "', expected normal or heavy");
 }
 
 }  // namespace odam::synth

@@ -5,6 +5,7 @@
 // bookshelves or cabinets against a wall, a bathtub, bins.
 #include <Eigen/Core>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "host/synth/footprint.h"
@@ -22,7 +23,7 @@ struct PlacedObject {
   Footprint footprint() const { return {base.head<2>(), size.head<2>() / 2, yaw}; }
 };
 
-enum class ClutterKind { Plant, FloorLamp, Rug, Picture, Door, Window, TableItem };
+enum class ClutterKind { Plant, FloorLamp, Rug, Picture, Door, Window, TableItem, Carton };
 
 // Background things that occlude, distract and dress the room (instance 0).
 struct Clutter {
@@ -42,9 +43,17 @@ struct RoomLayout {
   uint64_t finish = 0;  // seed of the floor, wall and lighting choices
 };
 
-// The layout of one room; the same seed gives the same room. A room always has at least 4
-// objects and 1 m^2 of floor where the camera can walk (rooms that do not are drawn again).
-RoomLayout generate_layout(uint64_t seed);
+// How much the objects hide each other. Heavy rooms are the real-world case the back-end must
+// survive (docs/synth.md, "Heavy occlusion"): chairs pushed under their tables, pieces packed
+// against each other and the walls, cartons on the floor in front of objects, crowded tables.
+enum class Occlusion { Normal, Heavy };
+
+// The layout of one room; the same seed (and occlusion) gives the same room. A room always has at
+// least 4 objects and 1 m^2 of floor where the camera can walk (rooms that do not are drawn again).
+RoomLayout generate_layout(uint64_t seed, Occlusion occlusion = Occlusion::Normal);
+
+std::string_view name(Occlusion o);
+Occlusion parse_occlusion(std::string_view s);  // throws std::invalid_argument listing the choices
 
 // Everything standing on the floor that the camera must keep clear of.
 std::vector<Footprint> floor_obstacles(const RoomLayout& room);

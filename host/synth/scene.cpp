@@ -103,7 +103,7 @@ Scene build_room_scene(const RoomLayout& room) {
   // drawn first spare it writing pixels that would be covered again.
   for (const auto& c : room.clutter) {
     scene.mesh.append(build_clutter(c), placement(c.base, c.yaw), 0);
-    if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp)
+    if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp || c.kind == ClutterKind::Carton)
       scene.lighting.contact.push_back(c.footprint());
   }
   for (const auto& o : room.objects) {

@@ -34,7 +34,7 @@ std::string room_scene_name(uint64_t seed, int index) {
 SceneReport write_room_scene(const std::filesystem::path& out, int index, const SynthOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const uint64_t seed = child_seed(o.seed, uint64_t(index));
-  const RoomLayout room = generate_layout(seed);
+  const RoomLayout room = generate_layout(seed, o.occlusion);
   const Scene scene = build_room_scene(room);
   const auto poses = scan_trajectory(room_scan_area(room, child_seed(seed, 1)), o.frames, child_seed(seed, 2));
   SceneReport r{room_scene_name(o.seed, index), o.frames, int(scene.objects.size()), 0};

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "host/synth/layout.h"
 #include "host/synth/sequence_writer.h"
 
 namespace odam::synth {
@@ -13,6 +14,7 @@ namespace odam::synth {
 struct SynthOptions {
   int frames = 300;
   uint64_t seed = 0;
+  Occlusion occlusion = Occlusion::Normal;  // generated rooms only
   SequenceOptions sequence;
 };
 

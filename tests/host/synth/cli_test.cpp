@@ -68,6 +68,17 @@ TEST_F(SynthCli, WritesTheSequenceLayoutAndTheSameBytesForTheSameSeed) {
   EXPECT_NEAR(cx, 647.75 * 96 / 1296, 1e-6);
 }
 
+// A heavy room is another room than the normal one of the same seed, and the same every time.
+TEST_F(SynthCli, HeavyOcclusionIsAnotherRoomOfTheSameSeed) {
+  const std::string common = " --frames 2 --resolution 96x72 --seed 3 --threads 1";
+  ASSERT_EQ(odam("synth --out " + (dir() / "normal").string() + common), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "heavy").string() + common + " --occlusion heavy"), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "again").string() + common + " --occlusion heavy"), 0) << err;
+  const auto normal = tree(dir() / "normal"), heavy = tree(dir() / "heavy"), again = tree(dir() / "again");
+  EXPECT_NE(normal.at("synth3_0000/gt/objects.json"), heavy.at("synth3_0000/gt/objects.json"));
+  EXPECT_TRUE(heavy == again);
+}
+
 TEST_F(SynthCli, RendersAMeshAndCopiesItsGroundTruth) {
   const auto ascii = write("scan.ply", synth::test::tiny_ply(false)),
              binary = write("scan_b.ply", synth::test::tiny_ply(true));
@@ -106,6 +117,9 @@ TEST_F(SynthCli, BadInputIsOneLineAndExitCodeTwo) {
       {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --gt " + (dir() / "bad.json").string(),
        "bad.json: not valid JSON"},
       {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --scenes 2", "--scenes must be 1 with --mesh"},
+      {"synth" + to + " --occlusion some", "--occlusion: 'some', expected normal or heavy"},
+      {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --occlusion heavy",
+       "--occlusion is only for generated rooms"},
       {"synth" + to + " --bogus 1", "unknown option --bogus"},
   };
   for (const auto& [args, message] : cases) {
