@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -172,7 +173,14 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
   ceres::CostFunction* cost =
       o.full_rotation ? box_cost<3>(o.representation, std::move(angles), std::move(geometry), cam.k, loss, o.min_depth)
                       : box_cost<1>(o.representation, std::move(angles), std::move(geometry), cam.k, loss, o.min_depth);
-  problem.AddResidualBlock(cost, nullptr, q.center.data(), rotation, q.axes.data(), q.epsilon.data());
+  const ceres::ResidualBlockId box_block =
+      problem.AddResidualBlock(cost, nullptr, q.center.data(), rotation, q.axes.data(), q.epsilon.data());
+  const auto evaluate_box_cost = [&] {
+    double c = std::numeric_limits<double>::quiet_NaN();
+    problem.EvaluateResidualBlock(box_block, true, &c, nullptr, nullptr);
+    return c;
+  };
+  result.start_box_cost = evaluate_box_cost();
 
   const ClassPrior* p = prior && o.prior != PriorKind::None ? prior->find(class_id) : nullptr;
   const Eigen::Vector3d mean_dims(average.dims[0], average.dims[1], average.dims[2]);
@@ -228,12 +236,13 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
   }
   ceres::Solve(solver, &problem, &summary);
   iterations += int(summary.iterations.size()) - 1;
+  result.box_cost = evaluate_box_cost();
   if (!o.full_rotation) q.rotation = {0, 0, std::remainder(yaw, 2 * std::numbers::pi)};
   result.iterations = iterations;
   // Never hand back NaN, whatever the views were.
   result.rejected = finite(q) ? check_fit(q, before, poses, cam, mean_dims, o.min_depth) : Rejection::NotFinite;
   result.optimised = result.rejected == Rejection::None;
-  if (!result.optimised) q = before;
+  if (!result.optimised) q = before, result.box_cost = result.start_box_cost;
   result.box = enclosing_box(q);
   return result;
 }

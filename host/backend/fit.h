@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string_view>
 
@@ -50,6 +51,11 @@ struct FitResult {
   bool optimised = false;                // false: the start shape kept (too few usable views)
   int iterations = 0;                    // solver iterations run
   Rejection rejected = Rejection::None;  // not None: optimised is false and shape is the start
+  // The box term's cost (robust loss applied; no prior, anchor or floor) at the start and at the
+  // result, over the same views: what a refit with an extra term (the floor) gives up for it.
+  // NaN when nothing was fitted.
+  double start_box_cost = std::numeric_limits<double>::quiet_NaN();
+  double box_cost = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The sides of `box` that are object edges: not within `border` px of the image border.

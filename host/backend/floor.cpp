@@ -29,6 +29,12 @@ bool near_floor(const MappedObject& o, double floor, double gate) {
   return stands_on_floor(o.class_id) && std::abs(bottom_of(o) - floor) <= gate;
 }
 
+bool keep_floor_refit(const FitResult& floored, double slack) {
+  if (!floored.optimised) return false;
+  const double rise = floored.box_cost - floored.start_box_cost;
+  return rise <= slack * double(std::max(floored.usable_views, 1));
+}
+
 std::string_view name(FloorPrior f) { return f == FloorPrior::Estimate ? "estimate" : "none"; }
 
 FloorPrior parse_floor_prior(std::string_view s) {

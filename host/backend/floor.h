@@ -4,6 +4,7 @@
 // class stands on floors, and those of them that end near it are refitted with their lowest
 // point pulled onto it. The world frame's +z is up, as everywhere in the back-end.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 
@@ -20,7 +21,16 @@ struct FloorOptions {
   FloorPrior prior = FloorPrior::None;
   size_t min_objects = 3;  // fewer floor-standing objects: no floor estimate, no floor term
   double gate = 0.4;       // m: objects whose bottom is farther from the floor are left free
-};                         // the refit's sigma is the fit's own, FitOptions::floor_sigma
+  // The refit standing on the floor is kept only if it raises the box term's cost by at most this
+  // much per usable view (docs/backend.md, "The floor"): boxes that disagree with the floor, such
+  // as boxes cut short by an occluder, or a floor estimated wrong, keep the object where they put
+  // it. Infinity: always kept. 0.3 was chosen on the tuning rooms (docs/backend.md).
+  double slack = 0.3;
+};  // the refit's sigma is the fit's own, FitOptions::floor_sigma
+
+// Whether the floored refit `floored` of an object (warm started from its fit without the floor)
+// is kept: its box cost rose from its start by at most slack per usable view.
+bool keep_floor_refit(const FitResult& floored, double slack);
 
 // The evaluation classes that stand on the floor: all but display (id 0). Other ids: no.
 bool stands_on_floor(uint32_t class_id);

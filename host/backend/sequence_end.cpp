@@ -57,8 +57,10 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
       for (size_t k = 0; k < map.size(); ++k) {
         MappedObject& o = map[k];
         if (!o.fit.optimised || !near_floor(o, *floor, options.floor.gate)) continue;
-        o.fit = fit_object(o.class_id, mapping::estimate(kept[k]), track_views(kept[k], poses), camera, prior, fit,
-                           &o.fit.shape);
+        FitResult floored = fit_object(o.class_id, mapping::estimate(kept[k]), track_views(kept[k], poses), camera,
+                                       prior, fit, &o.fit.shape);
+        o.floor = keep_floor_refit(floored, options.floor.slack) ? FloorRefit::Kept : FloorRefit::Refused;
+        if (o.floor == FloorRefit::Kept) o.fit = std::move(floored);
       }
     }
   return map;

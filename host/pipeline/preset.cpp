@@ -1,5 +1,6 @@
 #include "host/pipeline/preset.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace odam::pipeline {
@@ -75,6 +76,7 @@ nlohmann::ordered_json settings_json(const PipelineSettings& s) {
           {"anchor", backend::name(s.fit.anchor)},
           {"min_views", s.fit.min_views},
           {"floor", backend::name(s.floor.prior)},
+          {"floor_slack", std::isfinite(s.floor.slack) ? nlohmann::ordered_json(s.floor.slack) : "inf"},
           {"min_frames", s.min_frames}};
 }
 

@@ -31,6 +31,13 @@ void write_map_files(const std::filesystem::path& dir, std::span<const backend::
       n = n.is_null() ? 1 : n.get<int>() + 1;
     }
   full["fits_rejected"] = rejected;
+  // The floor prior's refits (host/backend/floor.h): kept, or refused by its slack.
+  int floor_kept = 0, floor_refused = 0;
+  for (const auto& o : objects) {
+    floor_kept += o.floor == backend::FloorRefit::Kept;
+    floor_refused += o.floor == backend::FloorRefit::Refused;
+  }
+  full["floor_refits"] = {{"kept", floor_kept}, {"refused", floor_refused}};
   backend::write_map(dir / "map.json", objects, full);
   backend::write_ply(dir / "objects.ply", objects);
   backend::write_glb(dir / "objects.glb", objects);

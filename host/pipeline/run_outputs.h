@@ -19,7 +19,8 @@ struct OutputOptions {
 };
 
 // map.json (its meta gains "fits_rejected": the objects the fit guard rails kept at their start,
-// by reason), objects.ply and objects.glb.
+// by reason, and "floor_refits": the floor prior's refits kept and refused), objects.ply and
+// objects.glb.
 void write_map_files(const std::filesystem::path& dir, std::span<const backend::MappedObject> objects,
                      const nlohmann::ordered_json& meta);
 

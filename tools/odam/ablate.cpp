@@ -9,11 +9,13 @@
 #include <stdexcept>
 
 #include "host/core/camera.h"
+#include "host/core/error.h"
 #include "host/eval/assignments_file.h"
 #include "host/eval/files.h"
 #include "host/eval/map_boxes.h"
 #include "host/eval/table.h"
 #include "host/io/atomic_file.h"
+#include "host/io/checkpoint.h"
 #include "host/io/file.h"
 #include "host/oracle/oracle.h"
 #include "host/pipeline/instance_labels.h"
@@ -134,7 +136,7 @@ nlohmann::ordered_json identity_json(const eval::IdentityScore& s) {
 int cmd_ablate(const std::vector<std::string>& argv) {
   std::vector<std::string> flags = kModelFlags, valued = kModelValued;
   flags.push_back("help");
-  valued.insert(valued.end(), {"out", "rows", "stride", "max-frames"});
+  valued.insert(valued.end(), {"out", "rows", "stride", "max-frames", "detections"});
   const Args a = parse(argv, flags, valued);
   if (a.has("help")) {
     std::printf(
@@ -151,7 +153,10 @@ int cmd_ablate(const std::vector<std::string>& argv) {
         "protocol). Writes DIR/ablation.md, DIR/ablation.json, DIR/<sequence>/detections.json and each row's\n"
         "map, DIR/<sequence>/<row key>/map.json, objects.ply and assignments.json (for odam eval --assignments).\n"
         "  --rows KEY,...        only these rows (default: all), of\n"
-        "                        %s\n%s%s",
+        "                        %s\n"
+        "  --detections DIR      DIR/<sequence name>.json (odam oracle's format, e.g. with correlated noise) in\n"
+        "                        place of the detector, for every row but the oracle rows; the detector is not run\n"
+        "%s%s",
         row_keys().c_str(), kSequenceOptionsHelp, kModelOptionsHelp);
     return kExitOk;
   }
@@ -168,7 +173,20 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   const std::filesystem::path& out = folder.staging();
 
   RunModels models(a);
-  models.load_detector(a);
+  const std::optional<std::filesystem::path> given =
+      a.has("detections") ? std::optional<std::filesystem::path>(a.get("detections")) : std::nullopt;
+  if (given) {
+    // Every sequence's file, before anything runs.
+    for (const std::string& dir : a.positional) {
+      const std::filesystem::path file = *given / (io::Sequence(dir, sequence_options(a)).name() + ".json");
+      if (!std::filesystem::is_regular_file(file))
+        throw Error(file.string() + ": missing (--detections DIR needs DIR/<sequence name>.json for every sequence)");
+    }
+    // Only the checkpoint's meta: whether the oracle rows draw amodal boxes.
+    models.detector_meta = detector::read_meta(io::read_checkpoint(detector_path(a)));
+  } else {
+    models.load_detector(a);
+  }
   const bool gnn = models.settings.association == pipeline::Association::Gnn;  // "other" rows swap it
   models.load_associator(a, true);
   std::vector<Pooled> pooled(rows.size());
@@ -182,7 +200,10 @@ int cmd_ablate(const std::vector<std::string>& argv) {
     oracle_options.amodal = models.detector_meta.amodal_boxes;
     const io::DetectionsFile oracle = oracle::oracle_detections(sequence, oracle_options);
     io::DetectionsFile detected;
-    {
+    if (given) {
+      detected = io::read_detections(*given / (sequence.name() + ".json"));
+      if (!detected.has_instances) pipeline::label_instances(detected, oracle);
+    } else {
       pipeline::Progress progress("detector " + sequence.name(), sequence.size());
       const auto source = pipeline::detector_source(sequence, models.detector_run, nullptr);
       for (size_t k = 0; k < sequence.size(); ++k) {

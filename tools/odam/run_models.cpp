@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "host/associator/config.h"
@@ -14,9 +15,9 @@ namespace odam::cli {
 
 const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights"};
 const std::vector<std::string> kModelValued = {
-    "preset",     "detector",  "associator", "config",          "association", "representation",
-    "prior",      "loss",      "short-side", "max-size",        "device",      "scale-prior",
-    "min-frames", "box-sigma", "anchor",     "anchor-size-rel", "floor",       "short-weight"};
+    "preset", "detector",        "associator", "config",       "association", "representation", "prior",
+    "loss",   "short-side",      "max-size",   "device",       "scale-prior", "min-frames",     "box-sigma",
+    "anchor", "anchor-size-rel", "floor",      "short-weight", "floor-slack"};
 const char* const kModelOptionsHelp =
     "  --preset P            released, paper or odam (default): every setting of the pipeline at once\n"
     "                        (docs/pipeline.md, \"Presets\"); the options below override single settings\n"
@@ -42,6 +43,8 @@ const char* const kModelOptionsHelp =
     "  --floor estimate|none  estimate (odam): the floor's height from the map, and the objects of\n"
     "                        floor-standing classes that end near it refitted standing on it; none (released,\n"
     "                        paper) (docs/backend.md, \"The floor\")\n"
+    "  --floor-slack C       keep an object's refit on the floor only if it raises its box term by at most C\n"
+    "                        per view (default 0.3; inf: always keep it)\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
     "  --min-frames N        leave objects seen in fewer than N frames out of the map (odam 30; released and\n"
     "                        paper 1, every object kept)\n"
@@ -56,6 +59,10 @@ pipeline::PipelineSettings pipeline_settings(const Args& a) {
   s.fit = fit_options(a, s.fit);
   if (a.has("no-optimization")) s.optimise = false;
   if (a.has("floor")) s.floor.prior = backend::parse_floor_prior(a.get("floor"));
+  if (a.has("floor-slack"))
+    s.floor.slack = a.get("floor-slack") == "inf"
+                        ? std::numeric_limits<double>::infinity()
+                        : a.get_real("floor-slack", 0, 0, 1e6, "a cost per view >= 0, or inf");
   s.min_frames = a.get_positive("min-frames", uint32_t(s.min_frames));
   return s;
 }
@@ -68,10 +75,12 @@ RunModels::RunModels(const Args& a) : settings(pipeline_settings(a)) {
   device = std::make_unique<rt::Device>(o);
 }
 
+std::filesystem::path detector_path(const Args& a) {
+  return a.has("detector") ? std::filesystem::path(a.get("detector")) : io::asset_path("detector.pth");
+}
+
 void RunModels::load_detector(const Args& a) {
-  const std::filesystem::path path =
-      a.has("detector") ? std::filesystem::path(a.get("detector")) : io::asset_path("detector.pth");
-  const io::Checkpoint ckpt = io::read_checkpoint(path);
+  const io::Checkpoint ckpt = io::read_checkpoint(detector_path(a));
   detector::DetectorOptions options;
   options.fp16_weights = a.has("fp16-weights");
   options.profile = a.has("profile");

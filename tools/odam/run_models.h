@@ -30,6 +30,9 @@ extern const char* const kModelOptionsHelp;
 // --floor and --min-frames.
 pipeline::PipelineSettings pipeline_settings(const Args& a);
 
+// --detector, else the bundled assets/detector.pth.
+std::filesystem::path detector_path(const Args& a);
+
 struct RunModels {
   std::unique_ptr<rt::Device> device;
   std::unique_ptr<detector::Detector> detector;        // null until load_detector()

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "host/backend/fit.h"
 #include "host/backend/floor.h"
@@ -83,6 +84,39 @@ TEST(Floor, TermPullsTheBottomOntoTheFloor) {
     previous = b;
   }
   EXPECT_NEAR(previous, floor, 0.01);
+}
+
+// The slack (FloorOptions::slack) keeps a refit on the floor only where the boxes agree with it.
+// Exact boxes of a cabinet: its free fit ends within 1 cm of the true bottom. Refitted from there
+// onto the true floor, the box cost per view barely rises and the refit is kept; onto a floor
+// 0.1 m lower, every view's bottom side overshoots by several pixels, the cost rises a hundredfold
+// more, and the refit is refused unless the slack is infinite.
+TEST(Floor, SlackRefusesAFloorTheBoxesDisagreeWith) {
+  Simulated c = simulate_class(6, 40, 91);
+  c.average = perturbed(c.truth, 0, 0.1, 0);
+  const double true_bottom = c.truth.center[2] - c.truth.size[2] / 2;
+  FitOptions o;
+  o.anchor = Anchor::Detections;
+  o.representation = Representation::RoundedCuboid;
+  const FitResult free = fit_object(6, c.average, c.views, camera(), &bundled_prior(), o);
+  ASSERT_TRUE(free.optimised);
+  EXPECT_LT(free.box_cost, free.start_box_cost);
+  auto refit_on = [&](double floor) {
+    FitOptions with = o;
+    with.floor = floor;
+    with.floor_sigma = 0.001;
+    return fit_object(6, c.average, c.views, camera(), &bundled_prior(), with, &free.shape);
+  };
+  const FitResult on_true = refit_on(true_bottom), on_low = refit_on(true_bottom - 0.1);
+  std::printf("box cost per view: free %.4f, on the true floor %.4f, on a floor 0.1 m low %.4f\n",
+              free.box_cost / free.usable_views, on_true.box_cost / on_true.usable_views,
+              on_low.box_cost / on_low.usable_views);
+  EXPECT_TRUE(keep_floor_refit(on_true, 0.2));
+  EXPECT_FALSE(keep_floor_refit(on_low, 0.2));
+  EXPECT_TRUE(keep_floor_refit(on_low, std::numeric_limits<double>::infinity()));
+  FitResult unoptimised = on_true;
+  unoptimised.optimised = false;
+  EXPECT_FALSE(keep_floor_refit(unoptimised, std::numeric_limits<double>::infinity()));
 }
 
 }  // namespace

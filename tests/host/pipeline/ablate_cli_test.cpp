@@ -104,6 +104,37 @@ TEST_F(AblateCli, AFailedAblationLeavesTheEarlierOne) {
     EXPECT_EQ(e.path().filename().string().find(".odam-run."), std::string::npos) << e.path();
 }
 
+// --detections DIR takes DIR/<sequence>.json in place of the detector: the full row's map is the
+// map odam run makes from the same file, and a sequence without a file is one line and exit 2.
+TEST_F(AblateCli, DetectionsReplaceTheDetector) {
+  const char* det = std::getenv("ODAM_DETECTOR_FIXTURES");
+  ASSERT_TRUE(det) << "ODAM_DETECTOR_FIXTURES is not set (ctest sets them)";
+  ASSERT_EQ(odam("synth --out " + dir().string() + " --frames 8 --seed 8 --threads 1"), 0) << err;
+  const auto seq = dir() / "synth8_0000", dets = dir() / "dets";
+  std::filesystem::create_directories(dets);
+  ASSERT_EQ(odam("oracle " + seq.string() + " --out " + (dets / "synth8_0000.json").string() +
+                 " --box-px 3 --depth-bias-rel 0.1 --seed 2"),
+            0)
+      << err;
+  const std::string common = "ablate " + seq.string() + " --detector " + std::string(det) +
+                             "/tiny/detector.pth --min-frames 1 --rows full,gt-assoc --out ";
+  ASSERT_EQ(odam(common + (dir() / "abl").string() + " --detections " + dets.string()), 0) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir() / "abl" / "synth8_0000" / "detections.json")) << "the detector ran";
+  ASSERT_EQ(odam("run " + seq.string() + " --out " + (dir() / "run").string() + " --detections " +
+                 (dets / "synth8_0000.json").string() + " --min-frames 1 --overlays 0"),
+            0)
+      << err;
+  const auto ablated = nlohmann::json::parse(std::ifstream(dir() / "abl" / "synth8_0000" / "full" / "map.json"));
+  const auto run = nlohmann::json::parse(std::ifstream(dir() / "run" / "map.json"));
+  ASSERT_GT(run["objects"].size(), 0u);
+  EXPECT_EQ(ablated["objects"], run["objects"]);
+  std::filesystem::remove(dets / "synth8_0000.json");
+  EXPECT_EQ(odam(common + (dir() / "abl2").string() + " --detections " + dets.string()), 2);
+  EXPECT_NE(err.find("synth8_0000.json: missing (--detections DIR needs DIR/<sequence name>.json"), std::string::npos)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
 TEST_F(AblateCli, RowSettingsAreNotOptions) {
   EXPECT_EQ(odam("ablate x --out y --prior none"), 2);  // --association is allowed: it picks the rows' association
   EXPECT_NE(err.find("--prior is set by each ablation row"), std::string::npos) << err;
