@@ -81,6 +81,21 @@ bool validation_requested_by_env() {
   return v && *v && std::strcmp(v, "0") != 0;
 }
 
+bool min_limits_requested_by_env() {
+  const char* v = std::getenv("ODAM_MIN_LIMITS");
+  return v && *v && std::strcmp(v, "0") != 0;
+}
+
+Capabilities with_minimum_limits(Capabilities c) {
+  c.max_workgroup_invocations = std::min(c.max_workgroup_invocations, kMinWorkgroupInvocations);
+  for (int i = 0; i < 3; ++i) {
+    c.max_workgroup_size[i] = std::min(c.max_workgroup_size[i], kMinWorkgroupSize[i]);
+    c.max_workgroup_count[i] = std::min(c.max_workgroup_count[i], kMinWorkgroupCount);
+  }
+  c.shared_memory_bytes = std::min(c.shared_memory_bytes, kMinSharedMemoryBytes);
+  return c;
+}
+
 Instance::Instance(bool validation) {
   if (validation && !layer_available(kValidationLayer))
     throw Error(std::string("Vulkan validation was requested but ") + kValidationLayer +

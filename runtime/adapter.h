@@ -94,6 +94,16 @@ class Instance {
 
 Capabilities probe_capabilities(VkPhysicalDevice pd, uint32_t index);
 
+// The compute limits every Vulkan device has: maxComputeWorkGroupInvocations 128,
+// maxComputeWorkGroupSize 128 x 128 x 64, maxComputeWorkGroupCount 65535 each and
+// maxComputeSharedMemorySize 16384 bytes.
+inline constexpr uint32_t kMinWorkgroupInvocations = 128;
+inline constexpr std::array<uint32_t, 3> kMinWorkgroupSize{128, 128, 64};
+inline constexpr uint32_t kMinWorkgroupCount = 65535;
+inline constexpr uint32_t kMinSharedMemoryBytes = 16384;
+// `c` with those limits lowered to the minimums (never raised), to emulate the smallest device.
+Capabilities with_minimum_limits(Capabilities c);
+
 // Validation messages reported by every Instance of this process so far.
 uint64_t validation_messages_in_process();
 
@@ -108,5 +118,9 @@ std::optional<Tier> tier_requested_by_env();
 
 // True if $ODAM_VALIDATION is set to something other than 0/empty.
 bool validation_requested_by_env();
+
+// True if $ODAM_MIN_LIMITS is set to something other than 0/empty: devices then run with
+// with_minimum_limits (DeviceOptions::min_limits).
+bool min_limits_requested_by_env();
 
 }  // namespace odam::rt

@@ -12,6 +12,10 @@ Device::Device(const DeviceOptions& options)
   const uint32_t pick = select_device(all, options.device);
   caps_ = all[pick];
   physical_ = instance_->physical_devices()[caps_.index];
+  if (options.min_limits ? *options.min_limits : min_limits_requested_by_env()) {
+    caps_ = with_minimum_limits(caps_);
+    notes_.push_back("compute limits capped to the Vulkan minimums (128 invocations, 128 x 128 x 64, 16 KiB shared)");
+  }
 
   const std::optional<Tier> forced = options.tier ? options.tier : tier_requested_by_env();
   tier_ = forced.value_or(caps_.preferred_tier());

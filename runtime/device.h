@@ -22,6 +22,9 @@ struct DeviceOptions {
   bool fp16 = false;               // fp16 storage for kernels that offer it
   std::optional<Tier> tier;        // force a kernel tier; unset: $ODAM_TIER, else the device's choice
   bool force_staging = false;      // never map device memory; always stage
+  // Run as if the device had only Vulkan's minimum compute limits (with_minimum_limits), to
+  // test what the smallest device would run; unset: $ODAM_MIN_LIMITS.
+  std::optional<bool> min_limits;
   VkDeviceSize block_bytes = VkDeviceSize(64) << 20;
   bool persistent_pipeline_cache = true;
 };

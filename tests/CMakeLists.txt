@@ -40,6 +40,10 @@ foreach(tier portable cpu-driver)
   set_tests_properties(cli.demo_matches_reference.${tier} PROPERTIES
     ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0;ODAM_TIER=${tier}")
 endforeach()
+# The same on a device capped to Vulkan's minimum compute limits ($ODAM_MIN_LIMITS).
+add_test(NAME cli.demo_matches_reference.min_limits COMMAND $<TARGET_FILE:odam> demo --repeat 1)
+set_tests_properties(cli.demo_matches_reference.min_limits PROPERTIES
+  ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0;ODAM_TIER=portable;ODAM_MIN_LIMITS=1")
 odam_cli_error_test(bad_tier 2 "ODAM_TIER is 'gpu', expected" env ODAM_TIER=gpu $<TARGET_FILE:odam> demo)
 
 # The PyTorch reference of the detector checked against torchvision's ResNet, torch's own

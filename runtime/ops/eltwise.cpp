@@ -16,7 +16,7 @@ void eltwise(Stream& s, EltOp op, const Tensor& a, const Tensor* b, Tensor& out,
   const DType dt = storage_type(s, true);
   for (const Tensor* t : {&a, &rhs, static_cast<const Tensor*>(&out)}) expect_dtype("eltwise", *t, dt);
 
-  const uint32_t local = 256;
+  const uint32_t local = local_1d(s);
   const BindingKind in = input_kind(s);
   const Kernel& k = s.device().pipelines().get(
       {variant(s, "eltwise", true),

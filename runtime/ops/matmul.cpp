@@ -1,6 +1,7 @@
 #include "runtime/ops/matmul.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "runtime/error.h"
 #include "runtime/ops/op_support.h"
@@ -25,6 +26,15 @@ namespace {
 constexpr uint32_t F_TRANS_A = 1, F_TRANS_B = 2, F_BIAS = 4, F_RESIDUAL = 8, F_RELU = 16, F_VEC_A = 32, F_VEC_B = 64;
 constexpr uint32_t kPortableLocal = 16, kPortableK = 16;
 constexpr uint32_t kCpuRows = 8;
+
+// Workgroup rows of the portable tier: 16 (a 16x16 workgroup) where the device allows 256
+// invocations, else the largest power of two that fits (16x8 at Vulkan's minimum of 128). The
+// shader sizes its tile and shared memory from WG_X and WG_Y.
+uint32_t portable_rows(const Capabilities& c) {
+  const uint32_t fit =
+      std::min({kPortableLocal, c.max_workgroup_invocations / kPortableLocal, c.max_workgroup_size[1]});
+  return std::bit_floor(std::max(fit, 1u));
+}
 }  // namespace
 
 void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const Tensor& b, Tensor& c,
@@ -54,8 +64,9 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
 
   const uint32_t sg = s.device().caps().subgroup_size;
   const uint32_t tile = cpu ? std::min(kCpuRows, sg) : kPortableK;
+  const uint32_t rows = cpu ? 1 : portable_rows(s.device().caps());
   const std::array<uint32_t, 3> local =
-      cpu ? std::array<uint32_t, 3>{sg, 1, 1} : std::array<uint32_t, 3>{kPortableLocal, kPortableLocal, 1};
+      cpu ? std::array<uint32_t, 3>{sg, 1, 1} : std::array<uint32_t, 3>{kPortableLocal, rows, 1};
   auto sc = [&](uint32_t v) { return shape_constant(s, v); };
   std::vector<uint32_t> constants = {sc(p.M),
                                      sc(p.N),
@@ -106,7 +117,7 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
     s.dispatch(
         k,
         {Arg(a, Access::Read), Arg(b, Access::Read), Arg(bias, Access::Read), Arg(res, Access::Read), Arg(c, c_access)},
-        p, {ceil_div(p.N, 4ull * kPortableLocal), ceil_div(p.M, 4ull * kPortableLocal), call.batch}, name);
+        p, {ceil_div(p.N, 4ull * kPortableLocal), ceil_div(p.M, 4ull * rows), call.batch}, name);
   }
 }
 

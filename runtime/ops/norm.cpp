@@ -12,13 +12,13 @@ namespace {
 
 // The cpu tier gives each row one invocation, in workgroups small enough to spread a few
 // hundred rows over the cores. The portable tier gives a row about one invocation per 4
-// columns, a power of two up to the workgroup.
+// columns, a power of two up to the workgroup (itself a power of two: local_1d).
 struct RowLaunch {
   uint32_t local, row_threads;
 };
 RowLaunch row_launch(const Stream& s, uint32_t cols) {
-  if (s.device().tier() == Tier::CpuDriver) return {64, 1};
-  const uint32_t local = 256;
+  if (s.device().tier() == Tier::CpuDriver) return {fit_local_1d(s.device().caps(), 64), 1};
+  const uint32_t local = local_1d(s);
   return {local, std::min(local, std::bit_ceil(ceil_div(cols, 4)))};
 }
 

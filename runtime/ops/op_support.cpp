@@ -1,5 +1,8 @@
 #include "runtime/ops/op_support.h"
 
+#include <algorithm>
+#include <bit>
+
 #include "runtime/error.h"
 
 namespace odam::rt::ops {
@@ -19,6 +22,19 @@ DType weight_type(const Device& d, bool fp16_weights) {
 
 BindingKind input_kind(const Stream& s) {
   return s.device().tier() == Tier::CpuDriver ? BindingKind::TexelR32F : BindingKind::Storage;
+}
+
+uint32_t fit_local_1d(const Capabilities& caps, uint32_t preferred) {
+  const uint32_t limit = std::min(caps.max_workgroup_invocations, caps.max_workgroup_size[0]);
+  if (limit == 0) throw Error("Vulkan device '" + caps.name + "' reports no compute workgroup size");
+  const uint32_t fit = std::bit_floor(std::min(std::max(preferred, 1u), limit));
+  const uint32_t subgroup = std::bit_floor(std::max(caps.subgroup_size, 1u));
+  return subgroup <= limit ? std::max(fit, subgroup) : fit;
+}
+
+uint32_t local_1d(const Stream& s) {
+  const Device& d = s.device();
+  return fit_local_1d(d.caps(), d.tier() == Tier::CpuDriver ? kCpuLocal1d : kPortableLocal1d);
 }
 
 std::array<uint32_t, 3> grid_1d(const Stream& s, uint64_t items, uint32_t local) {

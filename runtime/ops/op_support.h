@@ -33,6 +33,18 @@ DType weight_type(const Device& d, bool fp16_weights);
 // Binding kind of a plain float input: r32f texel buffer on the cpu tier, SSBO otherwise.
 BindingKind input_kind(const Stream& s);
 
+// The workgroup size of the 1D kernels (eltwise, pools, position encodings, row reductions):
+// the largest power of two <= `preferred` within maxComputeWorkGroupInvocations and
+// maxComputeWorkGroupSize[0], raised to the subgroup size where the limits allow it. A power of
+// two, so the portable tier's shared-memory tree reductions (softmax, layernorm) fit any result.
+// Throws Error for a device that reports no compute workgroup at all.
+uint32_t fit_local_1d(const Capabilities& caps, uint32_t preferred);
+// What the 1D kernels prefer before the limits: 256 on the portable tier (GPUs); on the cpu
+// tier measured on lavapipe (docs/kernels.md, "Workgroup sizes").
+inline constexpr uint32_t kPortableLocal1d = 256, kCpuLocal1d = 256;
+// fit_local_1d of this stream's tier's preference.
+uint32_t local_1d(const Stream& s);
+
 // 1D work of `items` invocations in workgroups of `local`, folded into x and y.
 std::array<uint32_t, 3> grid_1d(const Stream& s, uint64_t items, uint32_t local);
 

@@ -35,7 +35,7 @@ void maxpool2d(Stream& s, const Tensor& in, Tensor& out, const Pool2dShape& p, c
   expect_dtype("maxpool2d", in, dt);
   expect_dtype("maxpool2d", out, dt);
 
-  const uint32_t local = 256;
+  const uint32_t local = local_1d(s);
   const Kernel& k =
       s.device().pipelines().get({variant(s, "maxpool", true),
                                   {input_kind(s), BindingKind::Storage},
@@ -60,7 +60,7 @@ void mean_rows(Stream& s, const Tensor& in, Tensor& out, uint32_t batch, uint32_
   expect_dtype("mean_rows", in, dt);
   expect_dtype("mean_rows", out, dt);
 
-  const uint32_t local = 256;
+  const uint32_t local = local_1d(s);
   const Kernel& k =
       s.device().pipelines().get({variant(s, "meanpool", true),
                                   {input_kind(s), BindingKind::Storage},

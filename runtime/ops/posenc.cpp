@@ -21,7 +21,7 @@ void sine_position_2d(Stream& s, Tensor& out, const SinePosition2d& p, const std
   expect_numel("sine_position_2d", out, outputs);
   expect_dtype("sine_position_2d", out, DType::F32);
 
-  const uint32_t local = 256;
+  const uint32_t local = local_1d(s);
   // log2(temperature) in double: dim_t is then one exp2 in the shader instead of a pow.
   const float log2_t = static_cast<float>(std::log2(static_cast<double>(p.temperature)));
   const Kernel& k =
@@ -48,7 +48,7 @@ void sinusoidal_1d(Stream& s, const Tensor& positions, Tensor& out, uint32_t cou
   expect_dtype("sinusoidal_1d", positions, DType::F32);
   expect_dtype("sinusoidal_1d", out, DType::F32);
 
-  const uint32_t local = 256;
+  const uint32_t local = local_1d(s);
   const Kernel& k = s.device().pipelines().get({variant(s, "posenc_1d"),
                                                 {input_kind(s), BindingKind::Storage},
                                                 8,

@@ -1,4 +1,5 @@
 // Device selection policy and capability probing.
+#include <bit>
 #include <cstdlib>
 #include <string>
 
@@ -7,6 +8,7 @@
 #include "runtime/adapter.h"
 #include "runtime/device.h"
 #include "runtime/error.h"
+#include "runtime/ops/op_support.h"
 
 namespace odam::test {
 namespace {
@@ -107,6 +109,7 @@ TEST(Device, ForcedCpuTierWithoutSupportFallsBackWithANote) {
   rt::DeviceOptions o;
   o.persistent_pipeline_cache = false;
   o.tier = rt::Tier::CpuDriver;
+  o.min_limits = false;  // no note for the cap either, whatever $ODAM_MIN_LIMITS says
   rt::Device d(o);
   if (d.caps().supports_cpu_tier()) {
     EXPECT_EQ(d.tier(), rt::Tier::CpuDriver);
@@ -116,6 +119,98 @@ TEST(Device, ForcedCpuTierWithoutSupportFallsBackWithANote) {
     EXPECT_FALSE(d.notes().empty());
   }
   EXPECT_EQ(d.validation_messages(), 0u);
+}
+
+rt::Capabilities limits(uint32_t invocations, uint32_t size_x, uint32_t subgroup) {
+  rt::Capabilities c = fake(0, "fake", VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU);
+  c.max_workgroup_invocations = invocations;
+  c.max_workgroup_size = {size_x, size_x, 64};
+  c.subgroup_size = subgroup;
+  return c;
+}
+
+TEST(Workgroup1d, ThePreferenceWithinTheLimitsAsAPowerOfTwo) {
+  using rt::ops::fit_local_1d;
+  EXPECT_EQ(fit_local_1d(limits(1024, 1024, 32), 256), 256u) << "desktop GPU";
+  EXPECT_EQ(fit_local_1d(limits(128, 128, 32), 256), 128u) << "Vulkan's minimum";
+  EXPECT_EQ(fit_local_1d(limits(1024, 128, 32), 256), 128u) << "maxComputeWorkGroupSize[0] binds";
+  EXPECT_EQ(fit_local_1d(limits(192, 1024, 32), 256), 128u) << "not a power of two: round down";
+  EXPECT_EQ(fit_local_1d(limits(1024, 1024, 32), 300), 256u);
+  EXPECT_EQ(fit_local_1d(limits(1024, 1024, 64), 32), 64u) << "at least one subgroup";
+  EXPECT_EQ(fit_local_1d(limits(128, 128, 128), 64), 128u);
+  EXPECT_EQ(fit_local_1d(limits(128, 128, 256), 64), 64u) << "a subgroup above the limit is not a floor";
+  EXPECT_EQ(fit_local_1d(limits(1024, 1024, 8), 0), 8u);
+  EXPECT_EQ(fit_local_1d(limits(1024, 1024, 1), 0), 1u);
+  EXPECT_THROW(fit_local_1d(limits(0, 0, 32), 256), rt::Error) << "caps never probed";
+  for (uint32_t inv : {1u, 64u, 100u, 128u, 129u, 512u, 1024u, 1536u})
+    for (uint32_t x : {1u, 96u, 128u, 1024u})
+      for (uint32_t sg : {1u, 4u, 8u, 16u, 32u, 64u, 128u})
+        for (uint32_t pref : {1u, 64u, 256u, 1000u}) {
+          const uint32_t l = fit_local_1d(limits(inv, x, sg), pref);
+          EXPECT_TRUE(std::has_single_bit(l)) << inv << " " << x << " " << sg << " " << pref;
+          EXPECT_LE(l, std::min(inv, x)) << inv << " " << x << " " << sg << " " << pref;
+          EXPECT_LE(l, std::max(pref, std::min(sg, std::bit_floor(std::min(inv, x))))) << inv << " " << x << " " << sg;
+        }
+}
+
+TEST(Capabilities, MinimumLimitsLowerButNeverRaise) {
+  rt::Capabilities big = limits(1024, 1024, 32);
+  big.max_workgroup_count = {1u << 31, 65535, 65535};
+  big.shared_memory_bytes = 49152;
+  const rt::Capabilities m = rt::with_minimum_limits(big);
+  EXPECT_EQ(m.max_workgroup_invocations, 128u);
+  EXPECT_EQ(m.max_workgroup_size, (std::array<uint32_t, 3>{128, 128, 64}));
+  EXPECT_EQ(m.max_workgroup_count, (std::array<uint32_t, 3>{65535, 65535, 65535}));
+  EXPECT_EQ(m.shared_memory_bytes, 16384u);
+  EXPECT_EQ(m.subgroup_size, 32u);
+  rt::Capabilities odd = limits(64, 64, 8);  // below the minimums (not a real device): kept
+  EXPECT_EQ(rt::with_minimum_limits(odd).max_workgroup_invocations, 64u);
+  EXPECT_EQ(rt::with_minimum_limits(odd).max_workgroup_size[0], 64u);
+}
+
+// DeviceOptions::min_limits, else $ODAM_MIN_LIMITS, caps the device's limits; a kernel above
+// them is refused at pipeline creation with one line.
+TEST(Device, MinimumLimitsFromTheOptionOrTheEnvironment) {
+  const char* saved = std::getenv("ODAM_MIN_LIMITS");
+  const std::string before = saved ? saved : "";
+  ::unsetenv("ODAM_MIN_LIMITS");
+  rt::DeviceOptions o;
+  o.persistent_pipeline_cache = false;
+  EXPECT_FALSE(o.min_limits.has_value());
+  uint32_t full = 0;
+  {
+    rt::Device d(o);
+    full = d.caps().max_workgroup_invocations;
+    EXPECT_GE(full, 128u);
+  }
+  ::setenv("ODAM_MIN_LIMITS", "1", 1);
+  {
+    rt::Device d(o);
+    EXPECT_EQ(d.caps().max_workgroup_invocations, 128u);
+    EXPECT_LE(d.caps().max_workgroup_size[0], 128u);
+    EXPECT_LE(d.caps().max_workgroup_size[2], 64u);
+    EXPECT_LE(d.caps().shared_memory_bytes, 16384u);
+    ASSERT_FALSE(d.notes().empty());
+    EXPECT_NE(d.notes().back().find("Vulkan minimums"), std::string::npos) << d.notes().back();
+    try {
+      d.pipelines().get({"eltwise_portable",
+                         {rt::BindingKind::Storage, rt::BindingKind::Storage, rt::BindingKind::Storage},
+                         8,
+                         {16, 16, 1},
+                         {0, 0, 0}});
+      FAIL() << "a 16x16 workgroup must be refused at 128 invocations";
+    } catch (const rt::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("exceeds the device limit of 128 invocations"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(d.validation_messages(), 0u);
+  }
+  o.min_limits = false;  // the option beats the environment
+  EXPECT_EQ(rt::Device(o).caps().max_workgroup_invocations, full);
+  if (saved)
+    ::setenv("ODAM_MIN_LIMITS", before.c_str(), 1);
+  else
+    ::unsetenv("ODAM_MIN_LIMITS");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <tuple>
 
 #include "runtime/half.h"
 
@@ -13,9 +14,9 @@ namespace {
 
 uint64_t g_allowed_messages = 0;
 
-// The shared test devices, one per (tier, fp16).
-std::map<std::pair<int, bool>, std::unique_ptr<rt::Device>>& shared_devices() {
-  static std::map<std::pair<int, bool>, std::unique_ptr<rt::Device>> devices;
+// The shared test devices, one per (tier, fp16, min_limits).
+std::map<std::tuple<int, bool, bool>, std::unique_ptr<rt::Device>>& shared_devices() {
+  static std::map<std::tuple<int, bool, bool>, std::unique_ptr<rt::Device>> devices;
   return devices;
 }
 
@@ -35,7 +36,8 @@ const auto* const g_guard = ::testing::AddGlobalTestEnvironment(new ValidationGu
 
 std::string name_of(const KernelConfig& c) {
   return std::string(c.tier == rt::Tier::CpuDriver ? "cpu" : "portable") +
-         (c.shapes == rt::ShapeMode::Specialize ? "_spec" : "_push") + (c.fp16 ? "_f16" : "_f32");
+         (c.shapes == rt::ShapeMode::Specialize ? "_spec" : "_push") + (c.fp16 ? "_f16" : "_f32") +
+         (c.min_limits ? "_min" : "");
 }
 }  // namespace
 
@@ -49,6 +51,8 @@ std::vector<KernelConfig> fp32_configs() {
   std::vector<KernelConfig> v;
   for (auto tier : {rt::Tier::CpuDriver, rt::Tier::Portable})
     for (auto shapes : {rt::ShapeMode::Specialize, rt::ShapeMode::Push}) v.push_back({tier, shapes, false});
+  for (auto tier : {rt::Tier::CpuDriver, rt::Tier::Portable})
+    v.push_back({tier, rt::ShapeMode::Specialize, false, true});
   return v;
 }
 
@@ -58,12 +62,13 @@ std::vector<KernelConfig> all_configs() {
   return v;
 }
 
-rt::Device& test_device(rt::Tier tier, bool fp16) {
-  auto& d = shared_devices()[{static_cast<int>(tier), fp16}];
+rt::Device& test_device(rt::Tier tier, bool fp16, bool min_limits) {
+  auto& d = shared_devices()[{static_cast<int>(tier), fp16, min_limits}];
   if (!d) {
     rt::DeviceOptions o;
     o.tier = tier;
     o.fp16 = fp16;
+    o.min_limits = min_limits;
     o.persistent_pipeline_cache = false;
     d = std::make_unique<rt::Device>(o);
   }
@@ -72,7 +77,7 @@ rt::Device& test_device(rt::Tier tier, bool fp16) {
 
 void KernelTest::SetUp() {
   const auto& c = GetParam();
-  device_ = &test_device(c.tier, c.fp16);
+  device_ = &test_device(c.tier, c.fp16, c.min_limits);
   if (device_->tier() != c.tier) GTEST_SKIP() << "device cannot run the " << rt::tier_name(c.tier) << " tier";
   if (c.fp16 && !device_->fp16()) GTEST_SKIP() << "device has no fp16 storage";
   messages_before_ = device_->validation_messages();

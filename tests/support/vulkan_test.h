@@ -20,12 +20,14 @@ struct KernelConfig {
   rt::Tier tier;
   rt::ShapeMode shapes;
   bool fp16;
+  bool min_limits = false;  // the device capped to Vulkan's minimum compute limits (DeviceOptions)
 };
 std::string config_name(const ::testing::TestParamInfo<KernelConfig>& info);
 // How gtest (and so ctest's test list) prints a configuration.
 void PrintTo(const KernelConfig& c, std::ostream* os);
 
-// fp32 configurations: both tiers, both shape paths.
+// fp32 configurations: both tiers, both shape paths, and both tiers (specialized shapes) on a
+// device capped to Vulkan's minimum compute limits (names ending in _min).
 std::vector<KernelConfig> fp32_configs();
 // fp32 configurations plus fp16 storage on the portable tier.
 std::vector<KernelConfig> all_configs();
@@ -35,8 +37,9 @@ std::vector<KernelConfig> all_configs();
 // process). A test that provokes messages on purpose declares how many it expects.
 void allow_validation_messages(uint64_t n);
 
-// One validated device per (tier, fp16) for the whole test binary, destroyed after the last test.
-rt::Device& test_device(rt::Tier tier, bool fp16 = false);
+// One validated device per (tier, fp16, min_limits) for the whole test binary, destroyed after
+// the last test. min_limits: DeviceOptions::min_limits, the limits capped to Vulkan's minimums.
+rt::Device& test_device(rt::Tier tier, bool fp16 = false, bool min_limits = false);
 
 class KernelTest : public ::testing::TestWithParam<KernelConfig> {
  protected:

@@ -15,7 +15,8 @@ namespace odam::detector {
 namespace {
 
 // Returns the number of dispatches of the recording.
-size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions options = {}) {
+// min_limits: on a device capped to Vulkan's minimum compute limits (DeviceOptions::min_limits).
+size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions options = {}, bool min_limits = false) {
   const auto dir = test::detector_fixture(config);
   if (dir.empty()) {
     ADD_FAILURE() << "ODAM_DETECTOR_FIXTURES is not set (ctest sets it)";
@@ -24,7 +25,7 @@ size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions op
   const nlohmann::json ref = test::read_json(dir / "raw.json");
   const RawOutputs want = raw_from_json(ref, (dir / "raw.json").string());
 
-  rt::Device& dev = test::test_device(tier);
+  rt::Device& dev = test::test_device(tier, false, min_limits);
   const uint64_t messages = dev.validation_messages();
   const io::RgbImage image = io::load_rgb(dir / "image.png");
   const NetworkInput input = preprocess(image, std::min(image.height, image.width));
@@ -47,6 +48,9 @@ size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions op
 
 TEST(DetectorParity, TinyCpuTier) { check_config("tiny", rt::Tier::CpuDriver); }
 TEST(DetectorParity, TinyPortableTier) { check_config("tiny", rt::Tier::Portable); }
+// The smallest device Vulkan allows (128 invocations a workgroup), against the same fixtures.
+TEST(DetectorParity, TinyMinimumLimitsCpuTier) { check_config("tiny", rt::Tier::CpuDriver, {}, true); }
+TEST(DetectorParity, TinyMinimumLimitsPortableTier) { check_config("tiny", rt::Tier::Portable, {}, true); }
 TEST(DetectorParity, TinyDilatedCpuTier) { check_config("tiny_dc5", rt::Tier::CpuDriver); }
 TEST(DetectorParity, TinyDilatedPortableTier) { check_config("tiny_dc5", rt::Tier::Portable); }
 TEST(DetectorParity, DilationComesFromTheCheckpointArgs) {
