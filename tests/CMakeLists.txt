@@ -46,6 +46,13 @@ set_tests_properties(cli.demo_matches_reference.min_limits PROPERTIES
   ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0;ODAM_TIER=portable;ODAM_MIN_LIMITS=1")
 odam_cli_error_test(bad_tier 2 "ODAM_TIER is 'gpu', expected" env ODAM_TIER=gpu $<TARGET_FILE:odam> demo)
 
+# tools/gpu_check.sh starts and writes its report without a GPU: --quick on this build, a 50 s
+# budget (the steps that do not fit are listed as skipped), exit 0 and the steps table.
+set(gpu_check_report ${CMAKE_CURRENT_BINARY_DIR}/gpu_check_report.md)
+add_test(NAME tools.gpu_check_quick COMMAND sh -c
+  "rm -f '${gpu_check_report}' && bash '${PROJECT_SOURCE_DIR}/tools/gpu_check.sh' --quick --no-build --build-dir '${CMAKE_BINARY_DIR}' --budget 50 --out '${gpu_check_report}' && grep -q '^| devices | ok |' '${gpu_check_report}' && grep -q '^## Machine' '${gpu_check_report}'")
+set_tests_properties(tools.gpu_check_quick PROPERTIES TIMEOUT 90 DEPENDS cli.devices_lists_capabilities)
+
 # The PyTorch reference of the detector checked against torchvision's ResNet, torch's own
 # transformer layers and a functional re-implementation (tools/python/check_odam_detr.py).
 find_program(ODAM_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

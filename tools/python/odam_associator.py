@@ -68,7 +68,7 @@ def collate_detections(detections):
     """[n, 79] detections -> ([79, MAX_DETECTIONS], kept) as the released _collater builds them: the first
     MAX_DETECTIONS detections as columns, then columns of PAD (frame id included) up to MAX_DETECTIONS."""
     dets = torch.as_tensor(detections).reshape(-1, OBS_DIM)[:MAX_DETECTIONS]
-    columns = torch.full((OBS_DIM, MAX_DETECTIONS), PAD, dtype=dets.dtype)
+    columns = torch.full((OBS_DIM, MAX_DETECTIONS), PAD, dtype=dets.dtype, device=dets.device)
     columns[:, :len(dets)] = dets.t()
     return columns, len(dets)
 
@@ -85,7 +85,8 @@ def MLP(channels):
 
 def frame_encoding(frame_ids, dim):
     """[..., L] frame ids -> [..., dim, L]: sin on even channels, cos on odd, div_term = exp(-ln(10000) 2i / dim)."""
-    div_term = torch.exp(torch.arange(0, dim, 2, dtype=frame_ids.dtype) * (-math.log(10000.0) / dim))
+    div_term = torch.exp(torch.arange(0, dim, 2, dtype=frame_ids.dtype, device=frame_ids.device) *
+                         (-math.log(10000.0) / dim))
     angle = frame_ids[..., None] * div_term
     pe = torch.stack([torch.sin(angle), torch.cos(angle)], dim=-1).flatten(-2)
     return pe.transpose(-1, -2)

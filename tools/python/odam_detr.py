@@ -134,7 +134,7 @@ class PositionEmbeddingSine(nn.Module):
         eps = 1e-6
         y_embed = y_embed / (y_embed[:, -1:, :] + eps) * self.scale
         x_embed = x_embed / (x_embed[:, :, -1:] + eps) * self.scale
-        dim_t = torch.arange(self.num_pos_feats, dtype=torch.float32)
+        dim_t = torch.arange(self.num_pos_feats, dtype=torch.float32, device=mask.device)
         dim_t = self.temperature ** (2 * (dim_t // 2) / self.num_pos_feats)
         pos_x = x_embed[:, :, :, None] / dim_t
         pos_y = y_embed[:, :, :, None] / dim_t
@@ -265,7 +265,7 @@ class Detector(nn.Module):
         if img.dim() != 4 or img.shape[0] != 1 or img.shape[1] != 3:
             raise ValueError(f"expected a 1x3xHxW image, got {tuple(img.shape)}")
         if mask is None:
-            mask = torch.zeros(img.shape[0], img.shape[2], img.shape[3], dtype=torch.bool)
+            mask = torch.zeros(img.shape[0], img.shape[2], img.shape[3], dtype=torch.bool, device=img.device)
         feat = self.backbone[0](img)
         mask = F.interpolate(mask[None].float(), size=feat.shape[-2:]).to(torch.bool)[0]  # nearest, as DETR
         hs = self.transformer(self.input_proj(feat), mask, self.query_embed.weight, self.position(mask))
