@@ -51,7 +51,9 @@ odam_cli_error_test(bad_tier 2 "ODAM_TIER is 'gpu', expected" env ODAM_TIER=gpu 
 set(gpu_check_report ${CMAKE_CURRENT_BINARY_DIR}/gpu_check_report.md)
 add_test(NAME tools.gpu_check_quick COMMAND sh -c
   "rm -f '${gpu_check_report}' && bash '${PROJECT_SOURCE_DIR}/tools/gpu_check.sh' --quick --no-build --build-dir '${CMAKE_BINARY_DIR}' --budget 50 --out '${gpu_check_report}' && grep -q '^| devices | ok |' '${gpu_check_report}' && grep -q '^## Machine' '${gpu_check_report}'")
-set_tests_properties(tools.gpu_check_quick PROPERTIES TIMEOUT 90 DEPENDS cli.devices_lists_capabilities)
+# After the fixture setups: the script would otherwise make the same fixtures beside them.
+set_tests_properties(tools.gpu_check_quick PROPERTIES TIMEOUT 90
+  FIXTURES_REQUIRED "detector_fixtures;associator_fixtures")
 
 # The PyTorch reference of the detector checked against torchvision's ResNet, torch's own
 # transformer layers and a functional re-implementation (tools/python/check_odam_detr.py).
