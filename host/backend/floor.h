@@ -24,8 +24,9 @@ struct FloorOptions {
   // The refit standing on the floor is kept only if it raises the box term's cost by at most this
   // much per usable view (docs/backend.md, "The floor"): boxes that disagree with the floor, such
   // as boxes cut short by an occluder, or a floor estimated wrong, keep the object where they put
-  // it. Infinity: always kept. 0.3 was chosen on the tuning rooms (docs/backend.md).
-  double slack = 0.3;
+  // it. Infinity: always kept. 1, a guard against gross disagreement only, was chosen on the
+  // tuning rooms; 0.3 suits detectors of modal boxes (docs/backend.md, "The slack").
+  double slack = 1;
 };  // the refit's sigma is the fit's own, FitOptions::floor_sigma
 
 // Whether the floored refit `floored` of an object (warm started from its fit without the floor)

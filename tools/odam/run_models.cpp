@@ -44,7 +44,7 @@ const char* const kModelOptionsHelp =
     "                        floor-standing classes that end near it refitted standing on it; none (released,\n"
     "                        paper) (docs/backend.md, \"The floor\")\n"
     "  --floor-slack C       keep an object's refit on the floor only if it raises its box term by at most C\n"
-    "                        per view (default 0.3; inf: always keep it)\n"
+    "                        per view (default 1; 0.3 for modal boxes; inf: always keep it)\n"
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
     "  --min-frames N        leave objects seen in fewer than N frames out of the map (odam 30; released and\n"
     "                        paper 1, every object kept)\n"
