@@ -15,7 +15,8 @@ namespace odam::detector {
 namespace {
 
 // Returns the number of dispatches of the recording.
-size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions options = {}) {
+// min_limits: on a device capped to Vulkan's minimum compute limits (DeviceOptions::min_limits).
+size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions options = {}, bool min_limits = false) {
   const auto dir = test::detector_fixture(config);
   if (dir.empty()) {
     ADD_FAILURE() << "ODAM_DETECTOR_FIXTURES is not set (ctest sets it)";
@@ -24,7 +25,7 @@ size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions op
   const nlohmann::json ref = test::read_json(dir / "raw.json");
   const RawOutputs want = raw_from_json(ref, (dir / "raw.json").string());
 
-  rt::Device& dev = test::test_device(tier);
+  rt::Device& dev = test::test_device(tier, false, min_limits);
   const uint64_t messages = dev.validation_messages();
   const io::RgbImage image = io::load_rgb(dir / "image.png");
   const NetworkInput input = preprocess(image, std::min(image.height, image.width));
@@ -47,6 +48,9 @@ size_t check_config(const std::string& config, rt::Tier tier, DetectorOptions op
 
 TEST(DetectorParity, TinyCpuTier) { check_config("tiny", rt::Tier::CpuDriver); }
 TEST(DetectorParity, TinyPortableTier) { check_config("tiny", rt::Tier::Portable); }
+// The smallest device Vulkan allows (128 invocations a workgroup), against the same fixtures.
+TEST(DetectorParity, TinyMinimumLimitsCpuTier) { check_config("tiny", rt::Tier::CpuDriver, {}, true); }
+TEST(DetectorParity, TinyMinimumLimitsPortableTier) { check_config("tiny", rt::Tier::Portable, {}, true); }
 TEST(DetectorParity, TinyDilatedCpuTier) { check_config("tiny_dc5", rt::Tier::CpuDriver); }
 TEST(DetectorParity, TinyDilatedPortableTier) { check_config("tiny_dc5", rt::Tier::Portable); }
 TEST(DetectorParity, DilationComesFromTheCheckpointArgs) {
@@ -107,7 +111,9 @@ TEST(DetectorParity, TinyFp16WeightsPortableTier) { check_fp16_weights("tiny", r
 TEST(DetectorParity, FullFp16WeightsCpuTier) { check_fp16_weights("full", rt::Tier::CpuDriver); }
 
 TEST(DetectorParity, FullCpuTier) {
-  EXPECT_LT(check_config("full", rt::Tier::CpuDriver), 200u) << "dispatches of the ResNet-50 6+6 network";
+  // 181 with every convolution an implicit gemm; on the cpu tier the 13 stride-1 3x3 convolutions
+  // run as Winograd, 3 dispatches each (input transform, gemm, output transform): 207.
+  EXPECT_LT(check_config("full", rt::Tier::CpuDriver), 210u) << "dispatches of the ResNet-50 6+6 network";
 }
 
 }  // namespace
