@@ -85,7 +85,7 @@ void segment_mean(Stream& s, const Tensor& in, const Tensor& segments, const Ten
   for (const Tensor* t : {&in, &segments, &weights, static_cast<const Tensor*>(&out)})
     expect_dtype("segment_mean", *t, DType::F32);
 
-  const uint32_t local = 256;
+  const uint32_t local = local_1d(s);
   const BindingKind r = input_kind(s);
   const Kernel& k =
       s.device().pipelines().get({variant(s, "segment_mean"),
