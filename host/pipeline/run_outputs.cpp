@@ -23,20 +23,19 @@ std::vector<ObjectView> views(std::span<const backend::MappedObject> objects) {
 void write_map_files(const std::filesystem::path& dir, std::span<const backend::MappedObject> objects,
                      const nlohmann::ordered_json& meta) {
   io::create_folder(dir);
-  // The objects whose last fit the guard rails refused (host/backend/fit.h), by reason.
+  // The objects whose last fit the guard rails refused (host/backend/fit.h), by reason, and the
+  // floor prior's refits (host/backend/floor.h), kept or refused by its slack.
   nlohmann::ordered_json full = meta, rejected = nlohmann::ordered_json::object();
-  for (const auto& o : objects)
+  int floor_kept = 0, floor_refused = 0;
+  for (const auto& o : objects) {
     if (o.fit.rejected != backend::Rejection::None) {
       auto& n = rejected[std::string(backend::name(o.fit.rejected))];
       n = n.is_null() ? 1 : n.get<int>() + 1;
     }
-  full["fits_rejected"] = rejected;
-  // The floor prior's refits (host/backend/floor.h): kept, or refused by its slack.
-  int floor_kept = 0, floor_refused = 0;
-  for (const auto& o : objects) {
     floor_kept += o.floor == backend::FloorRefit::Kept;
     floor_refused += o.floor == backend::FloorRefit::Refused;
   }
+  full["fits_rejected"] = rejected;
   full["floor_refits"] = {{"kept", floor_kept}, {"refused", floor_refused}};
   backend::write_map(dir / "map.json", objects, full);
   backend::write_ply(dir / "objects.ply", objects);

@@ -535,12 +535,13 @@ std::vector<Footprint> floor_obstacles(const RoomLayout& room) {
   for (const auto& o : room.objects)
     if (o.base.z() == 0) out.push_back(o.footprint());
   for (const auto& c : room.clutter)
-    if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp || c.kind == ClutterKind::Carton)
-      out.push_back(c.footprint());
+    if (solid_on_floor(c.kind)) out.push_back(c.footprint());
   return out;
 }
 
-std::string_view name(Occlusion o) { return o == Occlusion::Heavy ? "heavy" : "normal"; }
+bool solid_on_floor(ClutterKind k) {
+  return k == ClutterKind::Plant || k == ClutterKind::FloorLamp || k == ClutterKind::Carton;
+}
 
 Occlusion parse_occlusion(std::string_view s) {
   if (s == "normal") return Occlusion::Normal;

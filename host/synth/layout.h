@@ -25,6 +25,10 @@ struct PlacedObject {
 
 enum class ClutterKind { Plant, FloorLamp, Rug, Picture, Door, Window, TableItem, Carton };
 
+// Clutter that stands solid on the floor: the camera keeps clear of it and it casts contact
+// shadows (plants, floor lamps, cartons; not rugs, wall items or table items).
+bool solid_on_floor(ClutterKind k);
+
 // Background things that occlude, distract and dress the room (instance 0).
 struct Clutter {
   ClutterKind kind = ClutterKind::Plant;
@@ -52,7 +56,6 @@ enum class Occlusion { Normal, Heavy };
 // least 4 objects and 1 m^2 of floor where the camera can walk (rooms that do not are drawn again).
 RoomLayout generate_layout(uint64_t seed, Occlusion occlusion = Occlusion::Normal);
 
-std::string_view name(Occlusion o);
 Occlusion parse_occlusion(std::string_view s);  // throws std::invalid_argument listing the choices
 
 // Everything standing on the floor that the camera must keep clear of.

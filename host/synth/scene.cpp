@@ -103,8 +103,7 @@ Scene build_room_scene(const RoomLayout& room) {
   // drawn first spare it writing pixels that would be covered again.
   for (const auto& c : room.clutter) {
     scene.mesh.append(build_clutter(c), placement(c.base, c.yaw), 0);
-    if (c.kind == ClutterKind::Plant || c.kind == ClutterKind::FloorLamp || c.kind == ClutterKind::Carton)
-      scene.lighting.contact.push_back(c.footprint());
+    if (solid_on_floor(c.kind)) scene.lighting.contact.push_back(c.footprint());
   }
   for (const auto& o : room.objects) {
     scene.mesh.append(build_furniture(o.class_id, o.size, o.style), placement(o.base, o.yaw), o.instance);

@@ -118,8 +118,9 @@ TEST(Layout, HeavyRoomsPushChairsUnderTablesAndPutCartonsInFront) {
   EXPECT_GT(rooms_with_cartons, rooms * 9 / 10);
 }
 
-TEST(Layout, OcclusionNamesRoundTrip) {
-  for (Occlusion o : {Occlusion::Normal, Occlusion::Heavy}) EXPECT_EQ(parse_occlusion(name(o)), o);
+TEST(Layout, OcclusionNamesParse) {
+  EXPECT_EQ(parse_occlusion("normal"), Occlusion::Normal);
+  EXPECT_EQ(parse_occlusion("heavy"), Occlusion::Heavy);
   EXPECT_THROW(parse_occlusion("some"), std::invalid_argument);
 }
 
