@@ -5,7 +5,8 @@
 #                                                        (RelWithDebInfo: stacks with lines)
 #   tools/test_sanitized.sh --ci [ctest args]            CI's job, in ./build-asan-ci: -O1 without
 #       debug info, the tests of the readers (io), the evaluation, the back-end and every CLI test,
-#       plus the command-line and leak-probe checks; the Python mirrors' checks are left out.
+#       plus the command-line and leak-probe checks; the Python mirrors' checks and the GPU-check
+#       script's test (it needs the runtime tests) are left out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
