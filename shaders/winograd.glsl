@@ -5,8 +5,10 @@
 // pixels DIL apart, so an output tile is m x m output pixels DIL apart: tile row ty covers output
 // rows oy0 + DIL*i (i < m) with oy0 = (ty / DIL) * m * DIL + ty % DIL, and reads input rows
 // oy0 - PAD + DIL*l (l < ALPHA = m + 2), zero outside the map; columns alike. TILES_Y =
-// DIL * ceil(OH / (m * DIL)). Tile t = (n * TILES_Y + ty) * TILES_X + tx, and the transformed
-// values of element (xi, eta) of the ALPHA x ALPHA tile lie in matrix b = xi * ALPHA + eta:
+// DIL * ceil(OH / (m * DIL)). A dispatch covers one band of tile rows, ty0 to ty0 + TILES_Y - 1 here
+// (TILES_Y is the band's height; rows past the map write nothing). Its tile t = (n * TILES_Y +
+// ty - ty0) * TILES_X + tx, and the transformed values of element (xi, eta) of the ALPHA x ALPHA
+// tile lie in matrix b = xi * ALPHA + eta:
 //   V[b][t][c] (input, C = CIN padded to 4),  M[b][t][c] (product, C = COUT padded to 4).
 // One invocation transforms 4 channels of one tile; every loop has a constant trip count
 // (llvmpipe's loop cap, docs/kernels.md).
@@ -28,7 +30,7 @@ const bool RELU = (FLAGS & F_RELU) != 0u;
 const bool VEC = (FLAGS & F_VEC) != 0u;  // C % 4 == 0: NHWC pixels read and written as vec4
 const uint ALPHA = TILE_M + 2u;
 
-layout(push_constant) uniform Push { uint batch, h, w, c, pad, dil, tiles_y, tiles_x; } pc;
+layout(push_constant) uniform Push { uint batch, h, w, c, pad, dil, tiles_y, tiles_x, ty0; } pc;
 
 #define P_BATCH SHAPE(SPEC_BATCH, pc.batch)
 #define P_H SHAPE(SPEC_H, pc.h)
@@ -51,7 +53,8 @@ bool decode_tile(out Tile tl) {
   tl.c0 = (i % groups) * 4u;
   tl.t = i / groups;
   tl.n = tl.t / tiles;
-  const uint r = tl.t - tl.n * tiles, ty = r / P_TILES_X, tx = r - ty * P_TILES_X;
+  const uint r = tl.t - tl.n * tiles, band_ty = r / P_TILES_X, tx = r - band_ty * P_TILES_X;
+  const uint ty = pc.ty0 + band_ty;
   const uint dil = P_DIL, span = TILE_M * dil;
   tl.oy0 = (ty / dil) * span + ty % dil;
   tl.ox0 = (tx / dil) * span + tx % dil;

@@ -1,5 +1,6 @@
 #include "runtime/ops/winograd.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <initializer_list>
@@ -104,18 +105,40 @@ std::vector<float> winograd_weights(std::span<const float> nk, uint32_t cout, ui
   return u;
 }
 
-WinogradTiling winograd_tiling(const Conv2dShape& c, uint32_t m) {
+namespace {
+
+// The tiling with bands of `band_rows` tile rows (clamped to 1..tiles_y), as equal as they can be.
+WinogradTiling banded(WinogradTiling t, const Conv2dShape& c, uint32_t band_rows) {
+  band_rows = std::clamp(band_rows, 1u, std::max(t.tiles_y, 1u));
+  t.bands = ceil_div(t.tiles_y, band_rows);
+  t.band_rows = ceil_div(t.tiles_y, std::max(t.bands, 1u));
+  t.tiles = c.batch * t.band_rows * t.tiles_x;
+  const int64_t a2 = int64_t(t.alpha) * t.alpha;
+  t.v_numel = a2 * t.tiles * ((c.in_channels + 3) / 4 * 4);
+  t.m_numel = a2 * t.tiles * ((c.out_channels + 3) / 4 * 4);
+  return t;
+}
+
+// Scratch elements per tile row of every image: the larger of the input's and the product's.
+int64_t scratch_per_row(const WinogradTiling& t, const Conv2dShape& c) {
+  const int64_t cmax = std::max((c.in_channels + 3) / 4 * 4, (c.out_channels + 3) / 4 * 4);
+  return int64_t(t.alpha) * t.alpha * c.batch * t.tiles_x * cmax;
+}
+
+}  // namespace
+
+WinogradTiling winograd_tiling(const Conv2dShape& c, uint32_t m, int64_t max_scratch_numel) {
   expect_tile(m, "winograd_tiling");
   WinogradTiling t;
   t.m = m, t.alpha = m + 2;
   const uint32_t d = std::max(c.dilation, 1u), span = m * d;
   t.tiles_y = d * ceil_div(c.out_height(), span);
   t.tiles_x = d * ceil_div(c.out_width(), span);
-  t.tiles = c.batch * t.tiles_y * t.tiles_x;
-  const int64_t a2 = int64_t(t.alpha) * t.alpha;
-  t.v_numel = a2 * t.tiles * ((c.in_channels + 3) / 4 * 4);
-  t.m_numel = a2 * t.tiles * ((c.out_channels + 3) / 4 * 4);
-  return t;
+  const int64_t per_row = scratch_per_row(t, c);
+  const uint32_t rows = max_scratch_numel > 0 && per_row > 0
+                            ? uint32_t(std::min<int64_t>(t.tiles_y, max_scratch_numel / per_row))
+                            : t.tiles_y;
+  return banded(t, c, rows);
 }
 
 void conv2d_winograd(Stream& s, const Tensor& input, const Tensor& u, Tensor& v, Tensor& prod, Tensor& out,
@@ -130,16 +153,21 @@ void conv2d_winograd(Stream& s, const Tensor& input, const Tensor& u, Tensor& v,
     throw Error(name + ": the kernel is larger than the padded input");
   if (u_layout == BLayout::KN) throw Error(name + ": Winograd weights are NK or Packed4, not KN");
   if (storage_type(s, true) != DType::F32) throw Error(name + ": Winograd runs on fp32 storage only");
-  const WinogradTiling t = winograd_tiling(c, m);
-  const uint32_t oh = c.out_height(), ow = c.out_width(), a2 = t.alpha * t.alpha;
+  const WinogradTiling whole = winograd_tiling(c, m);
+  const uint32_t oh = c.out_height(), ow = c.out_width(), a2 = whole.alpha * whole.alpha;
   const uint32_t cin4 = (c.in_channels + 3) / 4 * 4, cout4 = (c.out_channels + 3) / 4 * 4;
+  const int64_t row_tiles = int64_t(a2) * c.batch * whole.tiles_x;  // one tile row of every image
+  const int64_t rows =
+      std::min({int64_t(whole.tiles_y), v.numel() / (row_tiles * cin4), prod.numel() / (row_tiles * cout4)});
   const bool packed = u_layout == BLayout::Packed4;
   expect_numel(name.c_str(), input, int64_t(c.batch) * c.height * c.width * c.in_channels);
   expect_numel(name.c_str(), u, int64_t(a2) * (packed ? cout4 : c.out_channels) * cin4);
   expect_numel(name.c_str(), out, int64_t(c.batch) * oh * ow * c.out_channels);
-  if (v.numel() < t.v_numel || prod.numel() < t.m_numel)
-    throw Error(name + ": scratch tensors '" + v.name() + "' and '" + prod.name() + "' need " +
-                std::to_string(t.v_numel) + " and " + std::to_string(t.m_numel) + " elements");
+  if (rows < 1)
+    throw Error(name + ": scratch tensors '" + v.name() + "' and '" + prod.name() + "' need at least " +
+                std::to_string(row_tiles * cin4) + " and " + std::to_string(row_tiles * cout4) +
+                " elements (one row of tiles)");
+  const WinogradTiling t = banded(whole, c, uint32_t(rows));
   for (const Tensor* x : std::initializer_list<const Tensor*>{&input, &u, &v, &prod, &out, epi.bias, epi.residual})
     if (x) expect_dtype("conv2d_winograd", *x, DType::F32);
   if (epi.bias) expect_numel(name.c_str(), *epi.bias, c.out_channels);
@@ -150,53 +178,52 @@ void conv2d_winograd(Stream& s, const Tensor& input, const Tensor& u, Tensor& v,
 
   const bool cpu = s.device().tier() == Tier::CpuDriver;
   auto sc = [&](uint32_t x) { return shape_constant(s, x); };
+  // tiles_y is one band's tile rows and ty0 the band's first: every band has as many (the last
+  // one's rows past the map write nothing), so all bands share their pipelines.
   struct {
-    uint32_t batch, h, w, c, pad, dil, tiles_y, tiles_x;
-  } push{c.batch, c.height, c.width, c.in_channels, c.pad, c.dilation, t.tiles_y, t.tiles_x};
-  const Access v_access = Access::Write;
+    uint32_t batch, h, w, c, pad, dil, tiles_y, tiles_x, ty0;
+  } in_push{c.batch, c.height, c.width, c.in_channels, c.pad, c.dilation, t.band_rows, t.tiles_x, 0},
+      out_push{c.batch, oh, ow, c.out_channels, c.pad, c.dilation, t.band_rows, t.tiles_x, 0};
+  const BindingKind x4 = cpu ? BindingKind::TexelRGBA32F : BindingKind::Storage;
+  const BindingKind x1 = cpu ? BindingKind::TexelR32F : BindingKind::Storage;
 
   // 1. V[b] (tiles x cin4) = B^T d B.
-  {
-    const uint32_t flags = c.in_channels % 4 == 0 ? F_VEC : 0;
-    const std::vector<uint32_t> constants = {m,         sc(c.batch),    sc(c.height),  sc(c.width),   sc(c.in_channels),
-                                             sc(c.pad), sc(c.dilation), sc(t.tiles_y), sc(t.tiles_x), flags};
-    const BindingKind x4 = cpu ? BindingKind::TexelRGBA32F : BindingKind::Storage;
-    const BindingKind x1 = cpu ? BindingKind::TexelR32F : BindingKind::Storage;
-    const Kernel& k = s.device().pipelines().get(
-        {variant(s, "winograd_input"), {x4, x1, BindingKind::Storage}, sizeof(push), {kLocal, 1, 1}, constants});
-    s.dispatch(k, {Arg(input, Access::Read), Arg(input, Access::Read), Arg(v, v_access)}, push,
-               grid_1d(s, int64_t(t.tiles) * (cin4 / 4), kLocal), name + ".input_transform");
-  }
+  const uint32_t in_flags = c.in_channels % 4 == 0 ? F_VEC : 0;
+  const Kernel& input_k =
+      s.device().pipelines().get({variant(s, "winograd_input"),
+                                  {x4, x1, BindingKind::Storage},
+                                  sizeof(in_push),
+                                  {kLocal, 1, 1},
+                                  {m, sc(c.batch), sc(c.height), sc(c.width), sc(c.in_channels), sc(c.pad),
+                                   sc(c.dilation), sc(t.band_rows), sc(t.tiles_x), in_flags}});
   // 2. M[b] (tiles x cout4) = V[b] U[b]^T, alpha^2 products in one dispatch.
-  {
-    GemmShape g;
-    g.M = t.tiles, g.N = c.out_channels, g.K = cin4, g.batch = a2;
-    g.b_layout = u_layout;
-    g.ldc = cout4;
-    gemm(s, v, u, prod, g, {}, name + ".gemm");
-  }
+  GemmShape g;
+  g.M = t.tiles, g.N = c.out_channels, g.K = cin4, g.batch = a2;
+  g.b_layout = u_layout;
+  g.ldc = cout4;
   // 3. Y = A^T M A + bias + residual, relu.
-  {
-    push.h = oh, push.w = ow, push.c = c.out_channels;
-    const uint32_t flags = (epi.bias ? F_BIAS : 0) | (epi.residual ? F_RESIDUAL : 0) | (epi.relu ? F_RELU : 0) |
-                           (c.out_channels % 4 == 0 ? F_VEC : 0);
-    const std::vector<uint32_t> constants = {
-        m,         sc(c.batch),    sc(oh),        sc(ow),        sc(c.out_channels),
-        sc(c.pad), sc(c.dilation), sc(t.tiles_y), sc(t.tiles_x), flags};
-    const BindingKind f4 = cpu ? BindingKind::TexelRGBA32F : BindingKind::Storage;
-    const BindingKind f1 = cpu ? BindingKind::TexelR32F : BindingKind::Storage;
-    const Kernel& k = s.device().pipelines().get({variant(s, "winograd_output"),
-                                                  {f4, f1, f1, BindingKind::Storage, BindingKind::Storage, f4, f4},
-                                                  sizeof(push),
-                                                  {kLocal, 1, 1},
-                                                  constants});
-    const Tensor& bias = epi.bias ? *epi.bias : prod;
-    const Tensor& res = epi.residual ? *epi.residual : prod;
-    const Access out_access = epi.residual == &out ? Access::ReadWrite : Access::Write;
-    s.dispatch(k,
+  const uint32_t out_flags = (epi.bias ? F_BIAS : 0) | (epi.residual ? F_RESIDUAL : 0) | (epi.relu ? F_RELU : 0) |
+                             (c.out_channels % 4 == 0 ? F_VEC : 0);
+  const Kernel& output_k = s.device().pipelines().get({variant(s, "winograd_output"),
+                                                       {x4, x1, x1, BindingKind::Storage, BindingKind::Storage, x4, x4},
+                                                       sizeof(out_push),
+                                                       {kLocal, 1, 1},
+                                                       {m, sc(c.batch), sc(oh), sc(ow), sc(c.out_channels), sc(c.pad),
+                                                        sc(c.dilation), sc(t.band_rows), sc(t.tiles_x), out_flags}});
+  const Tensor& bias = epi.bias ? *epi.bias : prod;
+  const Tensor& res = epi.residual ? *epi.residual : prod;
+  const Access out_access = epi.residual == &out ? Access::ReadWrite : Access::Write;
+
+  for (uint32_t band = 0; band < t.bands; ++band) {
+    const std::string at = t.bands > 1 ? name + ".band" + std::to_string(band) : name;
+    in_push.ty0 = out_push.ty0 = band * t.band_rows;
+    s.dispatch(input_k, {Arg(input, Access::Read), Arg(input, Access::Read), Arg(v, Access::Write)}, in_push,
+               grid_1d(s, int64_t(t.tiles) * (cin4 / 4), kLocal), at + ".input_transform");
+    gemm(s, v, u, prod, g, {}, at + ".gemm");
+    s.dispatch(output_k,
                {Arg(prod, Access::Read), Arg(bias, Access::Read), Arg(res, Access::Read), Arg(out, out_access),
                 Arg(out, out_access), Arg(res, Access::Read), Arg(bias, Access::Read)},
-               push, grid_1d(s, int64_t(t.tiles) * (cout4 / 4), kLocal), name + ".output_transform");
+               out_push, grid_1d(s, int64_t(t.tiles) * (cout4 / 4), kLocal), at + ".output_transform");
   }
 }
 

@@ -41,18 +41,23 @@ uint32_t winograd_tile(ConvAlgorithm a);
 // 4), each laid out as `layout` (NK, or Packed4 as pack_b4 packs it), one after the other.
 std::vector<float> winograd_weights(std::span<const float> nk, uint32_t cout, uint32_t cin, uint32_t m, BLayout layout);
 
-// The tiling of a convolution: tiles_y x tiles_x tiles of m x m output pixels per image.
+// The tiling of a convolution: tiles_y x tiles_x tiles of m x m output pixels per image, computed
+// in bands of band_rows tile rows (of every image) that share one scratch.
 struct WinogradTiling {
   uint32_t m = 4, alpha = 6, tiles_y = 0, tiles_x = 0;
-  uint32_t tiles = 0;   // batch * tiles_y * tiles_x: the gemms' M
-  int64_t v_numel = 0;  // the input-transform scratch: alpha^2 x tiles x cin4
-  int64_t m_numel = 0;  // the product scratch: alpha^2 x tiles x cout4
+  uint32_t band_rows = 0, bands = 0;
+  uint32_t tiles = 0;   // batch * band_rows * tiles_x: one band's gemm M
+  int64_t v_numel = 0;  // one band's input-transform scratch: alpha^2 x tiles x cin4
+  int64_t m_numel = 0;  // one band's product scratch: alpha^2 x tiles x cout4
 };
-WinogradTiling winograd_tiling(const Conv2dShape& shape, uint32_t m);
+// With max_scratch_numel > 0, the bands are as few as keep each scratch within that many
+// elements (at least one tile row per band); otherwise one band covers the map.
+WinogradTiling winograd_tiling(const Conv2dShape& shape, uint32_t m, int64_t max_scratch_numel = 0);
 
 // out = relu?(conv(input, g) + bias + residual) as conv2d computes it, from u =
-// winograd_weights(g, ..., m, u_layout). v and prod are scratch tensors of at least
-// winograd_tiling(shape, m).v_numel and .m_numel elements (e.g. short-lived pool tensors).
+// winograd_weights(g, ..., m, u_layout). v and prod are scratch tensors (e.g. short-lived pool
+// tensors) of at least one band's v_numel and m_numel elements of a winograd_tiling(shape, m, ...):
+// the convolution runs in bands of as many tile rows as both hold, three dispatches a band.
 // fp32 storage only. Throws Error unless winograd_applies and the shapes agree.
 void conv2d_winograd(Stream& s, const Tensor& input, const Tensor& u, Tensor& v, Tensor& prod, Tensor& out,
                      const Conv2dShape& shape, uint32_t m, const Epilogue& epi = {},

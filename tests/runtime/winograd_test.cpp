@@ -164,12 +164,14 @@ class WinogradTest : public KernelTest {
 
   // Runs conv2d_winograd on `p` and checks every element against the direct convolution within
   // its bound; returns the largest error relative to the output's magnitude, for the record.
-  double check(const Problem& p, uint32_t m, BLayout layout, uint32_t seed, bool accumulate = false) {
+  // With max_scratch > 0 the scratch holds only that many elements, so the convolution runs in bands.
+  double check(const Problem& p, uint32_t m, BLayout layout, uint32_t seed, bool accumulate = false,
+               int64_t max_scratch = 0) {
     const size_t n_in = size_t(p.batch) * p.h * p.w * p.cin, n_out = size_t(p.batch) * p.oh() * p.ow() * p.cout;
     const auto x = random_values(n_in, seed), wt = random_values(size_t(p.cout) * 9 * p.cin, seed + 1);
     const auto b = random_values(p.cout, seed + 2), r = random_values(n_out, seed + 3);
     const rt::ops::Conv2dShape c{p.batch, p.h, p.w, p.cin, p.cout, 3, 3, 1, p.pad, p.dil};
-    const rt::ops::WinogradTiling tiling = rt::ops::winograd_tiling(c, m);
+    const rt::ops::WinogradTiling tiling = rt::ops::winograd_tiling(c, m, max_scratch);
     auto tx = tensor(x, {p.batch, p.h, p.w, p.cin}, "x");
     const auto u = rt::ops::winograd_weights(wt, p.cout, p.cin, m, layout);
     auto tu = tensor(u, {int64_t(u.size())}, "u");
@@ -188,7 +190,8 @@ class WinogradTest : public KernelTest {
     const std::string what = "F(" + std::to_string(m) + ",3) " + std::to_string(p.h) + "x" + std::to_string(p.w) +
                              " cin " + std::to_string(p.cin) + " cout " + std::to_string(p.cout) + " pad " +
                              std::to_string(p.pad) + " dil " + std::to_string(p.dil) + " batch " +
-                             std::to_string(p.batch) + (layout == BLayout::Packed4 ? " packed" : " nk");
+                             std::to_string(p.batch) + (layout == BLayout::Packed4 ? " packed" : " nk") +
+                             (tiling.bands > 1 ? " in " + std::to_string(tiling.bands) + " bands" : "");
     EXPECT_EQ(got.size(), want.size()) << what;
     size_t failures = 0;
     double worst = 0;  // the largest error as a fraction of its bound
@@ -244,6 +247,27 @@ TEST_P(WinogradTest, BatchBiasResidualRelu) {
       // The residual is the output itself, as the networks accumulate into the identity.
       check(p, m, BLayout::NK, 200 + 10 * m + dil, true);
     }
+}
+
+TEST_P(WinogradTest, BandsOfTileRowsShareOneScratch) {
+  // Scratch for one, two or three tile rows of both images: the bands' tiles must land on the
+  // right rows of the right image, the last band's rows past the map must write nothing, and the
+  // residual accumulated in place must be added once.
+  for (uint32_t m : {2u, 4u})
+    for (uint32_t dil : {1u, 2u})
+      for (uint32_t rows : {1u, 2u, 3u}) {
+        Problem p;
+        p.batch = 2, p.h = 17, p.w = 10, p.cin = 8, p.cout = 6, p.pad = dil, p.dil = dil;
+        p.bias = p.residual = p.relu = true;
+        const rt::ops::Conv2dShape c{p.batch, p.h, p.w, p.cin, p.cout, 3, 3, 1, p.pad, p.dil};
+        const rt::ops::WinogradTiling whole = rt::ops::winograd_tiling(c, m);
+        const int64_t per_row = whole.v_numel / whole.tiles_y;  // cin4 = 8 >= cout4, so V is the larger
+        const rt::ops::WinogradTiling t = rt::ops::winograd_tiling(c, m, rows * per_row);
+        EXPECT_EQ(t.bands, (whole.tiles_y + rows - 1) / rows) << "F(" << m << ",3) dil " << dil << " rows " << rows;
+        EXPECT_LE(t.v_numel, rows * per_row);
+        EXPECT_GE(int64_t(t.bands) * t.band_rows, int64_t(whole.tiles_y));
+        check(p, m, BLayout::Packed4, 400 + 10 * m + dil + 100 * rows, rows == 2, rows * per_row);
+      }
 }
 
 TEST_P(WinogradTest, WideReductionAsInTheBackbone) {
