@@ -4,7 +4,6 @@
 #include <string>
 
 #include "host/core/error.h"
-#include "host/io/ply_file.h"
 
 namespace odam::synth {
 namespace {
@@ -13,8 +12,9 @@ float linear_light(float srgb) { return srgb <= 0.04045f ? srgb / 12.92f : std::
 
 }  // namespace
 
-ScanMesh read_scan(const std::filesystem::path& path) {
-  const io::PlyMesh ply = io::read_ply(path);
+ScanMesh read_scan(const std::filesystem::path& path) { return scan_from_ply(io::read_ply(path), path.string()); }
+
+ScanMesh scan_from_ply(const io::PlyMesh& ply, const std::string& source) {
   ScanMesh out;
   out.has_colour = !ply.colours.empty();
   out.has_instance = !ply.labels.empty();
@@ -22,7 +22,7 @@ ScanMesh read_scan(const std::filesystem::path& path) {
   mesh.add_material({Pattern::Unlit, 1, {0, 0, 0}});
   mesh.vertices.resize(ply.positions.size());
   for (size_t n = 0; n < ply.positions.size(); ++n) {
-    const std::string where = path.string() + ": vertex " + std::to_string(n);
+    const std::string where = source + ": vertex " + std::to_string(n);
     Vertex& vert = mesh.vertices[n];
     vert.position = ply.positions[n].cast<float>();
     if (!vert.position.allFinite()) throw Error(where + ": a coordinate is not finite");

@@ -79,6 +79,7 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
     io::create_folder(tmp / "gt");
     io::write_file_atomically(tmp / "gt" / "objects.json", gt_json);
   }
+  for (const auto& [name, contents] : o.extra_files) io::write_file_atomically(tmp / name, contents);
   Eigen::Matrix4d k = Eigen::Matrix4d::Identity();
   k.block<3, 3>(0, 0) = o.camera.k();
   io::write_file_atomically(tmp / "intrinsic" / "intrinsic_color.txt", matrix_text(k));

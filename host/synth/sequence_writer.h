@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "host/synth/camera.h"
@@ -21,6 +22,9 @@ struct SequenceOptions {
   bool png_colour = false;  // else JPEG
   int jpeg_quality = 90;
   bool instances = true;  // write gt/instances/
+  // More files in the sequence folder, written with it (path relative to it, contents): a
+  // scan-style room's mesh.ply.
+  std::vector<std::pair<std::string, std::string>> extra_files;
   int threads = 1;
   // Called with 0 before the first frame and after each frame is written, one call at a time,
   // with the frames written so far and the sequence's total (a progress line: a scene of 100,000

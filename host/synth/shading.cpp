@@ -36,7 +36,8 @@ std::array<uint8_t, 4096> srgb_table() {
   return t;
 }
 
-// The linear colour of the surface seen at barycentric (w1, w2) of triangle `tri`.
+}  // namespace
+
 Eigen::Vector3f shade_point(const Mesh& mesh, const Lighting& lighting, const Eigen::Vector3f& eye, int32_t tri,
                             float w1, float w2) {
   const Triangle& t = mesh.triangles[size_t(tri)];
@@ -65,8 +66,6 @@ Eigen::Vector3f shade_point(const Mesh& mesh, const Lighting& lighting, const Ei
   }
   return albedo(m, colour, tex).cwiseProduct(light);
 }
-
-}  // namespace
 
 std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, const Lighting& lighting,
                                 const Sensor& sensor, int frame, const Eigen::Vector3f& eye) {

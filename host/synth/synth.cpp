@@ -12,6 +12,7 @@
 #include "host/synth/mesh_area.h"
 #include "host/synth/random.h"
 #include "host/synth/room_area.h"
+#include "host/synth/scan_bake.h"
 #include "host/synth/scan_mesh.h"
 #include "host/synth/scene.h"
 #include "host/synth/trajectory.h"
@@ -25,6 +26,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+Style parse_style(std::string_view s) {
+  if (s == "procedural") return Style::Procedural;
+  if (s == "scan") return Style::Scan;
+  throw std::invalid_argument("--style expects procedural or scan, got '" + std::string(s) + "'");
+}
+
 std::string room_scene_name(uint64_t seed, int index) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "synth%llu_%04d", static_cast<unsigned long long>(seed), index);
@@ -36,9 +43,21 @@ SceneReport write_room_scene(const std::filesystem::path& out, int index, const 
   const uint64_t seed = child_seed(o.seed, uint64_t(index));
   const RoomLayout room = generate_layout(seed, o.occlusion);
   const Scene scene = build_room_scene(room);
+  // The same poses in either style, so a room and its scan see the same views.
   const auto poses = scan_trajectory(room_scan_area(room, child_seed(seed, 1)), o.frames, child_seed(seed, 2));
   SceneReport r{room_scene_name(o.seed, index), o.frames, int(scene.objects.size()), 0};
-  write_sequence(out / r.name, scene, poses, ground_truth_json(r.name, scene.objects), o.sequence);
+  const std::string gt = ground_truth_json(r.name, scene.objects);
+  if (o.style == Style::Scan) {
+    const io::PlyMesh ply = bake_scan(scene, ScanStyle{}, child_seed(seed, 3));
+    Scene scan;  // what --mesh makes of the file: unlit, the default sensor
+    scan.mesh = scan_from_ply(ply, r.name + " (scan)").mesh;
+    SequenceOptions so = o.sequence;
+    so.extra_files.emplace_back(
+        "mesh.ply", io::ply_contents(ply, io::PlyEncoding::Binary, "odam synth --style scan: " + r.name, "instance"));
+    write_sequence(out / r.name, scan, poses, gt, so);
+  } else {
+    write_sequence(out / r.name, scene, poses, gt, o.sequence);
+  }
   r.seconds = seconds_since(t0);
   return r;
 }

@@ -5,16 +5,23 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "host/synth/layout.h"
 #include "host/synth/sequence_writer.h"
 
 namespace odam::synth {
 
+// How a generated room is rendered: lit and textured, or as a scan of it (host/synth/scan_bake.h)
+// drawn unlit as a user's --mesh is.
+enum class Style { Procedural, Scan };
+Style parse_style(std::string_view s);  // throws std::invalid_argument listing the choices
+
 struct SynthOptions {
   int frames = 300;
   uint64_t seed = 0;
   Occlusion occlusion = Occlusion::Normal;  // generated rooms only
+  Style style = Style::Procedural;          // generated rooms only
   SequenceOptions sequence;
 };
 
@@ -29,7 +36,8 @@ struct SceneReport {
 // depends only on (seed, index), never on how many scenes the run makes.
 std::string room_scene_name(uint64_t seed, int index);
 
-// Generates that room and writes its sequence to out/<name>.
+// Generates that room and writes its sequence to out/<name>. With Style::Scan the sequence
+// also holds the scan as mesh.ply (binary, sRGB colours, `instance`), which --mesh renders too.
 SceneReport write_room_scene(const std::filesystem::path& out, int index, const SynthOptions& options);
 
 // Renders the mesh along a trajectory inside its bounds into out/<name>. The name is the "scene"

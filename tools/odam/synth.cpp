@@ -53,12 +53,12 @@ std::pair<int, int> parse_resolution(const std::string& s) {
 int cmd_synth(const std::vector<std::string>& argv) {
   const Args a = parse(argv, {"help"},
                        {"out", "scenes", "frames", "seed", "resolution", "threads", "supersample", "color",
-                        "jpeg-quality", "mesh", "gt", "occlusion"});
+                        "jpeg-quality", "mesh", "gt", "occlusion", "style"});
   if (a.has("help")) {
     std::printf(
         "usage: odam synth --out DIR [--scenes N] [--frames F] [--seed S] [--resolution 320x240|640x480|WxH]\n"
         "                  [--threads T] [--supersample K] [--color jpg|png] [--jpeg-quality Q]\n"
-        "                  [--occlusion normal|heavy]\n"
+        "                  [--occlusion normal|heavy] [--style procedural|scan]\n"
         "       odam synth --out DIR --mesh PLY [--gt GT.json] [--frames F] [--seed S] ...\n"
         "Renders synthetic indoor scenes as sequences (docs/files.md) with exact ground truth: colour frames,\n"
         "poses, ScanNet's colour intrinsics scaled to the resolution, gt/objects.json (amodal boxes) and the\n"
@@ -73,6 +73,9 @@ int cmd_synth(const std::vector<std::string>& argv) {
         "  --color jpg|png   colour frame format (default jpg, quality --jpeg-quality, default 90)\n"
         "  --occlusion O     normal (default) or heavy: chairs pushed under their tables, pieces packed against\n"
         "                    each other and the walls, cartons in front of objects, crowded tables (docs/synth.md)\n"
+        "  --style S         procedural (default): lit, textured surfaces; scan: the room as a scanner captures it\n"
+        "                    (baked vertex colours, decimated, jittered, holes, no ceiling), written to\n"
+        "                    <scene>/mesh.ply and rendered unlit as --mesh renders a scan (docs/synth.md)\n"
         "  --mesh PLY        render this mesh (ascii or binary little-endian PLY; per-vertex red/green/blue and\n"
         "                    an optional integer `instance`, 0 = background) along a trajectory inside its bounds,\n"
         "                    into DIR/<the scene of --gt, else the PLY's name>\n"
@@ -87,11 +90,14 @@ int cmd_synth(const std::vector<std::string>& argv) {
   if (a.has("mesh") && scenes != 1) throw std::invalid_argument("--scenes must be 1 with --mesh");
   if (a.has("mesh") && a.has("occlusion"))
     throw std::invalid_argument("--occlusion is only for generated rooms (a --mesh has its own layout)");
+  if (a.has("mesh") && a.has("style"))
+    throw std::invalid_argument("--style is only for generated rooms (a --mesh is drawn as it is)");
 
   synth::SynthOptions o;
   o.frames = a.get_int_in("frames", 300, 1, 100000);
   o.seed = parse_seed(a.get("seed", "0"));
   o.occlusion = synth::parse_occlusion(a.get("occlusion", "normal"));
+  o.style = synth::parse_style(a.get("style", "procedural"));
   const auto [w, h] = parse_resolution(a.get("resolution", "320x240"));
   o.sequence.camera = synth::scannet_camera(w, h);
   o.sequence.threads = a.get_int_in("threads", int(std::max(1u, std::thread::hardware_concurrency())), 1, 256);

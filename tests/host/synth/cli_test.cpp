@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "host/synth/scan_mesh.h"
 #include "tests/host/synth/tiny_mesh.h"
 #include "tests/support/cli_test.h"
 
@@ -79,6 +80,36 @@ TEST_F(SynthCli, HeavyOcclusionIsAnotherRoomOfTheSameSeed) {
   EXPECT_TRUE(heavy == again);
 }
 
+TEST_F(SynthCli, ScanStyleIsTheSameRoomAsAScanRenderedAsMeshRendersOne) {
+  const std::string common = " --frames 2 --resolution 96x72 --seed 3 --threads 1";
+  ASSERT_EQ(odam("synth --out " + (dir() / "lit").string() + common), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "scan").string() + common + " --style scan"), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "again").string() + common + " --style scan --threads 2"), 0) << err;
+  const auto lit = tree(dir() / "lit"), scan = tree(dir() / "scan");
+  EXPECT_TRUE(scan == tree(dir() / "again")) << "the same bytes for the same seed";
+  // The same room along the same poses, drawn otherwise.
+  for (const char* f : {"gt/objects.json", "pose/0.txt", "pose/1.txt", "intrinsic/intrinsic_color.txt"})
+    EXPECT_EQ(lit.at(std::string("synth3_0000/") + f), scan.at(std::string("synth3_0000/") + f)) << f;
+  EXPECT_NE(lit.at("synth3_0000/color/0.jpg"), scan.at("synth3_0000/color/0.jpg"));
+  // The scan is a PLY a user could have brought: --mesh reads it, with colours and instances.
+  const fs::path ply = dir() / "scan" / "synth3_0000" / "mesh.ply";
+  const synth::ScanMesh mesh = synth::read_scan(ply);
+  EXPECT_TRUE(mesh.has_colour);
+  EXPECT_TRUE(mesh.has_instance);
+  const auto objects = nlohmann::json::parse(scan.at("synth3_0000/gt/objects.json"))["objects"];
+  for (const auto& o : objects) {
+    const int instance = o["instance"];
+    EXPECT_TRUE(std::any_of(mesh.mesh.triangles.begin(), mesh.mesh.triangles.end(),
+                            [&](const synth::Triangle& t) { return t.instance == instance; }))
+        << "instance " << instance << " has no triangles in the scan";
+  }
+  ASSERT_EQ(odam("synth --out " + (dir() / "rescan").string() + " --mesh " + ply.string() +
+                 " --frames 2 --resolution 96x72"),
+            0)
+      << err;
+  EXPECT_TRUE(fs::exists(dir() / "rescan" / "mesh" / "gt" / "instances" / "1.png"));
+}
+
 TEST_F(SynthCli, RendersAMeshAndCopiesItsGroundTruth) {
   const auto ascii = write("scan.ply", synth::test::tiny_ply(false)),
              binary = write("scan_b.ply", synth::test::tiny_ply(true));
@@ -120,6 +151,8 @@ TEST_F(SynthCli, BadInputIsOneLineAndExitCodeTwo) {
       {"synth" + to + " --occlusion some", "--occlusion: 'some', expected normal or heavy"},
       {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --occlusion heavy",
        "--occlusion is only for generated rooms"},
+      {"synth" + to + " --style photo", "--style expects procedural or scan, got 'photo'"},
+      {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --style scan", "--style is only for generated rooms"},
       {"synth" + to + " --bogus 1", "unknown option --bogus"},
   };
   for (const auto& [args, message] : cases) {
