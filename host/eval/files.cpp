@@ -123,7 +123,15 @@ nlohmann::ordered_json results_json(std::span<const Evaluation> results) {
   for (const Evaluation& e : results) {
     nlohmann::ordered_json classes = nlohmann::ordered_json::object();
     for (int c = 0; c < kNumClasses; ++c) classes[std::string(kClassNames[c])] = counts_json(e.classes[c]);
-    thresholds[threshold_name(e.threshold)] = {{"classes", classes}, {"average", counts_json(e.average)}};
+    const FalsePositives& f = e.false_positives;
+    thresholds[threshold_name(e.threshold)] = {{"classes", classes},
+                                               {"average", counts_json(e.average)},
+                                               {"false_positives",
+                                                {{"total", f.total()},
+                                                 {"duplicate", f.duplicate},
+                                                 {"mislocated", f.mislocated},
+                                                 {"wrong_class", f.wrong_class},
+                                                 {"on_nothing", f.on_nothing}}}};
   }
   return {{"thresholds", thresholds}};
 }

@@ -31,6 +31,33 @@ void adopt_scene(const std::vector<From>& named, std::vector<To>& unnamed, const
   for (auto& x : unnamed) x.scene = *scenes.begin();
 }
 
+// The bucket of each prediction of an evaluation class that took no ground truth in `e`.
+FalsePositives explain(std::span<const Prediction> pred, std::span<const GroundTruth> gt, const Evaluation& e) {
+  std::vector<bool> took(pred.size(), false);
+  for (const int p : e.taken_by)
+    if (p >= 0) took[size_t(p)] = true;
+  FalsePositives f;
+  for (size_t p = 0; p < pred.size(); ++p) {
+    const Prediction& q = pred[p];
+    if (took[p] || q.class_id < 0 || q.class_id >= kNumClasses) continue;
+    double own = 0, other = 0;  // the best IoU with a box of its class, and of another class
+    for (const GroundTruth& g : gt) {
+      if (g.scene != q.scene || g.class_id < 0 || g.class_id >= kNumClasses) continue;
+      double& best = g.class_id == q.class_id ? own : other;
+      best = std::max(best, iou(q.box, g.box));
+    }
+    if (own > e.threshold)
+      ++f.duplicate;
+    else if (own > 0)
+      ++f.mislocated;
+    else if (other > 0)
+      ++f.wrong_class;
+    else
+      ++f.on_nothing;
+  }
+  return f;
+}
+
 }  // namespace
 
 const char* protocol_name(Protocol p) { return p == Protocol::Released ? "released" : "best"; }
@@ -105,6 +132,7 @@ Evaluation evaluate(std::span<const Prediction> pred, std::span<const GroundTrut
     e.average.n_pred += c.n_pred;
     e.average.n_gt += c.n_gt;
   }
+  e.false_positives = explain(pred, gt, e);
   return e;
 }
 

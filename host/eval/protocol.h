@@ -49,10 +49,20 @@ struct Counts {
   double f1() const;
 };
 
+// Why the predictions that took no ground truth took none, each in the first bucket that fits
+// (docs/evaluation.md, "False positives"): a box of its class above the threshold, taken by
+// another prediction; a box of its class that it overlaps, at or below the threshold; no box of
+// its class but one of another class that it overlaps; no box at all.
+struct FalsePositives {
+  int duplicate = 0, mislocated = 0, wrong_class = 0, on_nothing = 0;
+  int total() const { return duplicate + mislocated + wrong_class + on_nothing; }
+};
+
 struct Evaluation {
   double threshold = 0;
   std::array<Counts, kNumClasses> classes{};
   Counts average;                        // the counts of all classes summed
+  FalsePositives false_positives;        // of the evaluation classes' predictions
   std::vector<int> taken_by;             // per ground truth: the index of the prediction that took it, or -1
   int ignored_pred = 0, ignored_gt = 0;  // of classes outside the evaluation classes
 };

@@ -22,6 +22,12 @@ std::string format_table(const Evaluation& e, Protocol protocol) {
   out += header;
   for (int c = 0; c < kNumClasses; ++c) out += row(std::string(kClassNames[c]).c_str(), e.classes[c]);
   out += row("average", e.average);
+  const FalsePositives& f = e.false_positives;
+  char fp[192];
+  std::snprintf(fp, sizeof fp,
+                "predictions that took no box: %d (%d duplicates, %d mislocated, %d of another class, %d on nothing)\n",
+                f.total(), f.duplicate, f.mislocated, f.wrong_class, f.on_nothing);
+  out += fp;
   return out;
 }
 

@@ -30,6 +30,35 @@ void expect_all_zero(const Counts& c) {
   }
 }
 
+TEST(Protocol, FalsePositivesAreSortedByWhatTheyOverlap) {
+  // A chair at x = 0 and a table at x = 5, unit cubes. A chair 0.8 m off the chair overlaps it by
+  // 0.2 / 1.8 = 0.111 in IoU.
+  const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0)), truth(kTable, cube_at(5))};
+  const std::vector<Prediction> p = {
+      pred(kChair, cube_at(0)),    // takes the chair
+      pred(kChair, cube_at(0)),    // a second chair on it: duplicate
+      pred(kChair, cube_at(0.8)),  // mislocated at 0.25, a duplicate at 0.1
+      pred(kTable, cube_at(0.3)),  // a table on the chair: of another class
+      pred(kChair, cube_at(20)),   // on nothing
+      pred(kTable, cube_at(5)),    // takes the table
+  };
+  for (const Protocol protocol : {Protocol::Released, Protocol::BestIou}) {
+    const FalsePositives at25 = evaluate(p, gt, 0.25, protocol).false_positives;
+    EXPECT_EQ(at25.duplicate, 1);
+    EXPECT_EQ(at25.mislocated, 1);
+    EXPECT_EQ(at25.wrong_class, 1);
+    EXPECT_EQ(at25.on_nothing, 1);
+    EXPECT_EQ(at25.total(), 4);
+    const FalsePositives at10 = evaluate(p, gt, 0.1, protocol).false_positives;
+    EXPECT_EQ(at10.duplicate, 2);
+    EXPECT_EQ(at10.mislocated, 0);
+    EXPECT_EQ(at10.total(), 4);
+  }
+  // Every prediction that took nothing is in one bucket: predictions minus those that took a box.
+  const Evaluation e = evaluate(p, gt, 0.5, Protocol::Released);
+  EXPECT_EQ(e.false_positives.total(), e.average.n_pred - e.average.tp);
+}
+
 TEST(Protocol, DuplicatesArePenalised) {
   const std::vector<GroundTruth> gt = {truth(kChair, cube_at(0))};
   const std::vector<Prediction> p = {pred(kChair, cube_at(0)), pred(kChair, cube_at(0))};

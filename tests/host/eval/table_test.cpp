@@ -20,5 +20,16 @@ TEST(Table, PrecisionAbove100PercentKeepsItsColumns) {
   EXPECT_EQ(table.rfind("IoU > 0.25 (released protocol)\n", 0), 0u) << table;
 }
 
+TEST(Table, EndsWithTheFalsePositivesByKind) {
+  Evaluation e;
+  e.threshold = 0.5;
+  e.false_positives = {3, 2, 1, 4};
+  const std::string table = format_table(e, Protocol::Released);
+  const std::string last =
+      "predictions that took no box: 10 (3 duplicates, 2 mislocated, 1 of another class, 4 on nothing)\n";
+  ASSERT_GE(table.size(), last.size());
+  EXPECT_EQ(table.substr(table.size() - last.size()), last) << table;
+}
+
 }  // namespace
 }  // namespace odam::eval

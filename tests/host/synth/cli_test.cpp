@@ -103,9 +103,9 @@ TEST_F(SynthCli, ScanStyleIsTheSameRoomAsAScanRenderedAsMeshRendersOne) {
                             [&](const synth::Triangle& t) { return t.instance == instance; }))
         << "instance " << instance << " has no triangles in the scan";
   }
-  ASSERT_EQ(odam("synth --out " + (dir() / "rescan").string() + " --mesh " + ply.string() +
-                 " --frames 2 --resolution 96x72"),
-            0)
+  ASSERT_EQ(
+      odam("synth --out " + (dir() / "rescan").string() + " --mesh " + ply.string() + " --frames 2 --resolution 96x72"),
+      0)
       << err;
   EXPECT_TRUE(fs::exists(dir() / "rescan" / "mesh" / "gt" / "instances" / "1.png"));
 }
@@ -152,7 +152,8 @@ TEST_F(SynthCli, BadInputIsOneLineAndExitCodeTwo) {
       {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --occlusion heavy",
        "--occlusion is only for generated rooms"},
       {"synth" + to + " --style photo", "--style expects procedural or scan, got 'photo'"},
-      {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --style scan", "--style is only for generated rooms"},
+      {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --style scan",
+       "--style is only for generated rooms"},
       {"synth" + to + " --bogus 1", "unknown option --bogus"},
   };
   for (const auto& [args, message] : cases) {

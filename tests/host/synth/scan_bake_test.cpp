@@ -39,9 +39,7 @@ ScanStyle no_holes_no_jitter() {
 }
 
 // Distance from p (inside or on the box) to the box's surface.
-float depth_in_box(const Eigen::Vector3f& p) {
-  return std::min((p - kBoxLo).minCoeff(), (kBoxHi - p).minCoeff());
-}
+float depth_in_box(const Eigen::Vector3f& p) { return std::min((p - kBoxLo).minCoeff(), (kBoxHi - p).minCoeff()); }
 
 float floor_area(const io::PlyMesh& m) {
   double a = 0;
