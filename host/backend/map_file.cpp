@@ -25,6 +25,7 @@ nlohmann::ordered_json map_json(std::span<const MappedObject> objects, const nlo
                                 {"epsilon", {q.epsilon.x(), q.epsilon.y()}},
                                 {"box", {{"center", b.center}, {"size", b.size}, {"yaw", b.yaw}}},
                                 {"observations", o.frames},
+                                {"tracks", o.tracks},
                                 {"n_views", o.fit.usable_views},
                                 {"optimised", o.fit.optimised}};
     if (q.rotation.head<2>().norm() > 1e-12) j["rotation"] = three(q.rotation);  // only a full-rotation fit tilts

@@ -27,6 +27,7 @@ std::vector<MappedObject> two_objects() {
   chair.fit.usable_views = 42;
   chair.fit.optimised = true;
   chair.frames = {3, 4, 9};
+  chair.tracks = {2, 7};
   chair.score = 0.8;
   MappedObject lamp = chair;  // not an evaluation class
   lamp.id = 1;
@@ -55,6 +56,7 @@ TEST_F(BackendFiles, MapJsonReadsBackThroughTheEvaluation) {
   EXPECT_EQ(o["epsilon"], nlohmann::json::parse("[0.4, 0.6]"));
   EXPECT_DOUBLE_EQ(o["yaw"].get<double>(), 0.3);
   EXPECT_EQ(o["observations"], nlohmann::json::parse("[3, 4, 9]"));
+  EXPECT_EQ(o["tracks"], nlohmann::json::parse("[2, 7]"));
   EXPECT_EQ(o["n_views"], 42);
   EXPECT_EQ(j["objects"][1]["class"], "class_12");
   EXPECT_FALSE(j["objects"][1].contains("score"));
