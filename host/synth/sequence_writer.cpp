@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <exception>
@@ -28,8 +29,10 @@ std::string encode(const std::string& ext, const cv::Mat& image, const std::vect
 }
 
 void write_frame(const std::filesystem::path& dir, int i, const Scene& scene, const Eigen::Matrix4d& pose,
-                 const SequenceOptions& o) {
-  const Frame f = render_frame(scene, pose, o.camera, o.supersample, i);
+                 const Eigen::Matrix4d& previous, const SequenceOptions& o) {
+  const Frame f = o.photo ? render_photo(scene, pose, previous, o.camera, o.supersample, i, *o.photo)
+                          : render_frame(scene, pose, o.camera, o.supersample, i);
+  const int quality = o.photo ? o.photo->jpeg_quality : o.jpeg_quality;
   const int w = o.camera.width, h = o.camera.height;
   const std::string id = std::to_string(i);
   cv::Mat bgr(h, w, CV_8UC3);
@@ -42,7 +45,7 @@ void write_frame(const std::filesystem::path& dir, int i, const Scene& scene, co
   const auto colour = dir / "color" / (id + (o.png_colour ? ".png" : ".jpg"));
   io::write_file_atomically(colour, o.png_colour
                                         ? encode(".png", bgr, {cv::IMWRITE_PNG_COMPRESSION, 3}, colour)
-                                        : encode(".jpg", bgr, {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality}, colour));
+                                        : encode(".jpg", bgr, {cv::IMWRITE_JPEG_QUALITY, quality}, colour));
   if (o.instances) {
     const cv::Mat ids(h, w, CV_16UC1, const_cast<uint16_t*>(f.instance.data()));
     const auto path = dir / "gt" / "instances" / (id + ".png");
@@ -94,7 +97,7 @@ void write_sequence(const std::filesystem::path& dir, const Scene& scene, const 
   auto work = [&] {
     for (int i; !failed && (i = next++) < int(poses.size());) {
       try {
-        write_frame(tmp, i, scene, poses[size_t(i)], o);
+        write_frame(tmp, i, scene, poses[size_t(i)], poses[size_t(std::max(i - 1, 0))], o);
         if (o.on_frame) {
           std::lock_guard lock(progress_mutex);
           o.on_frame(++written, poses.size());

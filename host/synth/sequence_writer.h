@@ -7,11 +7,13 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "host/synth/camera.h"
+#include "host/synth/photo.h"
 #include "host/synth/scene.h"
 
 namespace odam::synth {
@@ -22,6 +24,8 @@ struct SequenceOptions {
   bool png_colour = false;  // else JPEG
   int jpeg_quality = 90;
   bool instances = true;  // write gt/instances/
+  // A real camera's faults (host/synth/photo.h); its JPEG quality replaces jpeg_quality.
+  std::optional<PhotoEffects> photo;
   // More files in the sequence folder, written with it (path relative to it, contents): a
   // scan-style room's mesh.ply.
   std::vector<std::pair<std::string, std::string>> extra_files;

@@ -29,7 +29,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 Style parse_style(std::string_view s) {
   if (s == "procedural") return Style::Procedural;
   if (s == "scan") return Style::Scan;
-  throw std::invalid_argument("--style expects procedural or scan, got '" + std::string(s) + "'");
+  if (s == "photo") return Style::Photo;
+  throw std::invalid_argument("--style expects procedural, scan or photo, got '" + std::string(s) + "'");
 }
 
 std::string room_scene_name(uint64_t seed, int index) {
@@ -42,7 +43,7 @@ SceneReport write_room_scene(const std::filesystem::path& out, int index, const 
   const auto t0 = std::chrono::steady_clock::now();
   const uint64_t seed = child_seed(o.seed, uint64_t(index));
   const RoomLayout room = generate_layout(seed, o.occlusion);
-  const Scene scene = build_room_scene(room);
+  Scene scene = build_room_scene(room);
   // The same poses in either style, so a room and its scan see the same views.
   const auto poses = scan_trajectory(room_scan_area(room, child_seed(seed, 1)), o.frames, child_seed(seed, 2));
   SceneReport r{room_scene_name(o.seed, index), o.frames, int(scene.objects.size()), 0};
@@ -55,6 +56,10 @@ SceneReport write_room_scene(const std::filesystem::path& out, int index, const 
     so.extra_files.emplace_back(
         "mesh.ply", io::ply_contents(ply, io::PlyEncoding::Binary, "odam synth --style scan: " + r.name, "instance"));
     write_sequence(out / r.name, scan, poses, gt, so);
+  } else if (o.style == Style::Photo) {
+    SequenceOptions so = o.sequence;
+    so.photo = random_photo_effects(child_seed(seed, 4), scene.sensor);
+    write_sequence(out / r.name, scene, poses, gt, so);
   } else {
     write_sequence(out / r.name, scene, poses, gt, o.sequence);
   }

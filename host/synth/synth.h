@@ -12,9 +12,10 @@
 
 namespace odam::synth {
 
-// How a generated room is rendered: lit and textured, or as a scan of it (host/synth/scan_bake.h)
-// drawn unlit as a user's --mesh is.
-enum class Style { Procedural, Scan };
+// How a generated room is rendered: lit and textured; as a scan of it (host/synth/scan_bake.h)
+// drawn unlit as a user's --mesh is; or lit and textured through a real camera's faults
+// (host/synth/photo.h).
+enum class Style { Procedural, Scan, Photo };
 Style parse_style(std::string_view s);  // throws std::invalid_argument listing the choices
 
 struct SynthOptions {

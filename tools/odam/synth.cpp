@@ -58,7 +58,7 @@ int cmd_synth(const std::vector<std::string>& argv) {
     std::printf(
         "usage: odam synth --out DIR [--scenes N] [--frames F] [--seed S] [--resolution 320x240|640x480|WxH]\n"
         "                  [--threads T] [--supersample K] [--color jpg|png] [--jpeg-quality Q]\n"
-        "                  [--occlusion normal|heavy] [--style procedural|scan]\n"
+        "                  [--occlusion normal|heavy] [--style procedural|scan|photo]\n"
         "       odam synth --out DIR --mesh PLY [--gt GT.json] [--frames F] [--seed S] ...\n"
         "Renders synthetic indoor scenes as sequences (docs/files.md) with exact ground truth: colour frames,\n"
         "poses, ScanNet's colour intrinsics scaled to the resolution, gt/objects.json (amodal boxes) and the\n"
@@ -75,7 +75,9 @@ int cmd_synth(const std::vector<std::string>& argv) {
         "                    each other and the walls, cartons in front of objects, crowded tables (docs/synth.md)\n"
         "  --style S         procedural (default): lit, textured surfaces; scan: the room as a scanner captures it\n"
         "                    (baked vertex colours, decimated, jittered, holes, no ceiling), written to\n"
-        "                    <scene>/mesh.ply and rendered unlit as --mesh renders a scan (docs/synth.md)\n"
+        "                    <scene>/mesh.ply and rendered unlit as --mesh renders a scan; photo: a real camera's\n"
+        "                    faults (motion blur, lens distortion, harsh exposure and noise, JPEG quality\n"
+        "                    40-90, drawn per scene) (docs/synth.md)\n"
         "  --mesh PLY        render this mesh (ascii or binary little-endian PLY; per-vertex red/green/blue and\n"
         "                    an optional integer `instance`, 0 = background) along a trajectory inside its bounds,\n"
         "                    into DIR/<the scene of --gt, else the PLY's name>\n"
@@ -98,6 +100,8 @@ int cmd_synth(const std::vector<std::string>& argv) {
   o.seed = parse_seed(a.get("seed", "0"));
   o.occlusion = synth::parse_occlusion(a.get("occlusion", "normal"));
   o.style = synth::parse_style(a.get("style", "procedural"));
+  if (o.style == synth::Style::Photo && a.has("jpeg-quality"))
+    throw std::invalid_argument("--jpeg-quality is drawn per scene with --style photo");
   const auto [w, h] = parse_resolution(a.get("resolution", "320x240"));
   o.sequence.camera = synth::scannet_camera(w, h);
   o.sequence.threads = a.get_int_in("threads", int(std::max(1u, std::thread::hardware_concurrency())), 1, 256);

@@ -110,6 +110,18 @@ TEST_F(SynthCli, ScanStyleIsTheSameRoomAsAScanRenderedAsMeshRendersOne) {
   EXPECT_TRUE(fs::exists(dir() / "rescan" / "mesh" / "gt" / "instances" / "1.png"));
 }
 
+TEST_F(SynthCli, PhotoStyleIsTheSameRoomThroughAnotherCamera) {
+  const std::string common = " --frames 3 --resolution 96x72 --seed 3 --threads 1";
+  ASSERT_EQ(odam("synth --out " + (dir() / "lit").string() + common), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "photo").string() + common + " --style photo"), 0) << err;
+  ASSERT_EQ(odam("synth --out " + (dir() / "again").string() + common + " --style photo --threads 3"), 0) << err;
+  const auto lit = tree(dir() / "lit"), photo = tree(dir() / "photo");
+  EXPECT_TRUE(photo == tree(dir() / "again")) << "the same bytes for the same seed, whatever the threads";
+  for (const char* f : {"gt/objects.json", "pose/2.txt", "intrinsic/intrinsic_color.txt"})
+    EXPECT_EQ(lit.at(std::string("synth3_0000/") + f), photo.at(std::string("synth3_0000/") + f)) << f;
+  EXPECT_NE(lit.at("synth3_0000/color/2.jpg"), photo.at("synth3_0000/color/2.jpg"));
+}
+
 TEST_F(SynthCli, RendersAMeshAndCopiesItsGroundTruth) {
   const auto ascii = write("scan.ply", synth::test::tiny_ply(false)),
              binary = write("scan_b.ply", synth::test::tiny_ply(true));
@@ -151,7 +163,8 @@ TEST_F(SynthCli, BadInputIsOneLineAndExitCodeTwo) {
       {"synth" + to + " --occlusion some", "--occlusion: 'some', expected normal or heavy"},
       {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --occlusion heavy",
        "--occlusion is only for generated rooms"},
-      {"synth" + to + " --style photo", "--style expects procedural or scan, got 'photo'"},
+      {"synth" + to + " --style oil", "--style expects procedural, scan or photo, got 'oil'"},
+      {"synth" + to + " --style photo --jpeg-quality 50", "--jpeg-quality is drawn per scene with --style photo"},
       {"synth" + to + " --mesh " + (dir() / "bad.ply").string() + " --style scan",
        "--style is only for generated rooms"},
       {"synth" + to + " --bogus 1", "unknown option --bogus"},
