@@ -43,9 +43,8 @@ void write_frame(const std::filesystem::path& dir, int i, const Scene& scene, co
     d[2] = f.rgb[size_t(3 * p)];
   }
   const auto colour = dir / "color" / (id + (o.png_colour ? ".png" : ".jpg"));
-  io::write_file_atomically(colour, o.png_colour
-                                        ? encode(".png", bgr, {cv::IMWRITE_PNG_COMPRESSION, 3}, colour)
-                                        : encode(".jpg", bgr, {cv::IMWRITE_JPEG_QUALITY, quality}, colour));
+  io::write_file_atomically(colour, o.png_colour ? encode(".png", bgr, {cv::IMWRITE_PNG_COMPRESSION, 3}, colour)
+                                                 : encode(".jpg", bgr, {cv::IMWRITE_JPEG_QUALITY, quality}, colour));
   if (o.instances) {
     const cv::Mat ids(h, w, CV_16UC1, const_cast<uint16_t*>(f.instance.data()));
     const auto path = dir / "gt" / "instances" / (id + ".png");
