@@ -1,10 +1,13 @@
-"""The bundled detector, converted to the released camera azimuth, gives the world boxes it gave before.
+"""convert_yaw_convention.py keeps a detector's world boxes: checked on the bundled detector.
+
+(Run 8 was converted to the released camera azimuth; run 9, bundled now, was trained on from the converted weights in
+that convention, so here it stands in as any forward-azimuth checkpoint.)
 
   /usr/bin/python3 check_yaw_conversion.py ODAM SCRATCH_DIR
 
 Before, odam turned a detection's camera-frame yaw into the world with the heading of the camera's right axis,
 yaw_wo = yaw_co + atan2(R[1,0], R[0,0]); now, as released, with the forward axis, yaw_wo = yaw_co + atan2(R[1,2],
-R[0,2]). The bundled checkpoint was converted by tools/python/convert_yaw_convention.py. This check rebuilds the
+R[0,2]). Run 8 was converted by tools/python/convert_yaw_convention.py. This check rebuilds the bundled
 checkpoint as it was (the angle head's rows turned back by 15 bins, written out here), converts it again, and runs the
 converted one through `odam detect` on frames of the bundled sample. For every detection the world yaw under the new
 convention must equal the world yaw that the old checkpoint's bins gave under the old one (the old bin angle, the
