@@ -7,6 +7,7 @@
 
 #include "host/core/error.h"
 #include "host/synth/random.h"
+#include "host/synth/shading.h"
 
 namespace odam::synth {
 namespace {
@@ -74,9 +75,7 @@ class Clusters {
 
   // Linear light to sRGB in [0, 1], rounded to 8 bits as a PLY's uchar colours are.
   static float to_srgb8(double linear) {
-    const double x = std::clamp(linear, 0.0, 1.0);
-    const double s = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
-    return float(std::round(s * 255) / 255);
+    return float(std::round(srgb_from_linear(std::clamp(linear, 0.0, 1.0)) * 255) / 255);
   }
 
   float cell_;

@@ -29,14 +29,14 @@ float crease_factor(const Eigen::Vector3f& p) { return 1.f - 0.25f * std::exp(-s
 std::array<uint8_t, 4096> srgb_table() {
   std::array<uint8_t, 4096> t{};
   for (int i = 0; i < 4096; ++i) {
-    const double x = i / 4095.0;
-    const double s = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
-    t[size_t(i)] = uint8_t(std::lround(std::clamp(s, 0.0, 1.0) * 255));
+    t[size_t(i)] = uint8_t(std::lround(std::clamp(srgb_from_linear(i / 4095.0), 0.0, 1.0) * 255));
   }
   return t;
 }
 
 }  // namespace
+
+double srgb_from_linear(double x) { return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055; }
 
 Eigen::Vector3f shade_point(const Mesh& mesh, const Lighting& lighting, const Eigen::Vector3f& eye, int32_t tri,
                             float w1, float w2) {

@@ -44,6 +44,9 @@ struct Sensor {
 std::vector<uint8_t> shade_srgb(const GBuffer& g, int factor, const Mesh& mesh, const Lighting& lighting,
                                 const Sensor& sensor, int frame, const Eigen::Vector3f& eye);
 
+// The sRGB encoding of a linear intensity in [0, 1] (IEC 61966-2-1), unquantised.
+double srgb_from_linear(double linear);
+
 // The linear colour of the surface at barycentric (w1, w2) of triangle `tri` as seen from `eye`
 // (surfaces are two-sided: the side facing the eye is lit). shade_srgb's colour before the sensor.
 Eigen::Vector3f shade_point(const Mesh& mesh, const Lighting& lighting, const Eigen::Vector3f& eye, int32_t tri,

@@ -24,7 +24,6 @@ namespace odam {
 namespace {
 
 namespace fs = std::filesystem;
-using SynthCli = test::CliTest;
 
 // Every file under `root`, by relative path, with its bytes.
 std::map<std::string, std::string> tree(const fs::path& root) {
@@ -37,6 +36,28 @@ std::map<std::string, std::string> tree(const fs::path& root) {
     }
   return files;
 }
+
+class SynthCli : public test::CliTest {
+ protected:
+  // Room 0 of seed 3 in the procedural style (in lit/) and in `style` (in <style>/), `frames` frames:
+  // the same bytes with 1 and 3 threads, and the same room along the same poses, drawn otherwise.
+  // The style's files, by path below its scene folder.
+  std::map<std::string, std::string> expect_twin_of_the_procedural_room(const std::string& style, int frames) {
+    const std::string common = " --frames " + std::to_string(frames) + " --resolution 96x72 --seed 3 --threads 1";
+    const fs::path lit_dir = dir() / "lit", styled_dir = dir() / style, again_dir = dir() / (style + "_again");
+    EXPECT_EQ(odam("synth --out " + lit_dir.string() + common), 0) << err;
+    EXPECT_EQ(odam("synth --out " + styled_dir.string() + common + " --style " + style), 0) << err;
+    EXPECT_EQ(odam("synth --out " + again_dir.string() + common + " --style " + style + " --threads 3"), 0) << err;
+    const auto lit = tree(lit_dir / "synth3_0000"), styled = tree(styled_dir / "synth3_0000");
+    EXPECT_TRUE(styled == tree(again_dir / "synth3_0000")) << style << ": the same bytes for the same seed";
+    const std::string last = std::to_string(frames - 1);
+    const std::string same[] = {"gt/objects.json", "pose/0.txt", "pose/" + last + ".txt",
+                                "intrinsic/intrinsic_color.txt"};
+    for (const std::string& f : same) EXPECT_EQ(lit.at(f), styled.at(f)) << style << ": " << f;
+    EXPECT_NE(lit.at("color/" + last + ".jpg"), styled.at("color/" + last + ".jpg")) << style;
+    return styled;
+  }
+};
 
 TEST_F(SynthCli, WritesTheSequenceLayoutAndTheSameBytesForTheSameSeed) {
   const std::string common = " --scenes 2 --frames 4 --resolution 96x72 --seed 3";
@@ -81,22 +102,13 @@ TEST_F(SynthCli, HeavyOcclusionIsAnotherRoomOfTheSameSeed) {
 }
 
 TEST_F(SynthCli, ScanStyleIsTheSameRoomAsAScanRenderedAsMeshRendersOne) {
-  const std::string common = " --frames 2 --resolution 96x72 --seed 3 --threads 1";
-  ASSERT_EQ(odam("synth --out " + (dir() / "lit").string() + common), 0) << err;
-  ASSERT_EQ(odam("synth --out " + (dir() / "scan").string() + common + " --style scan"), 0) << err;
-  ASSERT_EQ(odam("synth --out " + (dir() / "again").string() + common + " --style scan --threads 2"), 0) << err;
-  const auto lit = tree(dir() / "lit"), scan = tree(dir() / "scan");
-  EXPECT_TRUE(scan == tree(dir() / "again")) << "the same bytes for the same seed";
-  // The same room along the same poses, drawn otherwise.
-  for (const char* f : {"gt/objects.json", "pose/0.txt", "pose/1.txt", "intrinsic/intrinsic_color.txt"})
-    EXPECT_EQ(lit.at(std::string("synth3_0000/") + f), scan.at(std::string("synth3_0000/") + f)) << f;
-  EXPECT_NE(lit.at("synth3_0000/color/0.jpg"), scan.at("synth3_0000/color/0.jpg"));
+  const auto scan = expect_twin_of_the_procedural_room("scan", 2);
   // The scan is a PLY a user could have brought: --mesh reads it, with colours and instances.
   const fs::path ply = dir() / "scan" / "synth3_0000" / "mesh.ply";
   const synth::ScanMesh mesh = synth::read_scan(ply);
   EXPECT_TRUE(mesh.has_colour);
   EXPECT_TRUE(mesh.has_instance);
-  const auto objects = nlohmann::json::parse(scan.at("synth3_0000/gt/objects.json"))["objects"];
+  const auto objects = nlohmann::json::parse(scan.at("gt/objects.json"))["objects"];
   for (const auto& o : objects) {
     const int instance = o["instance"];
     EXPECT_TRUE(std::any_of(mesh.mesh.triangles.begin(), mesh.mesh.triangles.end(),
@@ -111,15 +123,8 @@ TEST_F(SynthCli, ScanStyleIsTheSameRoomAsAScanRenderedAsMeshRendersOne) {
 }
 
 TEST_F(SynthCli, PhotoStyleIsTheSameRoomThroughAnotherCamera) {
-  const std::string common = " --frames 3 --resolution 96x72 --seed 3 --threads 1";
-  ASSERT_EQ(odam("synth --out " + (dir() / "lit").string() + common), 0) << err;
-  ASSERT_EQ(odam("synth --out " + (dir() / "photo").string() + common + " --style photo"), 0) << err;
-  ASSERT_EQ(odam("synth --out " + (dir() / "again").string() + common + " --style photo --threads 3"), 0) << err;
-  const auto lit = tree(dir() / "lit"), photo = tree(dir() / "photo");
-  EXPECT_TRUE(photo == tree(dir() / "again")) << "the same bytes for the same seed, whatever the threads";
-  for (const char* f : {"gt/objects.json", "pose/2.txt", "intrinsic/intrinsic_color.txt"})
-    EXPECT_EQ(lit.at(std::string("synth3_0000/") + f), photo.at(std::string("synth3_0000/") + f)) << f;
-  EXPECT_NE(lit.at("synth3_0000/color/2.jpg"), photo.at("synth3_0000/color/2.jpg"));
+  // With blur, frame 2 also depends on frame 1's pose.
+  expect_twin_of_the_procedural_room("photo", 3);
 }
 
 TEST_F(SynthCli, RendersAMeshAndCopiesItsGroundTruth) {
