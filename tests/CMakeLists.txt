@@ -69,6 +69,10 @@ if(ODAM_SYSTEM_PYTHON)
   add_test(NAME python.training_labels_match_odam
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_labels.py $<TARGET_FILE:odam>
                    ${CMAKE_CURRENT_BINARY_DIR}/training_labels_scratch)
+  # The associator's training problems: the C++ track estimate and instance labels, mirrored, against
+  # answers worked out by hand (tools/python/train/check_associator_data.py).
+  add_test(NAME python.associator_training_data
+           COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_associator_data.py)
   # The training labels' yaw conventions against the released formulas in vector form.
   add_test(NAME python.label_conventions
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_label_conventions.py)

@@ -1,8 +1,9 @@
 """Training problems for the associator, from sequences with ground-truth instance ids.
 
-Each sequence's frames are labelled (labels.frame_labels); a simulated detector turns every frame's visible objects
-into noisy detections (box pixels, depth, size, yaw in 6-degree bins modulo pi, class flips, drops, spurious
-ones). Tracks are built by ground-truth id from the earlier frames' detections in the world frame; at a frame the
+The detections come from one of two sources. A simulated detector turns every labelled frame's visible objects
+(labels.frame_labels) into noisy detections (box pixels, depth, size, yaw in 6-degree bins modulo pi, class flips,
+drops, spurious ones). Or the bundled detector's own detections, as `odam run` wrote them, each given its
+ground-truth instance from `odam oracle --amodal` (detected_scene): its real errors, misses and duplicates. Tracks are built by ground-truth id from the earlier frames' detections in the world frame; at a frame the
 tracks are re-expressed in the current camera (a mirror of host/mapping/tracks.cpp: the last 100 observations,
 t_co and yaw_co in the current camera, every row's box replaced by the projected epsilon = 0.9 super-quadric of the
 track's estimate) and the ground truth is which track each detection belongs to, or none.
@@ -39,11 +40,18 @@ def signed_pow(x, e):
 
 
 def estimate(obs):
-    """Mean t_wo, mean dims, circular mean of yaw with period pi (host/mapping/tracks.cpp estimate)."""
+    """Mean t_wo, mean dims, circular mean of yaw with period pi, after each observation is put in the quarter-turn
+    form nearest the track's axis (the circular mean of 4 yaw; a quarter turn swaps the horizontal sizes), as
+    host/mapping/tracks.cpp estimate does."""
+    yaws = np.array([o["yaw_wo"] for o in obs], dtype=np.float64)
+    dims = np.array([o["dims"] for o in obs], dtype=np.float64)
+    axis = math.atan2(np.sin(4 * yaws).sum(), np.cos(4 * yaws).sum()) / 4
+    off = np.remainder(yaws - axis + math.pi / 2, math.pi) - math.pi / 2  # std::remainder's range (ties aside)
+    turn = np.abs(off) > math.pi / 4
+    dims[turn] = dims[turn][:, [1, 0, 2]]
+    yaws = np.where(turn, yaws - np.copysign(math.pi / 2, off), yaws)
     t = np.mean([o["t_wo"] for o in obs], axis=0)
-    dims = np.mean([o["dims"] for o in obs], axis=0)
-    yaws = np.array([o["yaw_wo"] for o in obs])
-    return t, dims, math.atan2(np.sin(2 * yaws).sum(), np.cos(2 * yaws).sum()) / 2
+    return t, dims.mean(axis=0), math.atan2(np.sin(2 * yaws).sum(), np.cos(2 * yaws).sum()) / 2
 
 
 def project_estimate(t_wo, dims, yaw_wo, t_wc, k):
@@ -117,16 +125,65 @@ def simulate_detections(objs, k, width, height, rng):
     return out
 
 
+def iou_2d(a, b):
+    w = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
+    h = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
+    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - w * h
+    return w * h / union if union > 0 else 0.0
+
+
+def label_instances(dets, truth, min_iou=0.5):
+    """Each detection's ground-truth instance, or -1, as host/pipeline/instance_labels.cpp gives them: by
+    descending score, the oracle box not yet taken with the most 2D IoU, when that is at least min_iou."""
+    out = [-1] * len(dets)
+    taken = [False] * len(truth)
+    for d in sorted(range(len(dets)), key=lambda i: -dets[i]["score"]):
+        best, pick = min_iou, -1
+        for t, o in enumerate(truth):
+            if taken[t] or o.get("instance", 0) <= 0:  # the oracle's instance 0: none
+                continue
+            iou = iou_2d(dets[d]["box"], o["box"])
+            if iou >= best:
+                best, pick = iou, t
+        if pick >= 0:
+            taken[pick] = True
+            out[d] = int(truth[pick]["instance"])
+    return out
+
+
+def detected_scene(run_dir, seq):
+    """A sequence as the bundled detector saw it: RUN_DIR/detections.json (odam run) with each detection's instance
+    from RUN_DIR/oracle.json (odam oracle --amodal), the poses and intrinsics from SEQ. Frames as scene_labels gives
+    them, but their objects are the detections themselves ("detected": sequence_problems uses them as they are)."""
+    import json
+    with open(os.path.join(run_dir, "detections.json")) as f:
+        detected = json.load(f)
+    with open(os.path.join(run_dir, "oracle.json")) as f:
+        truth = {fr["frame"]: fr["detections"] for fr in json.load(f)["frames"]}
+    k = L.read_matrix(os.path.join(seq, "intrinsic", "intrinsic_color.txt"))
+    frames = []
+    for fr in detected["frames"]:
+        f = int(fr["frame"])
+        t_wc = L.read_matrix(os.path.join(seq, "pose", f"{f}.txt"))
+        instances = label_instances(fr["detections"], truth.get(f, []))
+        dets = [{"instance": i, "class_id": int(d["class_id"]), "box_px": d["box"], "t_co": np.asarray(d["center"]),
+                 "dims": np.asarray(d["size"]), "yaw": float(d["yaw"]), "score": float(d["score"])}
+                for d, i in zip(fr["detections"], instances)]
+        frames.append((f, t_wc, dets))
+    return {"k": k[:3, :3], "width": detected["width"], "height": detected["height"], "frames": frames,
+            "detected": True}
+
+
 def sequence_problems(scene, rng):
-    """Every frame (after the first with detections) of one simulated pass over the scene: (tracks [m, W, 79],
-    detections [n, 79], target [n] = matching track index or -1)."""
+    """Every frame (after the first with detections) of one pass over the scene, simulated or, for a detected_scene,
+    the detector's: (tracks [m, W, 79], detections [n, 79], target [n] = matching track index or -1)."""
     k, width, height = scene["k"], scene["width"], scene["height"]
     frame_offset, stride = int(rng.integers(0, 2000)), int(rng.integers(1, 11))  # frame ids as real sequences have
     tracks = {}  # key: instance, or ("spurious", n) for a spurious detection's own track
     problems = []
     for f, t_wc, objs in scene["frames"]:
         frame = frame_offset + stride * f
-        dets = simulate_detections(objs, k, width, height, rng)
+        dets = objs if scene.get("detected") else simulate_detections(objs, k, width, height, rng)
         if tracks and dets:
             keys = list(tracks)
             rows = [reexpress(tracks[key], t_wc, k, width, height) for key in keys]

@@ -1,6 +1,6 @@
 """Calibrates a trained associator for the released decision rule, without changing its architecture.
 
-  python3 calibrate_associator.py IN.pth SEQ_LIST.txt OUT.pth [--problems 400] [--seed 0]
+  python3 calibrate_associator.py IN.pth SEQ_LIST.txt OUT.pth [--problems 400] [--seed 0] [--detected]
 
 The released rule attaches a detection only when its assignment probability is at least 0.8, and starts a track only
 when its dustbin probability is (odam_associator.decide_released); anything else is dropped. An associator trained
@@ -8,7 +8,8 @@ with the NLL for a short time ranks well but is not that confident, so most of i
 numbers set the confidence: a temperature T on the scores before Sinkhorn (folded into final_proj, which both sides
 go through: scaling its weight and bias by sqrt(T) scales every score by T) and the dustbin score bin_score. This
 grid-searches both for the best released-rule accuracy on problems from SEQ_LIST (training sequences, never the
-evaluation scenes) and writes OUT.pth with the two folded in. The networks' outputs change only through them.
+evaluation scenes; with --detected, SEQ_LIST is a list of the bundled detector's passes as train_associator.py's
+--detected takes) and writes OUT.pth with the two folded in. The networks' outputs change only through them.
 """
 import argparse
 import os
@@ -46,6 +47,7 @@ def main():
     p.add_argument("out")
     p.add_argument("--problems", type=int, default=400)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--detected", action="store_true")
     a = p.parse_args()
     torch.set_num_threads(1)
     ck = torch.load(a.checkpoint, map_location="cpu")
@@ -53,11 +55,12 @@ def main():
     model.load_state_dict(ck["model"])
     model.eval()
     with open(a.seq_list) as f:
-        seqs = [line.strip() for line in f if line.strip()]
+        seqs = [line.split() for line in f if line.strip()]
     rng = np.random.default_rng(a.seed)
     problems = []
     for i in rng.permutation(len(seqs)):
-        for tracks, dets, target in D.sequence_problems(D.scene_labels(seqs[i]), rng):
+        scene = D.detected_scene(*seqs[i]) if a.detected else D.scene_labels(seqs[i][0])
+        for tracks, dets, target in D.sequence_problems(scene, rng):
             with torch.no_grad():
                 problems.append((model.scores(tracks, dets), target))
         if len(problems) >= a.problems:

@@ -2,8 +2,13 @@
 the ground-truth assignment, dustbin row and column included, on problems from associator_data.
 
   python3 train_associator.py --train SEQ_LIST.txt --val SEQ_LIST.txt --out RUN_DIR [--minutes 30] [--seed 0]
+      [--detected PASS_LIST.txt --detected-val PASS_LIST.txt [--detected-share 0.5]] [--init CKPT [--uncalibrate T,B]]
 
-SEQ_LIST.txt: one sequence directory per line. The sequences' labels are cached in RUN_DIR/*_labels.pt. Seeded
+SEQ_LIST.txt: one sequence directory per line, for the simulated detector. PASS_LIST.txt: "RUN_DIR SEQ_DIR" per line,
+the bundled detector's passes (RUN_DIR/detections.json from odam run, RUN_DIR/oracle.json from odam oracle --amodal;
+associator_data.detected_scene); --detected-share of the problems come from them. Both are cached in RUN_DIR/*.pt.
+--init starts from a checkpoint; --uncalibrate T,B first undoes calibrate_associator.py's temperature T (final_proj
+divided by sqrt(T)) and sets the dustbin score to B, the value before calibration. Seeded
 and resumable (RUN_DIR/last.pt, every --ckpt-every steps); the model is exported to RUN_DIR/associator.pth at every
 evaluation. The held-out metrics are the matching accuracy, the share of detections whose decision (odam_associator.
 decide: Hungarian, p > 0.1) is the right track, or no track for a new object, and the same under the released rule
@@ -41,11 +46,12 @@ def nll(log_assignment, target):
     return -torch.cat(terms).mean()
 
 
-def labels_cache(list_file, out):
+def labels_cache(list_file, out, detected=False):
     if os.path.exists(out):
-        return torch.load(out)
+        return torch.load(out, weights_only=False)
     with open(list_file) as f:
-        scenes = [D.scene_labels(line.strip()) for line in f if line.strip()]
+        lines = [line.split() for line in f if line.strip()]
+    scenes = [D.detected_scene(*line) if detected else D.scene_labels(line[0]) for line in lines]
     torch.save(scenes, out + ".tmp")
     os.replace(out + ".tmp", out)
     return scenes
@@ -81,7 +87,14 @@ def main():
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--eval-every", type=int, default=200)
     p.add_argument("--ckpt-every", type=int, default=50)
+    p.add_argument("--detected")
+    p.add_argument("--detected-val")
+    p.add_argument("--detected-share", type=float, default=0.5)
+    p.add_argument("--init")
+    p.add_argument("--uncalibrate")
     a = p.parse_args()
+    if bool(a.detected) != bool(a.detected_val):
+        p.error("--detected and --detected-val go together")
     torch.set_num_threads(1)
     os.makedirs(a.out, exist_ok=True)
     torch.manual_seed(a.seed)
@@ -90,8 +103,21 @@ def main():
     train = labels_cache(a.train, os.path.join(a.out, "train_labels.pt"))
     val = labels_cache(a.val, os.path.join(a.out, "val_labels.pt"))
     val_rng = np.random.default_rng(12345)  # the same held-out problems every time
-    val_problems = [pr for scene in val for pr in D.sequence_problems(scene, val_rng)]
+    val_sets = {"simulated": [pr for scene in val for pr in D.sequence_problems(scene, val_rng)]}
+    detected = []
+    if a.detected:
+        detected = labels_cache(a.detected, os.path.join(a.out, "detected_train.pt"), detected=True)
+        dval = labels_cache(a.detected_val, os.path.join(a.out, "detected_val.pt"), detected=True)
+        val_sets["detected"] = [pr for scene in dval for pr in D.sequence_problems(scene, val_rng)]
     model = A.Associator(CONFIG)
+    if a.init:
+        sd = torch.load(a.init, weights_only=False)["model"]
+        if a.uncalibrate:
+            t, b = (float(v) for v in a.uncalibrate.split(","))
+            sd["final_proj.weight"] = sd["final_proj.weight"] / t ** 0.5
+            sd["final_proj.bias"] = sd["final_proj.bias"] / t ** 0.5
+            sd["bin_score"] = torch.tensor(b, dtype=sd["bin_score"].dtype)
+        model.load_state_dict(sd)
     opt = torch.optim.Adam(model.parameters(), lr=a.lr)
     step, elapsed = 0, 0.0
     last = os.path.join(a.out, "last.pt")
@@ -106,13 +132,15 @@ def main():
         for g in opt.param_groups:  # --lr wins over the saved one, to continue at another rate
             g["lr"] = a.lr
         print(f"resumed at step {step}, {elapsed / 60:.1f} min", flush=True)
-    print(f"{len(train)} training sequences, {len(val_problems)} held-out problems, "
+    print(f"{len(train)} simulated and {len(detected)} detected training sequences, held-out problems "
+          f"{ {k: len(v) for k, v in val_sets.items()} }, "
           f"{sum(p.numel() for p in model.parameters())} parameters", flush=True)
     t0, avg = time.time() - elapsed, None
     pool = []
     while time.time() - t0 < a.minutes * 60:
         while len(pool) < PROBLEMS_PER_STEP:
-            pool += D.sequence_problems(train[int(rng.integers(len(train)))], rng)
+            source = detected if detected and rng.random() < a.detected_share else train
+            pool += D.sequence_problems(source[int(rng.integers(len(source)))], rng)
             random.shuffle(pool)
         batch, pool = pool[:PROBLEMS_PER_STEP], pool[PROBLEMS_PER_STEP:]
         loss = sum(nll(model(t, d), g) for t, d, g in batch) / len(batch)
@@ -129,14 +157,17 @@ def main():
             torch.save(state, last + ".tmp")
             os.replace(last + ".tmp", last)
         if step % a.eval_every == 0:
-            acc, released, n = evaluate(model, val_problems)
-            print(f"eval step {step}: matching accuracy {acc:.4f}, released rule {released:.4f} over {n} detections",
-                  flush=True)
+            report(model, val_sets, f"eval step {step}:")
             export(model, os.path.join(a.out, "associator.pth"), step)
     export(model, os.path.join(a.out, "associator.pth"), step)
-    acc, released, n = evaluate(model, val_problems)
-    print(f"final step {step}: nll {avg:.4f} matching accuracy {acc:.4f}, released rule {released:.4f} over {n} "
-          "detections", flush=True)
+    report(model, val_sets, f"final step {step}: nll {avg:.4f}")
+
+
+def report(model, val_sets, head):
+    for name, problems in val_sets.items():
+        acc, released, n = evaluate(model, problems)
+        print(f"{head} {name}: matching accuracy {acc:.4f}, released rule {released:.4f} over {n} detections",
+              flush=True)
 
 
 if __name__ == "__main__":
