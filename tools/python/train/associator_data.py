@@ -125,13 +125,6 @@ def simulate_detections(objs, k, width, height, rng):
     return out
 
 
-def iou_2d(a, b):
-    w = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
-    h = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
-    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - w * h
-    return w * h / union if union > 0 else 0.0
-
-
 def label_instances(dets, truth, min_iou=0.5):
     """Each detection's ground-truth instance, or -1, as host/pipeline/instance_labels.cpp gives them: by
     descending score, the oracle box not yet taken with the most 2D IoU, when that is at least min_iou."""
@@ -142,7 +135,7 @@ def label_instances(dets, truth, min_iou=0.5):
         for t, o in enumerate(truth):
             if taken[t] or o.get("instance", 0) <= 0:  # the oracle's instance 0: none
                 continue
-            iou = iou_2d(dets[d]["box"], o["box"])
+            iou = L.iou_2d(dets[d]["box"], o["box"])
             if iou >= best:
                 best, pick = iou, t
         if pick >= 0:

@@ -13,16 +13,9 @@ import torch
 
 import detector_losses
 import detector_train_model as M
-from labels import ANGLE_BINS
+from labels import ANGLE_BINS, iou_2d
 
 SCORE_THRESHOLD = 0.6  # the released one; a checkpoint's odam_meta may give another
-
-
-def iou_2d(a, b):
-    w = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
-    h = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
-    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - w * h
-    return w * h / union if union > 0 else 0.0
 
 
 def iou_3d_axis_aligned(ca, sa, cb, sb):

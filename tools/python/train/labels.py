@@ -73,6 +73,14 @@ def amodal_box(o, t_wc, k, w, h):
     return (x1, x2, y1, y2) if x2 > x1 and y2 > y1 else None
 
 
+def iou_2d(a, b):
+    """2D IoU of two (x1, y1, x2, y2) boxes."""
+    w = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
+    h = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
+    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - w * h
+    return w * h / union if union > 0 else 0.0
+
+
 def read_matrix(path):
     m = np.loadtxt(path, dtype=np.float64)
     if m.shape != (4, 4) or not np.all(np.isfinite(m)):

@@ -90,12 +90,14 @@ def main():
     p.add_argument("--detected")
     p.add_argument("--detected-val")
     p.add_argument("--detected-share", type=float, default=0.5)
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--val-max", type=int, default=0, help="evaluate on every k-th held-out problem, at most this many")
     p.add_argument("--init")
     p.add_argument("--uncalibrate")
     a = p.parse_args()
     if bool(a.detected) != bool(a.detected_val):
         p.error("--detected and --detected-val go together")
-    torch.set_num_threads(1)
+    torch.set_num_threads(a.threads)
     os.makedirs(a.out, exist_ok=True)
     torch.manual_seed(a.seed)
     random.seed(a.seed)
@@ -109,6 +111,8 @@ def main():
         detected = labels_cache(a.detected, os.path.join(a.out, "detected_train.pt"), detected=True)
         dval = labels_cache(a.detected_val, os.path.join(a.out, "detected_val.pt"), detected=True)
         val_sets["detected"] = [pr for scene in dval for pr in D.sequence_problems(scene, val_rng)]
+    if a.val_max:
+        val_sets = {k: v[::-(-len(v) // a.val_max)] for k, v in val_sets.items()}
     model = A.Associator(CONFIG)
     if a.init:
         sd = torch.load(a.init, weights_only=False)["model"]
