@@ -13,7 +13,8 @@ The reference below reads only the state dict (released key names) and works in 
 Checked: the collated tensor (30 columns, padding all -1, the 31st detection cut), the output's shape with its
 dustbins, the mirror against the reference (random released-size weights and the bundled assets/associator.pth, for
 1, 7, 30 and 31 detections), that its columns are distributions, that the padding is attended (without it the same
-reference gives another log-assignment) and that the 31st detection is not seen.
+reference gives another log-assignment) and that the 31st detection is not seen; and the mirror's packed windows
+(Associator.packed, the training's) against the same reference.
 
 Usage: check_odam_associator.py   (Debian's python3-torch) exits 1 on the first failed check.
 """
@@ -134,6 +135,12 @@ def check_model(name, model, problems):
         want = reference(sd, config, tracks, dets)
         err = (z - want).abs().max().item()
         check(err < 1e-9, f"{name} {m}x{n}: the mirror (in float64) is {err:.1e} from the released formulas")
+        model.packed = True
+        with torch.no_grad():
+            z_packed = model(oa.window_tracks(tracks).double(), torch.tensor(dets, dtype=torch.float64))
+        model.packed = False
+        err = (z_packed - want).abs().max().item()
+        check(err < 1e-9, f"{name} {m}x{n}: its packed windows (training's) are {err:.1e} from the released formulas")
         cols = want.exp()[:, :kept].sum(dim=0)
         check(bool(((cols - 1).abs() < 1e-6).all()), f"{name} {m}x{n}: each detection's column sums to 1")
         unpadded = reference(sd, config, tracks, dets, pad=False)

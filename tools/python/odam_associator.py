@@ -92,9 +92,12 @@ def frame_encoding(frame_ids, dim):
     return pe.transpose(-1, -2)
 
 
-def attention(query, key, value):
+def attention(query, key, value, key_bias=None):
+    """key_bias [b, M]: added to every query's logit of that key (log multiplicities, packed_track_descriptors)."""
     dim = query.shape[1]
     scores = torch.einsum("bdhn,bdhm->bhnm", query, key) / dim ** .5
+    if key_bias is not None:
+        scores = scores + key_bias[:, None, None, :]
     prob = torch.nn.functional.softmax(scores, dim=-1)
     return torch.einsum("bhnm,bdhm->bdhn", prob, value)
 
@@ -108,12 +111,12 @@ class MultiHeadedAttention(nn.Module):
         self.merge = nn.Conv1d(d_model, d_model, kernel_size=1)
         self.proj = nn.ModuleList([copy.deepcopy(self.merge) for _ in range(3)])
 
-    def forward(self, query, key, value):
+    def forward(self, query, key, value, key_bias=None):
         b = query.size(0)
         # view(dim, heads): channel c belongs to head c % heads.
         query, key, value = [l(x).view(b, self.dim, self.num_heads, -1)
                              for l, x in zip(self.proj, (query, key, value))]
-        x = attention(query, key, value)
+        x = attention(query, key, value, key_bias)
         return self.merge(x.contiguous().view(b, self.dim * self.num_heads, -1))
 
 
@@ -124,8 +127,8 @@ class AttentionalPropagation(nn.Module):
         self.mlp = MLP([feature_dim * 2, feature_dim * 2, feature_dim])
         nn.init.constant_(self.mlp[-1].bias, 0.0)
 
-    def forward(self, x, source):
-        message = self.attn(x, source, source)
+    def forward(self, x, source, key_bias=None):
+        message = self.attn(x, source, source, key_bias)
         return self.mlp(torch.cat([x, message], dim=1))
 
 
@@ -142,10 +145,10 @@ class AttentionalGNN(nn.Module):
             desc0, desc1 = desc0 + delta0, desc1 + delta1
         return desc0, desc1
 
-    def self_only(self, desc):
+    def self_only(self, desc, key_bias=None):
         """The fuser: self layers over one batch of sequences."""
         for layer in self.layers:
-            desc = desc + layer(desc, desc)
+            desc = desc + layer(desc, desc, key_bias)
         return desc
 
 
@@ -188,6 +191,7 @@ class Associator(nn.Module):
         self.gnn = AttentionalGNN(d, self.config["GNN_layers"])
         self.final_proj = nn.Conv1d(d, d, kernel_size=1, bias=True)
         self.register_parameter("bin_score", nn.Parameter(torch.tensor(1.)))
+        self.packed = False  # True: the same descriptors without the padding's work (packed_track_descriptors)
 
     def embed(self, obs):
         """[B, L, 79] -> [B, d, L]: encoder(values 1..78) + frame_encoding(value 0)."""
@@ -200,18 +204,56 @@ class Associator(nn.Module):
         in every layer; only the real columns' scores are kept."""
         d = self.config["descriptor_dim"]
         columns, n = collate_detections(detections)
-        desc0 = self.fuser.self_only(self.embed(tracks)).mean(dim=2)  # [m, d]
+        desc0 = self.track_descriptors(tracks)                          # [m, d]
         desc0 = desc0.t()[None]                                         # [1, d, m]
         desc1 = self.embed(columns.t()[None])                           # [1, d, 30]
         desc0, desc1 = self.gnn(desc0, desc1)
         mdesc0, mdesc1 = self.final_proj(desc0), self.final_proj(desc1)
         return torch.einsum("bdn,bdm->bnm", mdesc0, mdesc1)[:, :, :n] / d ** .5
 
+    def track_descriptors(self, tracks):
+        """[m, WINDOW, 79] windows -> [m, d]: the fuser over each window, then the mean over its rows."""
+        if not self.packed:
+            return self.fuser.self_only(self.embed(tracks)).mean(dim=2)
+        return packed_track_descriptors(self, tracks)
+
     def forward(self, tracks, detections):
         """tracks [m, WINDOW, 79] (window_tracks), detections [n, 79] -> log assignment [(m+1), (min(n, 30)+1)]:
         detections past the 30th are not seen."""
         scores = self.scores(tracks, detections)
         return log_optimal_transport(scores, self.bin_score, self.config["sinkhorn_iterations"])[0]
+
+
+PACK_BOUNDS = (1, 2, 4, 8, 16, 32, 64, WINDOW)
+
+
+def packed_track_descriptors(model, tracks):
+    """Associator.track_descriptors without computing the padding row by row, as odam's packed windows do
+    (docs/associator.md): every padding row of a window is the same vector through every fuser layer (the fuser
+    sees no position), so a track of L observations is its L rows and one padding row that counts for WINDOW - L
+    keys in each softmax (a key bias of log(WINDOW - L)) and rows in the mean. Tracks are grouped by length (at most
+    PACK_BOUNDS' bounds) so that each group is one batch of windows of its longest track's length plus one; the
+    extra slots of shorter tracks are padding rows too, each counting once. The same result to rounding."""
+    real = (tracks != PAD).any(dim=-1)           # [m, WINDOW]
+    lengths = real.sum(dim=1)
+    if not torch.equal(real, torch.arange(WINDOW)[None] < lengths[:, None]):
+        raise ValueError("packed_track_descriptors: a window's observations must come before its padding")
+    d = model.config["descriptor_dim"]
+    out = tracks.new_empty((tracks.shape[0], d))
+    low = 0
+    for bound in PACK_BOUNDS:
+        group = torch.nonzero((lengths > low) & (lengths <= bound)).flatten()
+        low = bound
+        if len(group) == 0:
+            continue
+        width = int(lengths[group].max())
+        slots = min(width + 1, WINDOW)
+        counts = torch.ones((len(group), slots), dtype=tracks.dtype)
+        if slots > width:                        # the last slot stands for the padding past the group's width
+            counts[:, width] = float(WINDOW - width)
+        desc = model.fuser.self_only(model.embed(tracks[group, :slots]), counts.log())
+        out[group] = (desc * counts[:, None]).sum(dim=2) / WINDOW
+    return out
 
 
 def assign(cost):

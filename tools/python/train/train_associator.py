@@ -114,6 +114,7 @@ def main():
     if a.val_max:
         val_sets = {k: v[::-(-len(v) // a.val_max)] for k, v in val_sets.items()}
     model = A.Associator(CONFIG)
+    model.packed = True  # the released model's outputs and gradients without the padding's work (to rounding)
     if a.init:
         sd = torch.load(a.init, weights_only=False)["model"]
         if a.uncalibrate:
