@@ -48,6 +48,8 @@ def main():
     p.add_argument("--problems", type=int, default=400)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--detected", action="store_true")
+    p.add_argument("--max-temperature", type=float, default=max(TEMPERATURES),
+                   help="search only T up to this: larger scores cost odam's fp32 parity with PyTorch in proportion")
     a = p.parse_args()
     torch.set_num_threads(1)
     ck = torch.load(a.checkpoint, map_location="cpu")
@@ -71,7 +73,7 @@ def main():
     print(f"{len(problems)} problems; as trained (T 1, bin {float(model.bin_score):.3f}): released-rule accuracy "
           f"{base:.4f}", flush=True)
     best = (base, 1.0, float(model.bin_score))
-    for t in TEMPERATURES:
+    for t in (t for t in TEMPERATURES if t <= a.max_temperature):
         for b in (t * r for r in BIN_RATIOS):
             acc = released_accuracy(problems, t, b, iters)
             if acc > best[0]:
