@@ -8,6 +8,7 @@ tracks are re-expressed in the current camera (a mirror of host/mapping/tracks.c
 t_co and yaw_co in the current camera, every row's box replaced by the projected epsilon = 0.9 super-quadric of the
 track's estimate) and the ground truth is which track each detection belongs to, or none.
 """
+import json
 import math
 import os
 
@@ -148,7 +149,6 @@ def detected_scene(run_dir, seq):
     """A sequence as the bundled detector saw it: RUN_DIR/detections.json (odam run) with each detection's instance
     from RUN_DIR/oracle.json (odam oracle --amodal), the poses and intrinsics from SEQ. Frames as scene_labels gives
     them, but their objects are the detections themselves ("detected": sequence_problems uses them as they are)."""
-    import json
     with open(os.path.join(run_dir, "detections.json")) as f:
         detected = json.load(f)
     with open(os.path.join(run_dir, "oracle.json")) as f:
@@ -165,6 +165,12 @@ def detected_scene(run_dir, seq):
         frames.append((f, t_wc, dets))
     return {"k": k[:3, :3], "width": detected["width"], "height": detected["height"], "frames": frames,
             "detected": True}
+
+
+def list_scene(fields, detected):
+    """One line of a sequence list, split: detected_scene(RUN_DIR, SEQ_DIR) for a list of the detector's passes,
+    else scene_labels(SEQ_DIR)."""
+    return detected_scene(*fields) if detected else scene_labels(fields[0])
 
 
 def sequence_problems(scene, rng):

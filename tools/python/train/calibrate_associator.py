@@ -56,13 +56,13 @@ def main():
     model = A.Associator(ck.get("config", T.CONFIG))
     model.load_state_dict(ck["model"])
     model.eval()
+    model.packed = True  # the same scores to rounding, without the padding's work
     with open(a.seq_list) as f:
         seqs = [line.split() for line in f if line.strip()]
     rng = np.random.default_rng(a.seed)
     problems = []
     for i in rng.permutation(len(seqs)):
-        scene = D.detected_scene(*seqs[i]) if a.detected else D.scene_labels(seqs[i][0])
-        for tracks, dets, target in D.sequence_problems(scene, rng):
+        for tracks, dets, target in D.sequence_problems(D.list_scene(seqs[i], a.detected), rng):
             with torch.no_grad():
                 problems.append((model.scores(tracks, dets), target))
         if len(problems) >= a.problems:
@@ -80,11 +80,7 @@ def main():
                 best = (acc, t, float(b))
         print(f"T {t}: best so far {best[0]:.4f} at T {best[1]}, bin {best[2]:.2f}", flush=True)
     acc, t, b = best
-    sd = dict(ck["model"])
-    sd["final_proj.weight"] = sd["final_proj.weight"] * t ** 0.5
-    sd["final_proj.bias"] = sd["final_proj.bias"] * t ** 0.5
-    sd["bin_score"] = torch.tensor(b, dtype=sd["bin_score"].dtype)
-    out = dict(ck, model=sd, calibration={"temperature": t, "bin_score": b, "released_accuracy": acc,
+    out = dict(ck, model=T.with_calibration(ck["model"], t, b), calibration={"temperature": t, "bin_score": b, "released_accuracy": acc,
                                           "problems": len(problems)})
     torch.save(out, a.out + ".tmp")
     os.replace(a.out + ".tmp", a.out)

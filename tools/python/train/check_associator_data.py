@@ -45,7 +45,7 @@ def check_estimate(failures):
     if not same_box(dims, yaw, [1.5, 2, 1], 1.0):
         failures.append(f"estimate of two boxes' forms: dims {dims}, yaw {yaw}; expected [1.5 2 1] at 1.0 (or its "
                         "other form)")
-    # Within one form the yaws' circular mean with period pi: 0.1 and 0.3 -> 0.2; 3.1 and 0.1 (across pi) -> ~0.02.
+    # Within one form the yaws' circular mean with period pi: 0.1 and 0.3 -> 0.2; pi - 0.1 and 0.14 (across pi) -> 0.02.
     for yaws, expected in (([0.1, 0.3], 0.2), ([math.pi - 0.1, 0.14], 0.02)):
         _, _, yaw = D.estimate([obs([1, 1, 1], y) for y in yaws])
         if not same_angle(yaw, expected):

@@ -46,12 +46,22 @@ def nll(log_assignment, target):
     return -torch.cat(terms).mean()
 
 
+def with_calibration(state_dict, temperature, bin_score):
+    """A copy of the state dict whose scores are `temperature` times larger (final_proj, which both sides go through,
+    scaled by its square root) and whose dustbin score is bin_score: calibrate_associator.py's fold."""
+    sd = dict(state_dict)
+    sd["final_proj.weight"] = sd["final_proj.weight"] * temperature ** 0.5
+    sd["final_proj.bias"] = sd["final_proj.bias"] * temperature ** 0.5
+    sd["bin_score"] = torch.tensor(bin_score, dtype=sd["bin_score"].dtype)
+    return sd
+
+
 def labels_cache(list_file, out, detected=False):
     if os.path.exists(out):
         return torch.load(out, weights_only=False)
     with open(list_file) as f:
         lines = [line.split() for line in f if line.strip()]
-    scenes = [D.detected_scene(*line) if detected else D.scene_labels(line[0]) for line in lines]
+    scenes = [D.list_scene(line, detected) for line in lines]
     torch.save(scenes, out + ".tmp")
     os.replace(out + ".tmp", out)
     return scenes
@@ -119,9 +129,7 @@ def main():
         sd = torch.load(a.init, weights_only=False)["model"]
         if a.uncalibrate:
             t, b = (float(v) for v in a.uncalibrate.split(","))
-            sd["final_proj.weight"] = sd["final_proj.weight"] / t ** 0.5
-            sd["final_proj.bias"] = sd["final_proj.bias"] / t ** 0.5
-            sd["bin_score"] = torch.tensor(b, dtype=sd["bin_score"].dtype)
+            sd = with_calibration(sd, 1 / t, b)
         model.load_state_dict(sd)
     opt = torch.optim.Adam(model.parameters(), lr=a.lr)
     step, elapsed = 0, 0.0
