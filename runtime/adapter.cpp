@@ -51,6 +51,12 @@ int type_rank(VkPhysicalDeviceType t) {
 
 }  // namespace
 
+void prefer_wide_cpu_vectors() {
+#if defined(__x86_64__) || defined(__i386__)
+  if (__builtin_cpu_supports("avx512f")) ::setenv(kCpuVectorWidthVar, "512", /*overwrite=*/0);
+#endif
+}
+
 const char* tier_name(Tier t) { return t == Tier::CpuDriver ? "cpu-driver" : "portable"; }
 
 const char* device_type_name(VkPhysicalDeviceType t) {
@@ -97,6 +103,7 @@ Capabilities with_minimum_limits(Capabilities c) {
 }
 
 Instance::Instance(bool validation) {
+  prefer_wide_cpu_vectors();
   if (validation && !layer_available(kValidationLayer))
     throw Error(std::string("Vulkan validation was requested but ") + kValidationLayer +
                 " is not installed; expected it from apt-get install vulkan-validationlayers");

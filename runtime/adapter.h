@@ -21,6 +21,14 @@ enum class Tier {
 };
 const char* tier_name(Tier t);
 
+// llvmpipe (lavapipe) compiles shaders for 256-bit vectors, 8-lane subgroups, unless this variable
+// asks for more. On a CPU with AVX-512, every Instance asks for 512 bits (16-lane subgroups),
+// which the cpu tier's gemm turns into 16-row tiles: 1.3x at the detector's sizes (docs/kernels.md,
+// "Vector width"). A value the user set wins. llvmpipe reads it once per process, when the
+// driver loads, so it must be set before the first vkCreateInstance.
+inline constexpr const char* kCpuVectorWidthVar = "LP_NATIVE_VECTOR_WIDTH";
+void prefer_wide_cpu_vectors();
+
 struct Capabilities {
   uint32_t index = 0;
   std::string name;

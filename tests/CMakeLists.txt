@@ -3,6 +3,12 @@ add_executable(odam_runtime_tests ${runtime_tests} support/vulkan_test.cpp)
 target_link_libraries(odam_runtime_tests PRIVATE odam_runtime odam_reference GTest::gtest GTest::gtest_main)
 include(OdamTesting)
 odam_discover_tests(odam_runtime_tests)
+# The kernel tests again at llvmpipe's 8-lane subgroups: on a CPU with AVX-512 the run above has
+# 16 lanes (runtime/adapter.h, kCpuVectorWidthVar), and the cpu tier's tiles follow the lanes.
+add_test(NAME runtime.kernels_at_8_lanes
+         COMMAND odam_runtime_tests "--gtest_filter=Configs/*:CpuTier/*:Capabilities.*" --gtest_brief=1)
+set_tests_properties(runtime.kernels_at_8_lanes PROPERTIES TIMEOUT 900
+  ENVIRONMENT "ODAM_VALIDATION=1;ODAM_PIPELINE_CACHE=0;LP_NATIVE_VECTOR_WIDTH=256")
 add_subdirectory(host)
 add_subdirectory(sanitizers)
 

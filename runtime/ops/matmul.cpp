@@ -25,7 +25,10 @@ namespace odam::rt::ops::detail {
 namespace {
 constexpr uint32_t F_TRANS_A = 1, F_TRANS_B = 2, F_BIAS = 4, F_RESIDUAL = 8, F_RELU = 16, F_VEC_A = 32, F_VEC_B = 64;
 constexpr uint32_t kPortableLocal = 16, kPortableK = 16;
-constexpr uint32_t kCpuRows = 8;
+// Rows per lane group on the cpu tier, capped at the subgroup (a row is broadcast from its lane).
+// 16 at llvmpipe's 16 lanes spills accumulators yet halves B's gathers per flop: 1.3x over 8
+// (docs/kernels.md, "Vector width"); at 8 lanes 8 stays best (6 and 7 were slower).
+constexpr uint32_t kCpuRows = 16;
 
 // Workgroup rows of the portable tier: 16 (a 16x16 workgroup) where the device allows 256
 // invocations, else the largest power of two that fits (16x8 at Vulkan's minimum of 128). The

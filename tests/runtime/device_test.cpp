@@ -86,6 +86,36 @@ TEST(Capabilities, ProbedDeviceIsConsistent) {
   EXPECT_EQ(inst.validation_messages(), 0u);
 }
 
+// llvmpipe's lanes are its vector width over 32 bits, and it names the width in the device name.
+// An Instance asks for 512 bits on a CPU with AVX-512 unless the variable was set: then that value
+// stays (the ctest run runtime.kernels_at_8_lanes sets 256).
+TEST(Capabilities, LavapipeLanesFollowTheRequestedVectorWidth) {
+  const char* before = std::getenv(rt::kCpuVectorWidthVar);
+  const std::string requested = before ? before : "";
+  rt::Instance inst(rt::validation_requested_by_env());
+  const char* after = std::getenv(rt::kCpuVectorWidthVar);
+  if (!requested.empty()) {
+    ASSERT_NE(after, nullptr);
+    EXPECT_EQ(std::string(after), requested) << "the user's setting must win";
+  }
+#if defined(__x86_64__) || defined(__i386__)
+  if (requested.empty() && __builtin_cpu_supports("avx512f")) {
+    ASSERT_NE(after, nullptr);
+    EXPECT_EQ(std::string(after), "512");
+  }
+#endif
+  if (!after) GTEST_SKIP() << "no AVX-512 and no width requested: llvmpipe picks its own";
+  const uint32_t bits = static_cast<uint32_t>(std::atoi(after));
+  int lavapipes = 0;
+  for (const auto& c : inst.devices()) {
+    if (c.name.find("llvmpipe") == std::string::npos) continue;
+    ++lavapipes;
+    EXPECT_EQ(c.subgroup_size, bits / 32) << c.name;
+    EXPECT_NE(c.name.find(std::to_string(bits) + " bits"), std::string::npos) << c.name;
+  }
+  if (lavapipes == 0) GTEST_SKIP() << "no lavapipe device";
+}
+
 // Options are plain values: a bad $ODAM_TIER is refused by the Device that reads it, and an
 // explicit tier overrides it.
 TEST(Device, OptionsReadNoEnvironmentAndTheDeviceRefusesABadTier) {
