@@ -16,7 +16,8 @@ layout(binding = 3, r32f) uniform readonly imageBuffer B1;
 #endif
 layout(binding = 4, r32f) uniform readonly imageBuffer BIAS;
 layout(binding = 5, r32f) uniform readonly imageBuffer RES;
-layout(std430, binding = 6) writeonly buffer C_ssbo { float C[]; };
+layout(std430, binding = 6) writeonly buffer C_ssbo { vec4 C4[]; };
+layout(binding = 7, rgba32f) uniform readonly imageBuffer RES4;
 
 vec4 acc[TILE];
 uint col0, a_base, b_base;
@@ -126,18 +127,31 @@ void main() {
   }
 #endif
 
+  // Where the lane's 4 columns are whole and 16-byte aligned, its residual is one texel and its
+  // output one vec4 store: llvmpipe stores to an SSBO in a loop over the lanes, so this runs that
+  // loop once per row, not 4 times. Stores are much of a short reduction's time (docs/kernels.md).
   const uint ldc = P_LDC, c_base = batch * P_SC;
+  const bool whole = col0 + 3u < N && (ldc & 3u) == 0u && (c_base & 3u) == 0u;
+  vec4 bias = vec4(0.0);
+  if (HAS_BIAS)
+    for (uint c = 0u; c < 4u; ++c) bias[c] = imageLoad(BIAS, int(min(col0 + c, N - 1u))).x;
   for (uint r = 0u; r < TILE; ++r) {
     const uint m = row0 + r;
     if (m >= M) break;
+    const uint at = c_base + m * ldc + col0;
+    vec4 v = ALPHA * acc[r] + bias;
+    if (whole) {
+      if (HAS_RESIDUAL) v += imageLoad(RES4, int(at >> 2));
+      if (RELU) v = max(v, vec4(0.0));
+      C4[at >> 2] = v;
+      continue;
+    }
     for (uint c = 0u; c < 4u; ++c) {
-      const uint n = col0 + c;
-      if (n >= N) break;
-      float v = ALPHA * acc[r][c];
-      if (HAS_BIAS) v += imageLoad(BIAS, int(n)).x;
-      if (HAS_RESIDUAL) v += imageLoad(RES, int(c_base + m * ldc + n)).x;
-      if (RELU) v = max(v, 0.0);
-      C[c_base + m * ldc + n] = v;
+      if (col0 + c >= N) break;
+      float x = v[c];
+      if (HAS_RESIDUAL) x += imageLoad(RES, int(at + c)).x;
+      if (RELU) x = max(x, 0.0);
+      C4[(at + c) >> 2][(at + c) & 3u] = x;
     }
   }
 }

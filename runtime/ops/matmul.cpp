@@ -106,13 +106,13 @@ void dispatch_matmul(Stream& s, const MatmulCall& call, const Tensor& a, const T
     const Kernel& k =
         s.device().pipelines().get({shader,
                                     {BindingKind::TexelRGBA32F, BindingKind::TexelR32F, b4, b1, BindingKind::TexelR32F,
-                                     BindingKind::TexelR32F, BindingKind::Storage},
+                                     BindingKind::TexelR32F, BindingKind::Storage, BindingKind::TexelRGBA32F},
                                     sizeof(MatmulPush),
                                     local,
                                     constants});
     s.dispatch(k,
                {Arg(a, Access::Read), Arg(a, Access::Read), Arg(b, Access::Read), Arg(b, Access::Read),
-                Arg(bias, Access::Read), Arg(res, Access::Read), Arg(c, c_access)},
+                Arg(bias, Access::Read), Arg(res, Access::Read), Arg(c, c_access), Arg(res, Access::Read)},
                p, {ceil_div(p.N, 4ull * sg), ceil_div(p.M, tile), call.batch}, name);
   } else {
     const Kernel& k = s.device().pipelines().get(

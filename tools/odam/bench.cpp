@@ -291,6 +291,8 @@ int cmd_bench(const std::vector<std::string>& argv) {
   if (!a.has("quick")) bench_conv3x3(dev, "conv3x3 512->512 d2 @50x67 layer4", 50, 67, 512, 512, 2, repeats);
   bench_conv(dev, "conv1x1 1024->256 @50x67, packed", 50, 67, 1024, 256, 1, 1, repeats);
   if (!a.has("quick")) bench_conv(dev, "conv1x1 2048->256 @25x34 input_proj", 25, 34, 2048, 256, 1, 1, repeats);
+  // The backbone's shortest reductions (K = 64) over its largest maps: layer1's conv3 and downsample.
+  if (!a.has("quick")) bench_conv(dev, "conv1x1 64->256 @200x268 layer1", 200, 268, 64, 256, 1, 1, repeats);
   bench_attention(dev, "attention 850 tokens 8x32 (encoder)", 850, 8, 32, repeats);
   bench_dispatch(dev, repeats);
   return kExitOk;
