@@ -173,9 +173,17 @@ def list_scene(fields, detected):
     return detected_scene(*fields) if detected else scene_labels(fields[0])
 
 
-def sequence_problems(scene, rng):
+YOUNG_MAX = 5  # a young track keeps 1..YOUNG_MAX of its latest observations
+
+
+def sequence_problems(scene, rng, young=0.0):
     """Every frame (after the first with detections) of one pass over the scene, simulated or, for a detected_scene,
-    the detector's: (tracks [m, W, 79], detections [n, 79], target [n] = matching track index or -1)."""
+    the detector's: (tracks [m, W, 79], detections [n, 79], target [n] = matching track index or -1).
+
+    young: the chance that a track is shown, in one problem, as if it had started only 1..YOUNG_MAX observations ago
+    (its latest ones; its estimate and projected box from those alone). Tracked by their instances, a problem has few
+    young tracks, but in odam a detection that starts a track by mistake leaves a one-observation track that the next
+    frame must match, and an associator that sees young tracks as new starts another one every frame."""
     k, width, height = scene["k"], scene["width"], scene["height"]
     frame_offset, stride = int(rng.integers(0, 2000)), int(rng.integers(1, 11))  # frame ids as real sequences have
     tracks = {}  # key: instance, or ("spurious", n) for a spurious detection's own track
@@ -185,7 +193,8 @@ def sequence_problems(scene, rng):
         dets = objs if scene.get("detected") else simulate_detections(objs, k, width, height, rng)
         if tracks and dets:
             keys = list(tracks)
-            rows = [reexpress(tracks[key], t_wc, k, width, height) for key in keys]
+            rows = [reexpress(tracks[key][-int(rng.integers(1, YOUNG_MAX + 1)):] if young and rng.random() < young
+                              else tracks[key], t_wc, k, width, height) for key in keys]
             det_rows = np.stack([detection_row(d, frame, width, height) for d in dets])
             target = [keys.index(d["instance"]) if d["instance"] in tracks else -1 for d in dets]
             window = np.full((len(rows), WINDOW, OBS_DIM), PAD, dtype=np.float32)

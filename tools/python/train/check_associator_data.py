@@ -86,8 +86,16 @@ def check_problems(failures):
             with open(os.path.join(run, name), "w") as f:
                 json.dump({"width": 160, "height": 120, "frames": fr}, f)
         problems = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0))
+        young = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0), young=1.0)
     # Frame 1: tracks [3]; frame 2: tracks [3, 5], and the spurious detection of frame 2 has no track.
     targets = [p[2].tolist() for p in problems]
+    # Every track young: at frame 2 instance 3's track keeps its latest 1 or 2 of 2 observations, so its frame ids
+    # are the full track's last one or both (the frame ids are drawn first, alike in both); targets unchanged.
+    full3 = [float(r[0]) for r in problems[1][0][0].numpy() if r[0] != D.PAD]
+    young3 = [float(r[0]) for r in young[1][0][0].numpy() if r[0] != D.PAD]
+    if [p[2].tolist() for p in young] != [[0, -1], [1, -1, 0]] or young3 not in (full3[-1:], full3):
+        failures.append(f"young problems: targets {[p[2].tolist() for p in young]}, instance 3's frames at frame 2 "
+                        f"{young3}; expected the last one or both of {full3}")
     shapes = [(p[0].shape[0], p[1].shape[0]) for p in problems]
     if targets != [[0, -1], [1, -1, 0]] or shapes != [(1, 2), (2, 3)]:
         failures.append(f"problems: targets {targets}, (tracks, detections) {shapes}; expected [[0, -1], [1, -1, 0]]"

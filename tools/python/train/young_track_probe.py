@@ -1,0 +1,81 @@
+"""How an associator's match probability depends on how many observations a track has.
+
+  python3 young_track_probe.py SEQ FRAMES [--weights W.pth] [--config YAML] [--histories 1,2,5,20] [--fold-yaw]
+
+SEQ is an odam synth sequence (exact labels from its instance images). For each frame F in FRAMES (comma separated),
+every object seen before F is a track of its latest H observations (H from --histories; the exact boxes, score 1),
+and F's objects are the detections. Prints, per object, the probability of matching its own track and of a new track
+(the dustbin). --fold-yaw puts the detections' camera yaw in [0, pi), as the bundled detector's bins give it.
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+import torch
+
+import associator_data as D
+import labels as L
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import odam_associator as A  # noqa: E402
+
+ASSETS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "assets")
+
+
+def detection(obj, width, height, fold):
+    cx, cy, w, h = np.asarray(obj["box"]) * np.array([width, height, width, height])
+    return {"instance": obj["instance"], "class_id": obj["class_id"], "box_px": [cx - w / 2, cy - h / 2, cx + w / 2,
+            cy + h / 2], "t_co": np.asarray(obj["t_co"]), "dims": np.asarray(obj["size"]),
+            "yaw": obj["yaw_co"] % math.pi if fold else obj["yaw_co"], "score": 1.0}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("seq")
+    p.add_argument("frames")
+    p.add_argument("--weights", default=os.path.join(ASSETS, "associator.pth"))
+    p.add_argument("--config", default=os.path.join(ASSETS, "associator.yaml"))
+    p.add_argument("--histories", default="1,2,5,20")
+    p.add_argument("--fold-yaw", action="store_true")
+    a = p.parse_args()
+    torch.set_num_threads(2)
+    model = A.Associator(A.load_config(a.config)).eval()
+    model.load_state_dict(torch.load(a.weights, map_location="cpu")["model"])
+    model.packed = True
+    scene = D.scene_labels(a.seq)
+    k, width, height = scene["k"], scene["width"], scene["height"]
+    for f in (int(x) for x in a.frames.split(",")):
+        seen, now = {}, None
+        for g, t_wc, objs in scene["frames"]:
+            dets = [detection(o, width, height, a.fold_yaw) for o in objs]
+            if g == f:
+                now = (t_wc, dets)
+                break
+            for d in dets:
+                seen.setdefault(d["instance"], []).append({
+                    "frame": g, "class_id": d["class_id"], "score": 1.0, "dims": d["dims"],
+                    "t_wo": t_wc[:3, :3] @ d["t_co"] + t_wc[:3, 3], "yaw_wo": d["yaw"] + L.camera_azimuth(t_wc)})
+        if now is None or not seen or not now[1]:
+            print(f"frame {f}: no tracks or no detections")
+            continue
+        t_wc, dets = now
+        keys = list(seen)
+        for h in (int(x) for x in a.histories.split(",")):
+            window = np.full((len(keys), D.WINDOW, D.OBS_DIM), D.PAD, dtype=np.float32)
+            for i, key in enumerate(keys):
+                rows = D.reexpress(seen[key][-h:], t_wc, k, width, height)
+                window[i, :len(rows)] = rows
+            rows = np.stack([D.detection_row(d, f, width, height) for d in dets])
+            with torch.no_grad():
+                prob = model(torch.from_numpy(window), torch.from_numpy(rows)).exp().numpy()
+            cells = []
+            for j, d in enumerate(dets[:prob.shape[1] - 1]):
+                own = f"{prob[keys.index(d['instance']), j]:.2f}" if d["instance"] in keys else "-"
+                cells.append(f"{d['instance']}: own {own} new {prob[-1, j]:.2f}")
+            print(f"frame {f} history {h}: " + "; ".join(cells))
+
+
+if __name__ == "__main__":
+    main()
