@@ -20,9 +20,10 @@ if [ $ci = 1 ]; then
   cmake -S . -B $build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
     -DODAM_SANITIZE=address,undefined -DODAM_HOST_TEST_DIRS="io;eval;backend" -DBUILD_TESTING=ON >/dev/null
   cmake --build $build --parallel "$(nproc)" --target odam odam_host_tests odam_leak_probe
-  # Not built here: the Python mirrors' checks, and the runtime tests (ctest's placeholder for them),
-  # which tools/gpu_check.sh also runs, so its check is left out too (the main suite runs it).
-  set -- -E '^python\.|^odam_runtime_tests_NOT_BUILT$|^tools\.gpu_check_quick$' "$@"
+  # Not built here: the Python mirrors' checks, and the runtime tests (ctest's placeholder for them,
+  # and their 8-lane run), which tools/gpu_check.sh also runs, so its check is left out too (the
+  # main suite runs them all).
+  set -- -E '^python\.|^odam_runtime_tests_NOT_BUILT$|^runtime\.kernels_at_8_lanes$|^tools\.gpu_check_quick$' "$@"
 else
   build=build-asan
   cmake -S . -B $build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODAM_SANITIZE=address,undefined \
