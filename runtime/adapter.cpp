@@ -49,13 +49,14 @@ int type_rank(VkPhysicalDeviceType t) {
   }
 }
 
-}  // namespace
-
+// Before the driver loads (adapter.h, kCpuVectorWidthVar); a value already set stays.
 void prefer_wide_cpu_vectors() {
 #if defined(__x86_64__) || defined(__i386__)
   if (__builtin_cpu_supports("avx512f")) ::setenv(kCpuVectorWidthVar, "512", /*overwrite=*/0);
 #endif
 }
+
+}  // namespace
 
 const char* tier_name(Tier t) { return t == Tier::CpuDriver ? "cpu-driver" : "portable"; }
 

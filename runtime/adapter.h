@@ -27,7 +27,6 @@ const char* tier_name(Tier t);
 // "Vector width"). A value the user set wins. llvmpipe reads it once per process, when the
 // driver loads, so it must be set before the first vkCreateInstance.
 inline constexpr const char* kCpuVectorWidthVar = "LP_NATIVE_VECTOR_WIDTH";
-void prefer_wide_cpu_vectors();
 
 struct Capabilities {
   uint32_t index = 0;

@@ -1,7 +1,7 @@
 // The cpu-driver tier of gemm/conv2d, shaped for llvmpipe: one subgroup per workgroup, each
-// lane owns 4 adjacent output columns of TILE rows (TILE <= the subgroup size). Lane r loads row r's next 4 K values
-// and the others take them with subgroupShuffle at a constant index, so A is read once per
-// workgroup; B is read as vec4 texels. No shared memory.
+// lane owns 4 adjacent output columns of TILE rows (TILE <= the subgroup size). Lane r loads row
+// r's next 4 K values and the others take them with subgroupShuffle at a constant index, so A is
+// read once per workgroup; B is read as vec4 texels. No shared memory.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_shuffle : require
 

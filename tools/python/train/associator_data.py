@@ -209,7 +209,12 @@ def sequence_problems(scene, rng, young=0.0):
                 key = ("spurious", f, j)
             else:
                 continue
-            tracks.setdefault(key, []).append({
-                "frame": frame, "class_id": d["class_id"], "score": d["score"], "dims": np.asarray(d["dims"]),
-                "t_wo": t_wc[:3, :3] @ np.asarray(d["t_co"]) + t_wc[:3, 3], "yaw_wo": d["yaw"] + azimuth})
+            tracks.setdefault(key, []).append(world_observation(d, frame, t_wc, azimuth))
     return problems
+
+
+def world_observation(d, frame, t_wc, azimuth):
+    """A detection as a track keeps it: in the world frame (host/mapping/tracks.cpp, to_world); azimuth is
+    labels.camera_azimuth(t_wc)."""
+    return {"frame": frame, "class_id": d["class_id"], "score": d["score"], "dims": np.asarray(d["dims"]),
+            "t_wo": t_wc[:3, :3] @ np.asarray(d["t_co"]) + t_wc[:3, 3], "yaw_wo": d["yaw"] + azimuth}

@@ -93,6 +93,9 @@ def check_problems(failures):
     # are the full track's last one or both (the frame ids are drawn first, alike in both); targets unchanged.
     full3 = [float(r[0]) for r in problems[1][0][0].numpy() if r[0] != D.PAD]
     young3 = [float(r[0]) for r in young[1][0][0].numpy() if r[0] != D.PAD]
+    # Frames 0 and 1 as ids offset + stride * f, stride 1..10.
+    if len(full3) != 2 or not 1 <= full3[1] - full3[0] <= 10:
+        failures.append(f"problems: instance 3's frame ids at frame 2 {full3}; expected two, 1..10 apart")
     if [p[2].tolist() for p in young] != [[0, -1], [1, -1, 0]] or young3 not in (full3[-1:], full3):
         failures.append(f"young problems: targets {[p[2].tolist() for p in young]}, instance 3's frames at frame 2 "
                         f"{young3}; expected the last one or both of {full3}")

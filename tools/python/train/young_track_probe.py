@@ -54,22 +54,17 @@ def main():
                 now = (t_wc, dets)
                 break
             for d in dets:
-                seen.setdefault(d["instance"], []).append({
-                    "frame": g, "class_id": d["class_id"], "score": 1.0, "dims": d["dims"],
-                    "t_wo": t_wc[:3, :3] @ d["t_co"] + t_wc[:3, 3], "yaw_wo": d["yaw"] + L.camera_azimuth(t_wc)})
+                seen.setdefault(d["instance"], []).append(D.world_observation(d, g, t_wc, L.camera_azimuth(t_wc)))
         if now is None or not seen or not now[1]:
             print(f"frame {f}: no tracks or no detections")
             continue
         t_wc, dets = now
         keys = list(seen)
         for h in (int(x) for x in a.histories.split(",")):
-            window = np.full((len(keys), D.WINDOW, D.OBS_DIM), D.PAD, dtype=np.float32)
-            for i, key in enumerate(keys):
-                rows = D.reexpress(seen[key][-h:], t_wc, k, width, height)
-                window[i, :len(rows)] = rows
+            window = A.window_tracks([D.reexpress(seen[key][-h:], t_wc, k, width, height) for key in keys])
             rows = np.stack([D.detection_row(d, f, width, height) for d in dets])
             with torch.no_grad():
-                prob = model(torch.from_numpy(window), torch.from_numpy(rows)).exp().numpy()
+                prob = model(window, torch.from_numpy(rows)).exp().numpy()
             cells = []
             for j, d in enumerate(dets[:prob.shape[1] - 1]):
                 own = f"{prob[keys.index(d['instance']), j]:.2f}" if d["instance"] in keys else "-"
