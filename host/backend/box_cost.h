@@ -18,14 +18,12 @@
 
 namespace odam::backend {
 
-// One view as the cost needs it: world-to-camera, the detected box, which sides are kept and
-// what a side that falls short costs (SideLoss::side_residual).
+// One view as the cost needs it: world-to-camera, the detected box, which sides are kept.
 struct ViewGeometry {
   Eigen::Matrix3d r_cw = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_cw = Eigen::Vector3d::Zero();
   std::array<double, 4> box{};  // x1, y1, x2, y2 px
   std::array<bool, 4> kept{};   // false: truncated at the border (or a degenerate box)
-  std::array<double, 4> short_weight{1, 1, 1, 1};
 };
 
 // The object's rotation from its parameter block: yaw about world z (1 value) or an
@@ -103,7 +101,7 @@ class BoxSidesCost {
       for (int s = 0; s < 4; ++s) {
         if (!view.kept[size_t(s)]) continue;
         const Vec3 q = r_co * point(extreme[size_t(s)]) + t_co;
-        out[s] = loss_.side_residual(side_pixel(k_, q, s) - view.box[size_t(s)], s, view.short_weight[size_t(s)]);
+        out[s] = loss_.side_residual(side_pixel(k_, q, s) - view.box[size_t(s)], s);
       }
     }
     return true;

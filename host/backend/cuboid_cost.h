@@ -61,8 +61,7 @@ class CuboidSidesCost {
       for (int s = 0; s < 4; ++s)
         if (view.kept[size_t(s)])
           out[s] = loss_.side_residual(
-              side_pixel(k_, clipped_point(corner, pick[size_t(s)], min_depth_), s) - view.box[size_t(s)], s,
-              view.short_weight[size_t(s)]);
+              side_pixel(k_, clipped_point(corner, pick[size_t(s)], min_depth_), s) - view.box[size_t(s)], s);
     }
     return true;
   }

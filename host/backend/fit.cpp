@@ -147,8 +147,6 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
     g.t_cw = -g.r_cw * v.t_wc.block<3, 1>(0, 3);
     g.box = v.box;
     g.kept = kept_sides(v.box, cam, o.border);
-    for (size_t side = 0; side < 4; ++side)
-      g.short_weight[side] = v.occluded[side] ? std::min(o.short_weight, o.occluded_short_weight) : o.short_weight;
     geometry.push_back(g);
   }
   result.usable_views = int(geometry.size());
@@ -162,6 +160,7 @@ FitResult fit_object(uint32_t class_id, const mapping::TrackEstimate& average, s
   loss.sigma = std::sqrt(o.sigma2);
   loss.l1_weight = 1.0 / double(geometry.size());
   loss.cauchy_scale = o.cauchy_scale;
+  loss.short_weight = o.short_weight;
 
   // Parameter blocks, optimised in place.
   SuperQuadric& q = result.shape;

@@ -27,13 +27,11 @@
 
 namespace odam::backend {
 
-// One detection of the object: the camera pose (camera-to-world), the box it was seen in, and
-// which of its sides something nearer may have cut short (occluders.h).
+// One detection of the object: the camera pose (camera-to-world) and the box it was seen in.
 struct View {
   Eigen::Matrix4d t_wc = Eigen::Matrix4d::Identity();
   std::array<double, 4> box{};  // x1, y1, x2, y2 px
   uint32_t frame = 0;
-  std::array<bool, 4> occluded{};
 };
 
 // Why a fit was not kept (the object keeps the shape it started from).

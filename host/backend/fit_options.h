@@ -45,7 +45,6 @@ struct FitOptions {
   double sigma2 = 20;                // px^2, the assumed box-side noise (Gaussian and robust)
   double cauchy_scale = 3;           // the robust loss's scale, in sigmas (measured: docs/backend.md)
   double short_weight = 1;           // a side inside the projection costs this times one outside (side_loss.h)
-  double occluded_short_weight = 1;  // the same for a side a nearer detection covers (View::occluded), if lower
   double border = 20;                // px: a detected side this close to the image border is truncated
   double min_depth = 0.5;            // m: surface points closer to the camera are not projected
   // World height of the floor the object stands on: its lowest point is pulled there with

@@ -20,13 +20,12 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
                                           const CameraModel& camera, const ScalePrior* prior,
                                           const SequenceOptions& options, const OnlineFitter* online) {
   const std::span<const mapping::MapTrack> tracks = store.tracks();
-  const FrameOccluders occluders(tracks, poses, occluder_rule(camera));
   std::vector<FitResult> fits;
   std::vector<Box3D> boxes;
   for (size_t t = 0; t < tracks.size(); ++t) {
     const FitResult* warm = online ? online->fitted(t) : nullptr;
     fits.push_back(fit_object(mapping::track_class(tracks[t]), mapping::estimate(tracks[t]),
-                              track_views(tracks[t], poses, &occluders), camera, prior, options.fit,
+                              track_views(tracks[t], poses), camera, prior, options.fit,
                               warm ? &warm->shape : nullptr));
     boxes.push_back(fits.back().box);
   }
@@ -42,8 +41,8 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
     o.class_id = majority_class(tracks, group);
     // A merged track starts again from its own detector mean, as released.
     o.fit = group.size() == 1 ? fits[group[0]]
-                              : fit_object(o.class_id, mapping::estimate(merged),
-                                           track_views(merged, poses, &occluders), camera, prior, options.fit);
+                              : fit_object(o.class_id, mapping::estimate(merged), track_views(merged, poses), camera,
+                                           prior, options.fit);
     o.frames = std::move(frames);
     std::sort(o.frames.begin(), o.frames.end());
     for (size_t t : group) o.tracks.push_back(tracks[t].id);
@@ -58,8 +57,8 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
       for (size_t k = 0; k < map.size(); ++k) {
         MappedObject& o = map[k];
         if (!o.fit.optimised || !near_floor(o, *floor, options.floor.gate)) continue;
-        FitResult floored = fit_object(o.class_id, mapping::estimate(kept[k]), track_views(kept[k], poses, &occluders),
-                                       camera, prior, fit, &o.fit.shape);
+        FitResult floored = fit_object(o.class_id, mapping::estimate(kept[k]), track_views(kept[k], poses), camera,
+                                       prior, fit, &o.fit.shape);
         o.floor = keep_floor_refit(floored, options.floor.slack) ? FloorRefit::Kept : FloorRefit::Refused;
         if (o.floor == FloorRefit::Kept) o.fit = std::move(floored);
       }

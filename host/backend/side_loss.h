@@ -23,16 +23,17 @@ struct SideLoss {
   double sigma = 1;         // px
   double l1_weight = 1;     // per side: 1 / (number of views), as the released mean over frames
   double cauchy_scale = 3;  // sigmas
+  // The loss of a side that falls short, lying inside the object's projection, is this times
+  // the loss of one that overshoots. A short side may be occlusion or the image border cutting
+  // the box; an overshooting one cannot be (docs/backend.md, "Short sides").
+  double short_weight = 1;
 
   static constexpr double kL1Smoothing = 0.5;  // px: |r| becomes quadratic below this
 
   // The residual of box side s (0: x1, 1: y1, 2: x2, 3: y2) from r = projected - detected pixel:
   // the detection falls short when it starts after (x1, y1) or ends before (x2, y2) the projection.
-  // The loss of a short side, lying inside the object's projection, is short_weight times the
-  // loss of one that overshoots: a short side may be occlusion or the image border cutting the
-  // box, an overshooting one cannot be (docs/backend.md, "Short sides").
   template <typename T>
-  T side_residual(const T& r, int s, double short_weight) const {
+  T side_residual(const T& r, int s) const {
     const bool short_side = s < 2 ? scalar(r) < 0 : scalar(r) > 0;
     return short_side && short_weight != 1 ? residual(r) * std::sqrt(short_weight) : residual(r);
   }

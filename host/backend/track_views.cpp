@@ -2,12 +2,10 @@
 
 namespace odam::backend {
 
-std::vector<View> track_views(const mapping::MapTrack& track, const FramePoses& poses,
-                              const FrameOccluders* occluders) {
+std::vector<View> track_views(const mapping::MapTrack& track, const FramePoses& poses) {
   std::vector<View> views;
   for (const mapping::WorldObservation& o : track.observations)
-    if (const Eigen::Matrix4d* t_wc = poses.find(o.frame))
-      views.push_back({*t_wc, o.box, o.frame, occluders ? occluders->covered(o, *t_wc) : std::array<bool, 4>{}});
+    if (const Eigen::Matrix4d* t_wc = poses.find(o.frame)) views.push_back({*t_wc, o.box, o.frame});
   return views;
 }
 

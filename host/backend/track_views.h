@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "host/backend/fit.h"
-#include "host/backend/occluders.h"
 #include "host/mapping/tracks.h"
 
 namespace odam::backend {
@@ -24,10 +23,8 @@ class FramePoses {
   std::map<uint32_t, Eigen::Matrix4d> poses_;
 };
 
-// The track's observations as views, oldest first; observations of frames without a pose are left
-// out. With `occluders`, each view's sides that a nearer detection covers are marked occluded.
-std::vector<View> track_views(const mapping::MapTrack& track, const FramePoses& poses,
-                              const FrameOccluders* occluders = nullptr);
+// The track's observations as views, oldest first; observations of frames without a pose are left out.
+std::vector<View> track_views(const mapping::MapTrack& track, const FramePoses& poses);
 
 // A fitted shape as the estimate the association step projects (mapping::reexpress).
 mapping::TrackEstimate to_estimate(const SuperQuadric& q);

@@ -72,7 +72,6 @@ nlohmann::ordered_json settings_json(const PipelineSettings& s) {
           {"loss", backend::name(s.fit.loss)},
           {"box_sigma2", s.fit.sigma2},
           {"short_weight", s.fit.short_weight},
-          {"occluded_short_weight", s.fit.occluded_short_weight},
           {"prior", backend::name(s.fit.prior)},
           {"anchor", backend::name(s.fit.anchor)},
           {"min_views", s.fit.min_views},

@@ -15,9 +15,9 @@ namespace odam::cli {
 
 const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights", "gnn-padded-windows"};
 const std::vector<std::string> kModelValued = {
-    "preset", "detector",        "associator", "config",       "association", "representation",       "prior",
-    "loss",   "short-side",      "max-size",   "device",       "scale-prior", "min-frames",           "box-sigma",
-    "anchor", "anchor-size-rel", "floor",      "short-weight", "floor-slack", "occluded-short-weight"};
+    "preset", "detector",        "associator", "config",       "association", "representation", "prior",
+    "loss",   "short-side",      "max-size",   "device",       "scale-prior", "min-frames",     "box-sigma",
+    "anchor", "anchor-size-rel", "floor",      "short-weight", "floor-slack"};
 const char* const kModelOptionsHelp =
     "  --preset P            released, paper or odam (default): every setting of the pipeline at once\n"
     "                        (docs/pipeline.md, \"Presets\"); the options below override single settings\n"
@@ -39,8 +39,6 @@ const char* const kModelOptionsHelp =
     "                        4.47: the paper's sigma^2 = 20 px^2)\n"
     "  --short-weight W      a box side inside the object's projection (cut short by an occluder or the border)\n"
     "                        costs W times one outside it, 0..1 (default 1: symmetric, as released)\n"
-    "  --occluded-short-weight W  the same for a side that a nearer detection of the same frame reaches\n"
-    "                        across (an occluder in front), where lower than --short-weight (docs/backend.md)\n"
     "  --anchor detections|none  detections (odam): the fit holds the detections' average yaw and keeps each\n"
     "                        size within --anchor-size-rel (default 0.05) of their average, so the boxes\n"
     "                        mostly move the centre; none (released, paper): the free fit (docs/backend.md)\n"

@@ -21,14 +21,16 @@ TEST(ShortSides, ASideInsideTheProjectionCostsTheWeightTimesTheLoss) {
   SideLoss loss;
   loss.kind = LossKind::Gaussian;
   loss.sigma = 2;
+  loss.short_weight = 0.25;
   // r = projected - detected. x1 and y1 fall short when the detection starts later (r < 0),
   // x2 and y2 when it ends earlier (r > 0). The loss 0.5 f^2 of a short side is 0.25 (r/2)^2 / 2.
   for (int s = 0; s < 4; ++s) {
     const double inside = s < 2 ? -3 : 3, outside = -inside;
-    EXPECT_DOUBLE_EQ(0.5 * std::pow(loss.side_residual(inside, s, 0.25), 2), 0.25 * 0.5 * std::pow(3.0 / 2, 2)) << s;
-    EXPECT_DOUBLE_EQ(0.5 * std::pow(loss.side_residual(outside, s, 0.25), 2), 0.5 * std::pow(3.0 / 2, 2)) << s;
+    EXPECT_DOUBLE_EQ(0.5 * std::pow(loss.side_residual(inside, s), 2), 0.25 * 0.5 * std::pow(3.0 / 2, 2)) << s;
+    EXPECT_DOUBLE_EQ(0.5 * std::pow(loss.side_residual(outside, s), 2), 0.5 * std::pow(3.0 / 2, 2)) << s;
   }
-  for (int s = 0; s < 4; ++s) EXPECT_DOUBLE_EQ(loss.side_residual(-3.0, s, 1), loss.residual(-3.0));
+  loss.short_weight = 1;
+  for (int s = 0; s < 4; ++s) EXPECT_DOUBLE_EQ(loss.side_residual(-3.0, s), loss.residual(-3.0));
 }
 
 TEST(ShortSides, AnOccluderInFrontNoLongerShrinksTheObject) {
