@@ -176,14 +176,19 @@ def list_scene(fields, detected):
 YOUNG_MAX = 5  # a young track keeps 1..YOUNG_MAX of its latest observations
 
 
-def sequence_problems(scene, rng, young=0.0):
+def sequence_problems(scene, rng, young=0.0, hide=0.0):
     """Every frame (after the first with detections) of one pass over the scene, simulated or, for a detected_scene,
     the detector's: (tracks [m, W, 79], detections [n, 79], target [n] = matching track index or -1).
 
     young: the chance that a track is shown, in one problem, as if it had started only 1..YOUNG_MAX observations ago
     (its latest ones; its estimate and projected box from those alone). Tracked by their instances, a problem has few
     young tracks, but in odam a detection that starts a track by mistake leaves a one-observation track that the next
-    frame must match, and an associator that sees young tracks as new starts another one every frame."""
+    frame must match, and an associator that sees young tracks as new starts another one every frame.
+
+    hide: the chance that a track is left out of one problem (one track always stays), so that its object's detections
+    are new (target -1) there. Tracked by their instances, a real object is new only in its first frame, so the new
+    track is mostly learned from false detections; an associator trained with young tracks then gives a new object of
+    a class to any track of that class nearby (run 11, docs/training.md)."""
     k, width, height = scene["k"], scene["width"], scene["height"]
     frame_offset, stride = int(rng.integers(0, 2000)), int(rng.integers(1, 11))  # frame ids as real sequences have
     tracks = {}  # key: instance, or ("spurious", n) for a spurious detection's own track
@@ -193,10 +198,13 @@ def sequence_problems(scene, rng, young=0.0):
         dets = objs if scene.get("detected") else simulate_detections(objs, k, width, height, rng)
         if tracks and dets:
             keys = list(tracks)
+            if hide:
+                shown = [key for key in keys if rng.random() >= hide]
+                keys = shown or [keys[int(rng.integers(len(keys)))]]
             rows = [reexpress(tracks[key][-int(rng.integers(1, YOUNG_MAX + 1)):] if young and rng.random() < young
                               else tracks[key], t_wc, k, width, height) for key in keys]
             det_rows = np.stack([detection_row(d, frame, width, height) for d in dets])
-            target = [keys.index(d["instance"]) if d["instance"] in tracks else -1 for d in dets]
+            target = [keys.index(d["instance"]) if d["instance"] in keys else -1 for d in dets]
             window = np.full((len(rows), WINDOW, OBS_DIM), PAD, dtype=np.float32)
             for i, r in enumerate(rows):
                 window[i, :len(r)] = r

@@ -87,6 +87,7 @@ def check_problems(failures):
                 json.dump({"width": 160, "height": 120, "frames": fr}, f)
         problems = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0))
         young = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0), young=1.0)
+        hidden = [D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(s), hide=0.5) for s in range(20)]
     # Frame 1: tracks [3]; frame 2: tracks [3, 5], and the spurious detection of frame 2 has no track.
     targets = [p[2].tolist() for p in problems]
     # Every track young: at frame 2 instance 3's track keeps its latest 1 or 2 of 2 observations, so its frame ids
@@ -99,6 +100,22 @@ def check_problems(failures):
     if [p[2].tolist() for p in young] != [[0, -1], [1, -1, 0]] or young3 not in (full3[-1:], full3):
         failures.append(f"young problems: targets {[p[2].tolist() for p in young]}, instance 3's frames at frame 2 "
                         f"{young3}; expected the last one or both of {full3}")
+    # Tracks hidden at random: a problem keeps one or both of frame 2's tracks, and a hidden track's detection is new.
+    # Which of instance 3 (its rows: frames 0 and 1) and 5 (frame 1 only) stayed shows in the rows' lengths.
+    outcomes = set()
+    for h in hidden:
+        rows = [[float(v) for v in t[:, 0] if v != D.PAD] for t in h[1][0]]
+        keep3 = any(len(r) == 2 for r in rows)
+        keep5 = any(len(r) == 1 for r in rows)
+        want = [rows.index(next(r for r in rows if len(r) == 1)) if keep5 else -1, -1,
+                rows.index(next(r for r in rows if len(r) == 2)) if keep3 else -1]
+        outcomes.add((keep3, keep5))
+        if h[1][2].tolist() != want or not (keep3 or keep5) or h[0][2].tolist() != [0, -1]:
+            failures.append(f"hidden tracks: frame 2 targets {h[1][2].tolist()} with rows of {[len(r) for r in rows]} "
+                            f"observations, expected {want}; frame 1 {h[0][2].tolist()}, expected [0, -1]")
+    if outcomes != {(True, True), (True, False), (False, True)}:
+        failures.append(f"hidden tracks: (instance 3 kept, instance 5 kept) over 20 seeds {sorted(outcomes)}; expected "
+                        "every outcome but both hidden")
     shapes = [(p[0].shape[0], p[1].shape[0]) for p in problems]
     if targets != [[0, -1], [1, -1, 0]] or shapes != [(1, 2), (2, 3)]:
         failures.append(f"problems: targets {targets}, (tracks, detections) {shapes}; expected [[0, -1], [1, -1, 0]]"
