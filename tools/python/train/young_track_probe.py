@@ -1,11 +1,14 @@
 """How an associator's match probability depends on how many observations a track has.
 
   python3 young_track_probe.py SEQ FRAMES [--weights W.pth] [--config YAML] [--histories 1,2,5,20] [--fold-yaw]
+                               [--without-own]
 
 SEQ is an odam synth sequence (exact labels from its instance images). For each frame F in FRAMES (comma separated),
 every object seen before F is a track of its latest H observations (H from --histories; the exact boxes, score 1),
 and F's objects are the detections. Prints, per object, the probability of matching its own track and of a new track
 (the dustbin). --fold-yaw puts the detections' camera yaw in [0, pi), as the bundled detector's bins give it.
+--without-own: then, for each object, the same problem with its own track left out (full histories), where the right
+answer is a new track: its dustbin probability and its largest probability for another object's track.
 """
 import argparse
 import math
@@ -39,6 +42,7 @@ def main():
     p.add_argument("--config", default=os.path.join(ASSETS, "associator.yaml"))
     p.add_argument("--histories", default="1,2,5,20")
     p.add_argument("--fold-yaw", action="store_true")
+    p.add_argument("--without-own", action="store_true")
     a = p.parse_args()
     torch.set_num_threads(2)
     model = A.Associator(A.load_config(a.config)).eval()
@@ -70,6 +74,19 @@ def main():
                 own = f"{prob[keys.index(d['instance']), j]:.2f}" if d["instance"] in keys else "-"
                 cells.append(f"{d['instance']}: own {own} new {prob[-1, j]:.2f}")
             print(f"frame {f} history {h}: " + "; ".join(cells))
+        if not a.without_own:
+            continue
+        cells = []
+        for j, d in enumerate(dets):
+            others = [key for key in keys if key != d["instance"]]
+            if d["instance"] not in keys or not others:
+                continue
+            window = A.window_tracks([D.reexpress(seen[key], t_wc, k, width, height) for key in others])
+            rows = np.stack([D.detection_row(e, f, width, height) for e in dets])
+            with torch.no_grad():
+                prob = model(window, torch.from_numpy(rows)).exp().numpy()
+            cells.append(f"{d['instance']}: new {prob[-1, j]:.2f} other {prob[:-1, j].max():.2f}")
+        print(f"frame {f} without its own track: " + "; ".join(cells))
 
 
 if __name__ == "__main__":
