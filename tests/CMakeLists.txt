@@ -87,6 +87,9 @@ if(ODAM_SYSTEM_PYTHON)
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_yaw_conversion.py $<TARGET_FILE:odam>
                    ${CMAKE_CURRENT_BINARY_DIR}/yaw_conversion_scratch)
   set_tests_properties(python.yaw_conversion PROPERTIES ENVIRONMENT "ODAM_VALIDATION=1")
+  # switch_causes.py sorts the ID switches of a sequence worked out by hand.
+  add_test(NAME python.switch_causes
+           COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_switch_causes.py)
   # swap_detections.py changes exactly the asked part of exactly the matched detections.
   add_test(NAME python.swap_detections_checks
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/check_swap_detections.py $<TARGET_FILE:odam>
