@@ -176,7 +176,7 @@ def list_scene(fields, detected):
 YOUNG_MAX = 5  # a young track keeps 1..YOUNG_MAX of its latest observations
 
 
-def sequence_problems(scene, rng, young=0.0, hide=0.0):
+def sequence_problems(scene, rng, young=0.0, hide=0.0, split=0.0):
     """Every frame (after the first with detections) of one pass over the scene, simulated or, for a detected_scene,
     the detector's: (tracks [m, W, 79], detections [n, 79], target [n] = matching track index or -1).
 
@@ -188,7 +188,12 @@ def sequence_problems(scene, rng, young=0.0, hide=0.0):
     hide: the chance that a track is left out of one problem (one track always stays), so that its object's detections
     are new (target -1) there. Tracked by their instances, a real object is new only in its first frame, so the new
     track is mostly learned from false detections; an associator trained with young tracks then gives a new object of
-    a class to any track of that class nearby (run 11, docs/training.md)."""
+    a class to any track of that class nearby (run 11, docs/training.md).
+
+    split: the chance that a track of two or more observations also appears a second time, as a track of only its latest
+    1 or 2 (fewer than it has), after the others; its detections' target stays the full track. odam's tracker leaves
+    such young tracks of an object beside its older one (tools/python/switch_causes.py), which one track per instance
+    never shows."""
     k, width, height = scene["k"], scene["width"], scene["height"]
     frame_offset, stride = int(rng.integers(0, 2000)), int(rng.integers(1, 11))  # frame ids as real sequences have
     tracks = {}  # key: instance, or ("spurious", n) for a spurious detection's own track
@@ -203,6 +208,9 @@ def sequence_problems(scene, rng, young=0.0, hide=0.0):
                 keys = shown or [keys[int(rng.integers(len(keys)))]]
             rows = [reexpress(tracks[key][-int(rng.integers(1, YOUNG_MAX + 1)):] if young and rng.random() < young
                               else tracks[key], t_wc, k, width, height) for key in keys]
+            if split:
+                rows += [reexpress(tracks[key][-int(rng.integers(1, min(2, len(tracks[key]) - 1) + 1)):], t_wc, k,
+                                   width, height) for key in keys if len(tracks[key]) >= 2 and rng.random() < split]
             det_rows = np.stack([detection_row(d, frame, width, height) for d in dets])
             target = [keys.index(d["instance"]) if d["instance"] in keys else -1 for d in dets]
             window = np.full((len(rows), WINDOW, OBS_DIM), PAD, dtype=np.float32)

@@ -87,6 +87,7 @@ def check_problems(failures):
                 json.dump({"width": 160, "height": 120, "frames": fr}, f)
         problems = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0))
         young = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0), young=1.0)
+        split = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0), split=1.0)
         hidden = [D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(s), hide=0.5) for s in range(20)]
     # Frame 1: tracks [3]; frame 2: tracks [3, 5], and the spurious detection of frame 2 has no track.
     targets = [p[2].tolist() for p in problems]
@@ -116,6 +117,14 @@ def check_problems(failures):
     if outcomes != {(True, True), (True, False), (False, True)}:
         failures.append(f"hidden tracks: (instance 3 kept, instance 5 kept) over 20 seeds {sorted(outcomes)}; expected "
                         "every outcome but both hidden")
+    # Every track of two or more observations split: at frame 2, instance 3's (frames 0, 1) gets a third row holding
+    # its frame 1 only; instance 5's (frame 1) has one observation and is not split. Targets unchanged.
+    split_rows = [[float(v) for v in t[:, 0] if v != D.PAD] for t in split[1][0]] if len(split) == 2 else []
+    if ([p[2].tolist() for p in split] != [[0, -1], [1, -1, 0]] or len(split_rows) != 3
+            or split_rows[:2] != [[float(v) for v in t[:, 0] if v != D.PAD] for t in problems[1][0]]
+            or split_rows[2] != split_rows[0][-1:]):
+        failures.append(f"split problems: targets {[p[2].tolist() for p in split]}, frame 2's rows' frame ids "
+                        f"{split_rows}; expected [[0, -1], [1, -1, 0]] and instance 3's last frame as a third row")
     shapes = [(p[0].shape[0], p[1].shape[0]) for p in problems]
     if targets != [[0, -1], [1, -1, 0]] or shapes != [(1, 2), (2, 3)]:
         failures.append(f"problems: targets {targets}, (tracks, detections) {shapes}; expected [[0, -1], [1, -1, 0]]"
