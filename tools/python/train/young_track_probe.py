@@ -1,7 +1,7 @@
 """How an associator's match probability depends on how many observations a track has.
 
   python3 young_track_probe.py SEQ FRAMES [--weights W.pth] [--config YAML] [--histories 1,2,5,20] [--fold-yaw]
-                               [--without-own]
+                               [--without-own] [--with-copy]
 
 SEQ is an odam synth sequence (exact labels from its instance images). For each frame F in FRAMES (comma separated),
 every object seen before F is a track of its latest H observations (H from --histories; the exact boxes, score 1),
@@ -9,6 +9,8 @@ and F's objects are the detections. Prints, per object, the probability of match
 (the dustbin). --fold-yaw puts the detections' camera yaw in [0, pi), as the bundled detector's bins give it.
 --without-own: then, for each object, the same problem with its own track left out (full histories), where the right
 answer is a new track: its dustbin probability and its largest probability for another object's track.
+--with-copy: then, for each object, the same problem with a second track of the object's latest observation beside its
+full one, as odam's tracker leaves them: the probabilities of the full track, the copy and a new track.
 """
 import argparse
 import math
@@ -43,6 +45,7 @@ def main():
     p.add_argument("--histories", default="1,2,5,20")
     p.add_argument("--fold-yaw", action="store_true")
     p.add_argument("--without-own", action="store_true")
+    p.add_argument("--with-copy", action="store_true")
     a = p.parse_args()
     torch.set_num_threads(2)
     model = A.Associator(A.load_config(a.config)).eval()
@@ -74,6 +77,19 @@ def main():
                 own = f"{prob[keys.index(d['instance']), j]:.2f}" if d["instance"] in keys else "-"
                 cells.append(f"{d['instance']}: own {own} new {prob[-1, j]:.2f}")
             print(f"frame {f} history {h}: " + "; ".join(cells))
+        if a.with_copy:
+            cells = []
+            rows = np.stack([D.detection_row(e, f, width, height) for e in dets])
+            for j, d in enumerate(dets):
+                if d["instance"] not in keys:
+                    continue
+                tracks = [D.reexpress(seen[key], t_wc, k, width, height) for key in keys]
+                tracks.append(D.reexpress(seen[d["instance"]][-1:], t_wc, k, width, height))
+                with torch.no_grad():
+                    prob = model(A.window_tracks(tracks), torch.from_numpy(rows)).exp().numpy()
+                cells.append(f"{d['instance']}: full {prob[keys.index(d['instance']), j]:.2f} copy "
+                             f"{prob[len(keys), j]:.2f} new {prob[-1, j]:.2f}")
+            print(f"frame {f} with a copy of its own track: " + "; ".join(cells))
         if not a.without_own:
             continue
         cells = []
