@@ -176,7 +176,7 @@ def list_scene(fields, detected):
 YOUNG_MAX = 5  # a young track keeps 1..YOUNG_MAX of its latest observations
 
 
-def sequence_problems(scene, rng, young=0.0, hide=0.0, split=0.0):
+def sequence_problems(scene, rng, young=0.0, hide=0.0, split=0.0, from_zero=0.0):
     """Every frame (after the first with detections) of one pass over the scene, simulated or, for a detected_scene,
     the detector's: (tracks [m, W, 79], detections [n, 79], target [n] = matching track index or -1).
 
@@ -193,9 +193,15 @@ def sequence_problems(scene, rng, young=0.0, hide=0.0, split=0.0):
     split: the chance that a track of two or more observations also appears a second time, as a track of only its latest
     1 or 2 (fewer than it has), after the others; its detections' target stays the full track. odam's tracker leaves
     such young tracks of an object beside its older one (tools/python/switch_causes.py), which one track per instance
-    never shows."""
+    never shows.
+
+    from_zero: the chance that the frame ids start at 0, as odam run numbers a sequence's frames, instead of at a random
+    offset below 2000. The frame id is one of the 79 values, and an associator that never saw ids near 0 starts a new
+    track for nearly every detection in the first frames of a sequence (docs/training.md, "Frame ids")."""
     k, width, height = scene["k"], scene["width"], scene["height"]
     frame_offset, stride = int(rng.integers(0, 2000)), int(rng.integers(1, 11))  # frame ids as real sequences have
+    if from_zero and rng.random() < from_zero:
+        frame_offset = 0
     tracks = {}  # key: instance, or ("spurious", n) for a spurious detection's own track
     problems = []
     for f, t_wc, objs in scene["frames"]:

@@ -87,6 +87,7 @@ def check_problems(failures):
                 json.dump({"width": 160, "height": 120, "frames": fr}, f)
         problems = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0))
         young = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0), young=1.0)
+        zero = [D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(s), from_zero=1.0) for s in range(5)]
         split = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0), split=1.0)
         hidden = [D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(s), hide=0.5) for s in range(20)]
     # Frame 1: tracks [3]; frame 2: tracks [3, 5], and the spurious detection of frame 2 has no track.
@@ -125,6 +126,13 @@ def check_problems(failures):
             or split_rows[2] != split_rows[0][-1:]):
         failures.append(f"split problems: targets {[p[2].tolist() for p in split]}, frame 2's rows' frame ids "
                         f"{split_rows}; expected [[0, -1], [1, -1, 0]] and instance 3's last frame as a third row")
+    # Frame ids from 0: instance 3's rows at frame 2 are frames 0 and `stride`, the detections' frame 2 * stride.
+    for z in zero:
+        ids = [float(v) for v in z[1][0][0][:, 0] if v != D.PAD]
+        det_id = float(z[1][1][0, 0])
+        if len(ids) != 2 or ids[0] != 0 or not 1 <= ids[1] <= 10 or det_id != 2 * ids[1]:
+            failures.append(f"frame ids from zero: instance 3's rows {ids} and the detections' {det_id} at frame 2; "
+                            "expected 0, s and 2 s with s in 1..10")
     shapes = [(p[0].shape[0], p[1].shape[0]) for p in problems]
     if targets != [[0, -1], [1, -1, 0]] or shapes != [(1, 2), (2, 3)]:
         failures.append(f"problems: targets {targets}, (tracks, detections) {shapes}; expected [[0, -1], [1, -1, 0]]"
