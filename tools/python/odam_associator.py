@@ -12,6 +12,7 @@ docs/released-code.md, "Associator: attentional GNN with Sinkhorn"):
 """
 import copy
 import math
+import os
 
 import torch
 from torch import nn
@@ -51,6 +52,24 @@ def load_config(path=None):
     with open(path) as f:
         find(yaml.safe_load(f))
     return config
+
+
+BUNDLED = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets")
+
+
+def add_trained_args(parser):
+    """--weights and --config of a trained associator, the bundled one by default (load_trained reads them)."""
+    parser.add_argument("--weights", default=os.path.join(BUNDLED, "associator.pth"))
+    parser.add_argument("--config", default=os.path.join(BUNDLED, "associator.yaml"))
+
+
+def load_trained(weights, config_path):
+    """A trained associator ({"model": state_dict}, as train_associator.py and assets/associator.pth hold it) with its
+    YAML config, in eval mode, over packed windows (the padded ones' scores to rounding)."""
+    model = Associator(load_config(config_path)).eval()
+    model.load_state_dict(torch.load(weights, map_location="cpu", weights_only=False)["model"])
+    model.packed = True
+    return model
 
 
 def window_tracks(tracks):

@@ -23,21 +23,15 @@ import labels as L
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import odam_associator as A  # noqa: E402
 
-ASSETS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "assets")
-
-
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run_dir")
     p.add_argument("seq")
-    p.add_argument("--weights", default=os.path.join(ASSETS, "associator.pth"))
-    p.add_argument("--config", default=os.path.join(ASSETS, "associator.yaml"))
+    A.add_trained_args(p)
     p.add_argument("--frame-offset", type=int, default=0)
     a = p.parse_args()
     torch.set_num_threads(2)
-    model = A.Associator(A.load_config(a.config)).eval()
-    model.load_state_dict(torch.load(a.weights, map_location="cpu", weights_only=False)["model"])
-    model.packed = True
+    model = A.load_trained(a.weights, a.config)
     scene = D.detected_scene(a.run_dir, a.seq)
     k, width, height = scene["k"], scene["width"], scene["height"]
     tracks, owners = [], []  # each track's world observations, and its detections' instances

@@ -26,9 +26,6 @@ import labels as L
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import odam_associator as A  # noqa: E402
 
-ASSETS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "assets")
-
-
 def detection(obj, width, height, fold):
     cx, cy, w, h = np.asarray(obj["box"]) * np.array([width, height, width, height])
     return {"instance": obj["instance"], "class_id": obj["class_id"], "box_px": [cx - w / 2, cy - h / 2, cx + w / 2,
@@ -40,17 +37,14 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("seq")
     p.add_argument("frames")
-    p.add_argument("--weights", default=os.path.join(ASSETS, "associator.pth"))
-    p.add_argument("--config", default=os.path.join(ASSETS, "associator.yaml"))
+    A.add_trained_args(p)
     p.add_argument("--histories", default="1,2,5,20")
     p.add_argument("--fold-yaw", action="store_true")
     p.add_argument("--without-own", action="store_true")
     p.add_argument("--with-copy", action="store_true")
     a = p.parse_args()
     torch.set_num_threads(2)
-    model = A.Associator(A.load_config(a.config)).eval()
-    model.load_state_dict(torch.load(a.weights, map_location="cpu")["model"])
-    model.packed = True
+    model = A.load_trained(a.weights, a.config)
     scene = D.scene_labels(a.seq)
     k, width, height = scene["k"], scene["width"], scene["height"]
     for f in (int(x) for x in a.frames.split(",")):
