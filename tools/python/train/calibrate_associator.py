@@ -48,6 +48,8 @@ def main():
     p.add_argument("--problems", type=int, default=400)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--detected", action="store_true")
+    p.add_argument("--from-zero", type=float, default=0.0,
+                   help="chance that a problem's frame ids start at 0, as odam numbers them (sequence_problems)")
     p.add_argument("--max-temperature", type=float, default=max(TEMPERATURES),
                    help="search only T up to this: larger scores cost odam's fp32 parity with PyTorch in proportion")
     a = p.parse_args()
@@ -62,7 +64,7 @@ def main():
     rng = np.random.default_rng(a.seed)
     problems = []
     for i in rng.permutation(len(seqs)):
-        for tracks, dets, target in D.sequence_problems(D.list_scene(seqs[i], a.detected), rng):
+        for tracks, dets, target in D.sequence_problems(D.list_scene(seqs[i], a.detected), rng, from_zero=a.from_zero):
             with torch.no_grad():
                 problems.append((model.scores(tracks, dets), target))
         if len(problems) >= a.problems:
