@@ -87,9 +87,10 @@ def check_problems(failures):
                 json.dump({"width": 160, "height": 120, "frames": fr}, f)
         problems = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0))
         young = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0), young=1.0)
-        zero = [D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(s), from_zero=1.0) for s in range(5)]
-        split = D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(0), split=1.0)
-        hidden = [D.sequence_problems(D.detected_scene(run, seq), np.random.default_rng(s), hide=0.5) for s in range(20)]
+        scene = D.detected_scene(run, seq)
+        zero = [D.sequence_problems(scene, np.random.default_rng(s), from_zero=1.0) for s in range(5)]
+        split = D.sequence_problems(scene, np.random.default_rng(0), split=1.0)
+        hidden = [D.sequence_problems(scene, np.random.default_rng(s), hide=0.5) for s in range(20)]
     # Frame 1: tracks [3]; frame 2: tracks [3, 5], and the spurious detection of frame 2 has no track.
     targets = [p[2].tolist() for p in problems]
     # Every track young: at frame 2 instance 3's track keeps its latest 1 or 2 of 2 observations, so its frame ids

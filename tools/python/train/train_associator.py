@@ -109,7 +109,8 @@ def main():
     p.add_argument("--hide", type=float, default=0.0,
                    help="chance that a training problem leaves a track out (associator_data.sequence_problems)")
     p.add_argument("--split", type=float, default=0.0,
-                   help="chance that a training problem adds a young copy of a track (associator_data.sequence_problems)")
+                   help="chance that a training problem adds a young copy of a track "
+                   "(associator_data.sequence_problems)")
     p.add_argument("--from-zero", type=float, default=0.0,
                    help="chance that a sequence's frame ids start at 0 (associator_data.sequence_problems)")
     a = p.parse_args()
@@ -161,7 +162,8 @@ def main():
     while time.time() - t0 < a.minutes * 60:
         while len(pool) < PROBLEMS_PER_STEP:
             source = detected if detected and rng.random() < a.detected_share else train
-            pool += D.sequence_problems(source[int(rng.integers(len(source)))], rng, a.young, a.hide, a.split, a.from_zero)
+            pool += D.sequence_problems(source[int(rng.integers(len(source)))], rng, a.young, a.hide, a.split,
+                                        a.from_zero)
             random.shuffle(pool)
         batch, pool = pool[:PROBLEMS_PER_STEP], pool[PROBLEMS_PER_STEP:]
         loss = sum(nll(model(t, d), g) for t, d, g in batch) / len(batch)

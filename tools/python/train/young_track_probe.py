@@ -26,6 +26,7 @@ import labels as L
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import odam_associator as A  # noqa: E402
 
+
 def detection(obj, width, height, fold):
     cx, cy, w, h = np.asarray(obj["box"]) * np.array([width, height, width, height])
     return {"instance": obj["instance"], "class_id": obj["class_id"], "box_px": [cx - w / 2, cy - h / 2, cx + w / 2,
@@ -61,42 +62,39 @@ def main():
             continue
         t_wc, dets = now
         keys = list(seen)
-        for h in (int(x) for x in a.histories.split(",")):
-            window = A.window_tracks([D.reexpress(seen[key][-h:], t_wc, k, width, height) for key in keys])
-            rows = np.stack([D.detection_row(d, f, width, height) for d in dets])
+        rows = torch.from_numpy(np.stack([D.detection_row(d, f, width, height) for d in dets]))
+
+        def probabilities(tracks):
             with torch.no_grad():
-                prob = model(window, torch.from_numpy(rows)).exp().numpy()
+                return model(A.window_tracks(tracks), rows).exp().numpy()
+
+        for h in (int(x) for x in a.histories.split(",")):
+            prob = probabilities([D.reexpress(seen[key][-h:], t_wc, k, width, height) for key in keys])
             cells = []
             for j, d in enumerate(dets[:prob.shape[1] - 1]):
                 own = f"{prob[keys.index(d['instance']), j]:.2f}" if d["instance"] in keys else "-"
                 cells.append(f"{d['instance']}: own {own} new {prob[-1, j]:.2f}")
             print(f"frame {f} history {h}: " + "; ".join(cells))
+        full = {key: D.reexpress(seen[key], t_wc, k, width, height) for key in keys}
         if a.with_copy:
             cells = []
-            rows = np.stack([D.detection_row(e, f, width, height) for e in dets])
             for j, d in enumerate(dets):
                 if d["instance"] not in keys:
                     continue
-                tracks = [D.reexpress(seen[key], t_wc, k, width, height) for key in keys]
-                tracks.append(D.reexpress(seen[d["instance"]][-1:], t_wc, k, width, height))
-                with torch.no_grad():
-                    prob = model(A.window_tracks(tracks), torch.from_numpy(rows)).exp().numpy()
+                copy = D.reexpress(seen[d["instance"]][-1:], t_wc, k, width, height)
+                prob = probabilities([full[key] for key in keys] + [copy])
                 cells.append(f"{d['instance']}: full {prob[keys.index(d['instance']), j]:.2f} copy "
                              f"{prob[len(keys), j]:.2f} new {prob[-1, j]:.2f}")
             print(f"frame {f} with a copy of its own track: " + "; ".join(cells))
-        if not a.without_own:
-            continue
-        cells = []
-        for j, d in enumerate(dets):
-            others = [key for key in keys if key != d["instance"]]
-            if d["instance"] not in keys or not others:
-                continue
-            window = A.window_tracks([D.reexpress(seen[key], t_wc, k, width, height) for key in others])
-            rows = np.stack([D.detection_row(e, f, width, height) for e in dets])
-            with torch.no_grad():
-                prob = model(window, torch.from_numpy(rows)).exp().numpy()
-            cells.append(f"{d['instance']}: new {prob[-1, j]:.2f} other {prob[:-1, j].max():.2f}")
-        print(f"frame {f} without its own track: " + "; ".join(cells))
+        if a.without_own:
+            cells = []
+            for j, d in enumerate(dets):
+                others = [key for key in keys if key != d["instance"]]
+                if d["instance"] not in keys or not others:
+                    continue
+                prob = probabilities([full[key] for key in others])
+                cells.append(f"{d['instance']}: new {prob[-1, j]:.2f} other {prob[:-1, j].max():.2f}")
+            print(f"frame {f} without its own track: " + "; ".join(cells))
 
 
 if __name__ == "__main__":
