@@ -79,6 +79,10 @@ if(ODAM_SYSTEM_PYTHON)
   # answers worked out by hand (tools/python/train/check_associator_data.py).
   add_test(NAME python.associator_training_data
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_associator_data.py)
+  # The associator rolled out as odam's tracker runs it, and the problems at its states, against
+  # answers worked out by hand with two stand-in associators (tools/python/train/check_rollout.py).
+  add_test(NAME python.rollout
+           COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_rollout.py)
   # The training labels' yaw conventions against the released formulas in vector form.
   add_test(NAME python.label_conventions
            COMMAND ${ODAM_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/train/check_label_conventions.py)
