@@ -1,6 +1,6 @@
 """Calibrates a trained associator for the released decision rule, without changing its architecture.
 
-  python3 calibrate_associator.py IN.pth SEQ_LIST.txt OUT.pth [--problems 400] [--seed 0] [--detected]
+  python3 calibrate_associator.py IN.pth SEQ_LIST.txt OUT.pth [--problems 400] [--seed 0] [--detected [--rollout R.pt]]
 
 The released rule attaches a detection only when its assignment probability is at least 0.8, and starts a track only
 when its dustbin probability is (odam_associator.decide_released); anything else is dropped. An associator trained
@@ -10,6 +10,8 @@ go through: scaling its weight and bias by sqrt(T) scales every score by T) and 
 grid-searches both for the best released-rule accuracy on problems from SEQ_LIST (training sequences, never the
 evaluation scenes; with --detected, SEQ_LIST is a list of the bundled detector's passes as train_associator.py's
 --detected takes) and writes OUT.pth with the two folded in. The networks' outputs change only through them.
+With --rollout, the problems are the states of the rollouts in R.pt (train_associator.py --rollout-share caches them
+for its --detected list, in the list's order), as odam's tracker leaves them (rollout.rollout_problems).
 """
 import argparse
 import os
@@ -19,6 +21,7 @@ import numpy as np
 import torch
 
 import associator_data as D
+import rollout as R
 import train_associator as T
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -50,6 +53,7 @@ def main():
     p.add_argument("--detected", action="store_true")
     p.add_argument("--from-zero", type=float, default=0.0,
                    help="chance that a problem's frame ids start at 0, as odam numbers them (sequence_problems)")
+    p.add_argument("--rollout", help="rollouts of SEQ_LIST's passes (train_associator.py's RUN_DIR/rollout_train.pt)")
     p.add_argument("--max-temperature", type=float, default=max(TEMPERATURES),
                    help="search only T up to this: larger scores cost odam's fp32 parity with PyTorch in proportion")
     a = p.parse_args()
@@ -61,10 +65,20 @@ def main():
     model.packed = True  # the same scores to rounding, without the padding's work
     with open(a.seq_list) as f:
         seqs = [line.split() for line in f if line.strip()]
+    if a.rollout and not a.detected:
+        p.error("--rollout goes with --detected")
+    rollouts = torch.load(a.rollout, weights_only=False) if a.rollout else None
+    if rollouts is not None and len(rollouts) != len(seqs):
+        p.error(f"{a.rollout} holds {len(rollouts)} rollouts for the {len(seqs)} passes of {a.seq_list}")
     rng = np.random.default_rng(a.seed)
     problems = []
     for i in rng.permutation(len(seqs)):
-        for tracks, dets, target in D.sequence_problems(D.list_scene(seqs[i], a.detected), rng, from_zero=a.from_zero):
+        scene = D.list_scene(seqs[i], a.detected)
+        if rollouts is not None:
+            source = R.rollout_problems(scene, rollouts[i], rng, T.ROLLOUT_VAL_STATES)
+        else:
+            source = D.sequence_problems(scene, rng, from_zero=a.from_zero)
+        for tracks, dets, target in source:
             with torch.no_grad():
                 problems.append((model.scores(tracks, dets), target))
         if len(problems) >= a.problems:

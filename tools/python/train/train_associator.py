@@ -2,11 +2,15 @@
 the ground-truth assignment, dustbin row and column included, on problems from associator_data.
 
   python3 train_associator.py --train SEQ_LIST.txt --val SEQ_LIST.txt --out RUN_DIR [--minutes 30] [--seed 0]
-      [--detected PASS_LIST.txt --detected-val PASS_LIST.txt [--detected-share 0.5]] [--init CKPT [--uncalibrate T,B]]
+      [--detected PASS_LIST.txt --detected-val PASS_LIST.txt [--detected-share 0.5] [--rollout-share S [--policy W]]]
+      [--init CKPT [--uncalibrate T,B]]
 
 SEQ_LIST.txt: one sequence directory per line, for the simulated detector. PASS_LIST.txt: "RUN_DIR SEQ_DIR" per line,
 the bundled detector's passes (RUN_DIR/detections.json from odam run, RUN_DIR/oracle.json from odam oracle --amodal;
 associator_data.detected_scene); --detected-share of the problems come from them. Both are cached in RUN_DIR/*.pt.
+--rollout-share S: a share S of the problems instead come from the tracks the associator W (the bundled one by
+default) leaves on the detected passes as odam runs it (rollout.py; cached in RUN_DIR/rollout_*.pt), and the held-out
+passes' rollouts are a third held-out set.
 --init starts from a checkpoint; --uncalibrate T,B first undoes calibrate_associator.py's temperature T (final_proj
 divided by sqrt(T)) and sets the dustbin score to B, the value before calibration. Seeded
 and resumable (RUN_DIR/last.pt, every --ckpt-every steps); the model is exported to RUN_DIR/associator.pth at every
@@ -25,6 +29,7 @@ import numpy as np
 import torch
 
 import associator_data as D
+import rollout as R
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import odam_associator as A  # noqa: E402
@@ -32,6 +37,8 @@ import odam_associator as A  # noqa: E402
 # Narrower than released (descriptor 256) to fit the bundled-asset budget; written to assets/associator.yaml.
 CONFIG = {**A.DEFAULTS, "descriptor_dim": 128, "keypoint_encoder": [128]}
 PROBLEMS_PER_STEP = 8
+ROLLOUT_STATES = 16  # problems drawn from one rollout at a time (its tracks are many: about 75 at the end of a room)
+ROLLOUT_VAL_STATES = 20  # held-out problems per validation room
 
 
 def nll(log_assignment, target):
@@ -54,6 +61,16 @@ def with_calibration(state_dict, temperature, bin_score):
     sd["final_proj.bias"] = sd["final_proj.bias"] * temperature ** 0.5
     sd["bin_score"] = torch.tensor(bin_score, dtype=sd["bin_score"].dtype)
     return sd
+
+
+def rollout_cache(scenes, policy, out, jobs):
+    """rollout.roll_out_all of the scenes with policy (weights, config), cached in `out`."""
+    if os.path.exists(out):
+        return torch.load(out, weights_only=False)
+    assigned = R.roll_out_all(scenes, *policy, jobs)
+    torch.save(assigned, out + ".tmp")
+    os.replace(out + ".tmp", out)
+    return assigned
 
 
 def labels_cache(list_file, out, detected=False):
@@ -113,9 +130,16 @@ def main():
                    "(associator_data.sequence_problems)")
     p.add_argument("--from-zero", type=float, default=0.0,
                    help="chance that a sequence's frame ids start at 0 (associator_data.sequence_problems)")
+    p.add_argument("--rollout-share", type=float, default=0.0,
+                   help="share of the problems from --policy's own tracks on the detected passes (rollout.py)")
+    p.add_argument("--policy", default=os.path.join(A.BUNDLED, "associator.pth"),
+                   help="the associator rolled out for --rollout-share (calibrated, as odam runs it)")
+    p.add_argument("--jobs", type=int, default=2, help="processes for the rollouts")
     a = p.parse_args()
     if bool(a.detected) != bool(a.detected_val):
         p.error("--detected and --detected-val go together")
+    if a.rollout_share and not a.detected:
+        p.error("--rollout-share rolls out the --detected passes")
     torch.set_num_threads(a.threads)
     os.makedirs(a.out, exist_ok=True)
     torch.manual_seed(a.seed)
@@ -130,6 +154,13 @@ def main():
         detected = labels_cache(a.detected, os.path.join(a.out, "detected_train.pt"), detected=True)
         dval = labels_cache(a.detected_val, os.path.join(a.out, "detected_val.pt"), detected=True)
         val_sets["detected"] = [pr for scene in dval for pr in D.sequence_problems(scene, val_rng)]
+    rollouts = []
+    if a.rollout_share:
+        policy = (a.policy, os.path.join(A.BUNDLED, "associator.yaml"))
+        rollouts = list(zip(detected, rollout_cache(detected, policy, os.path.join(a.out, "rollout_train.pt"), a.jobs)))
+        val_rollouts = zip(dval, rollout_cache(dval, policy, os.path.join(a.out, "rollout_val.pt"), a.jobs))
+        val_sets["rollout"] = [pr for scene, assigned in val_rollouts
+                               for pr in R.rollout_problems(scene, assigned, val_rng, ROLLOUT_VAL_STATES)]
     if a.val_max:
         val_sets = {k: v[::-(-len(v) // a.val_max)] for k, v in val_sets.items()}
     model = A.Associator(CONFIG)
@@ -161,9 +192,13 @@ def main():
     pool = []
     while time.time() - t0 < a.minutes * 60:
         while len(pool) < PROBLEMS_PER_STEP:
-            source = detected if detected and rng.random() < a.detected_share else train
-            pool += D.sequence_problems(source[int(rng.integers(len(source)))], rng, a.young, a.hide, a.split,
-                                        a.from_zero)
+            if rollouts and rng.random() < a.rollout_share:
+                scene, assigned = rollouts[int(rng.integers(len(rollouts)))]
+                pool += R.rollout_problems(scene, assigned, rng, ROLLOUT_STATES)
+            else:
+                source = detected if detected and rng.random() < a.detected_share else train
+                pool += D.sequence_problems(source[int(rng.integers(len(source)))], rng, a.young, a.hide, a.split,
+                                            a.from_zero)
             random.shuffle(pool)
         batch, pool = pool[:PROBLEMS_PER_STEP], pool[PROBLEMS_PER_STEP:]
         loss = sum(nll(model(t, d), g) for t, d, g in batch) / len(batch)
