@@ -12,12 +12,12 @@
 import json
 import math
 import os
-import sys
 import tempfile
 
 import numpy as np
 
 import associator_data as D
+import checks
 
 
 def obs(dims, yaw, t=(0.0, 0.0, 0.0)):
@@ -140,16 +140,5 @@ def check_problems(failures):
                         " and [(1, 2), (2, 3)]")
 
 
-def main():
-    failures = []
-    check_estimate(failures)
-    check_labels(failures)
-    check_problems(failures)
-    for f in failures:
-        print("FAIL", f)
-    print("associator_data checks:", "failed" if failures else "all passed")
-    sys.exit(1 if failures else 0)
-
-
 if __name__ == "__main__":
-    main()
+    checks.run("associator_data", check_estimate, check_labels, check_problems)

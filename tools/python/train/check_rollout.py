@@ -10,11 +10,11 @@
 """
 import collections
 import math
-import sys
 
 import numpy as np
 import torch
 
+import checks
 import rollout as R
 
 LOG_ZERO = math.log(1e-9)
@@ -102,16 +102,5 @@ def check_roll_out(failures):
         failures.append(f"rollout problems to the dustbin: targets {targets}, expected [[0, -1], [-1, 0, 2]]")
 
 
-def main():
-    failures = []
-    check_kept(failures)
-    check_object_track(failures)
-    check_roll_out(failures)
-    for f in failures:
-        print("FAIL", f)
-    print("rollout checks:", "failed" if failures else "all passed")
-    sys.exit(1 if failures else 0)
-
-
 if __name__ == "__main__":
-    main()
+    checks.run("rollout", check_kept, check_object_track, check_roll_out)
