@@ -218,7 +218,8 @@ def main():
             report(model, val_sets, f"eval step {step}:")
             export(model, os.path.join(a.out, "associator.pth"), step)
     export(model, os.path.join(a.out, "associator.pth"), step)
-    report(model, val_sets, f"final step {step}: nll {avg:.4f}")
+    # avg is None when no step ran (a finished run resumed, or --minutes 0 to score the --init checkpoint)
+    report(model, val_sets, f"final step {step}:" + ("" if avg is None else f" nll {avg:.4f}"))
 
 
 def report(model, val_sets, head):
