@@ -113,13 +113,10 @@ def rollout_problems(scene, assigned, rng, count=0):
     for s, (frame, t_wc, dets, _, kept, tracks, owners) in enumerate(states(scene, assigned)):
         if s not in chosen:
             continue
-        window = np.full((len(tracks), D.WINDOW, D.OBS_DIM), D.PAD, dtype=np.float32)
-        for t, obs in enumerate(tracks):
-            rows = D.reexpress(obs, t_wc, k, width, height)
-            window[t, :len(rows)] = rows
+        window = window_tracks([D.reexpress(obs, t_wc, k, width, height) for obs in tracks])
         det_rows = np.stack([D.detection_row(dets[i], frame, width, height) for i in kept])
         target = [object_track(owners, dets[i]["instance"]) for i in kept]
-        problems.append((torch.from_numpy(window), torch.from_numpy(det_rows), torch.tensor(target)))
+        problems.append((window, torch.from_numpy(det_rows), torch.tensor(target)))
     return problems
 
 

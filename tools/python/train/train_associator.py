@@ -63,25 +63,26 @@ def with_calibration(state_dict, temperature, bin_score):
     return sd
 
 
-def rollout_cache(scenes, policy, out, jobs):
-    """rollout.roll_out_all of the scenes with policy (weights, config), cached in `out`."""
+def cached(out, make):
+    """What `out` holds, or make()'s value, saved there first (whole or not at all: a run cut off leaves no cache)."""
     if os.path.exists(out):
         return torch.load(out, weights_only=False)
-    assigned = R.roll_out_all(scenes, *policy, jobs)
-    torch.save(assigned, out + ".tmp")
+    value = make()
+    torch.save(value, out + ".tmp")
     os.replace(out + ".tmp", out)
-    return assigned
+    return value
+
+
+def rollout_cache(scenes, policy, out, jobs):
+    """rollout.roll_out_all of the scenes with policy (weights, config), cached in `out`."""
+    return cached(out, lambda: R.roll_out_all(scenes, *policy, jobs))
 
 
 def labels_cache(list_file, out, detected=False):
-    if os.path.exists(out):
-        return torch.load(out, weights_only=False)
-    with open(list_file) as f:
-        lines = [line.split() for line in f if line.strip()]
-    scenes = [D.list_scene(line, detected) for line in lines]
-    torch.save(scenes, out + ".tmp")
-    os.replace(out + ".tmp", out)
-    return scenes
+    def make():
+        with open(list_file) as f:
+            return [D.list_scene(line.split(), detected) for line in f if line.strip()]
+    return cached(out, make)
 
 
 @torch.no_grad()
