@@ -88,7 +88,7 @@ def check_roll_out(failures):
             failures.append(f"rollout problems by class at frame 2: tracks' frame ids {ids}, detections' ids "
                             f"{det_ids} and classes {det_classes}; expected [[0, 1], [1]], 2 and [7, 3, 5]")
     one = R.rollout_problems(s, assigned, np.random.default_rng(0), count=1)
-    if len(one) != 1 or one[0][2].tolist() not in targets:
+    if len(one) != 1 or one[0][2].tolist() not in [[0, -1], [-1, 0, 1]]:
         failures.append(f"rollout_problems count=1: {len(one)} problems, expected one of the two")
 
     # Every detection to the dustbin: a new track each. Frame 1's instance 3 and frame 2's instances 5 and 3 start
