@@ -17,5 +17,12 @@ struct IouOptions {
 // For each detection, the index of its track in `tracks`, or -1 (it starts a new track).
 std::vector<int> iou_associate(std::span<const MapTrack> tracks, std::span<const WorldObservation> dets,
                                const IouOptions& options = {});
+// The same over only the tracks listed in `candidates` (indices into `tracks`, which the result
+// also holds).
+std::vector<int> iou_associate(std::span<const MapTrack> tracks, std::span<const size_t> candidates,
+                               std::span<const WorldObservation> dets, const IouOptions& options = {});
+
+// The 3D IoU of a detection with a track's current estimate; 0 when their classes differ.
+double track_iou(const MapTrack& track, const WorldObservation& det);
 
 }  // namespace odam::mapping

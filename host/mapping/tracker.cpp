@@ -24,7 +24,7 @@ std::vector<int> Tracker::step(const FrameInput& in) {
   else if (store_.size() == 0)
     matches.assign(kept.size(), -1);  // the first frame with detections starts every track
   else if (gnn_)
-    matches = associate_gnn(in, kept);
+    matches = associate_gnn(in, kept, world);
   else
     matches = iou_associate(store_.tracks(), world, iou_);
 
@@ -43,7 +43,8 @@ std::vector<int> Tracker::step(const FrameInput& in) {
 }
 
 // Matches as iou_associate gives them, plus kDropped.
-std::vector<int> Tracker::associate_gnn(const FrameInput& in, std::span<const size_t> kept) {
+std::vector<int> Tracker::associate_gnn(const FrameInput& in, std::span<const size_t> kept,
+                                        std::span<const WorldObservation> world) {
   std::vector<associator::Track> tracks;
   for (size_t i = 0; i < store_.size(); ++i) {
     const MapTrack& t = store_.tracks()[i];
@@ -51,13 +52,42 @@ std::vector<int> Tracker::associate_gnn(const FrameInput& in, std::span<const si
   }
   std::vector<associator::Observation> dets;
   for (size_t d : kept) dets.push_back(detection_observation(in.detections[d], in.frame, in.camera));
-  const std::vector<Decision> decisions = decide(gnn_(tracks, dets), decide_);
+  const std::vector<Decision> decisions = decide(gnn_(tracks, dets), gnn_options_.decide);
   std::vector<int> matches(kept.size());
   for (size_t k = 0; k < kept.size(); ++k)
     matches[k] = decisions[k].fate == Fate::Attach     ? decisions[k].track
                  : decisions[k].fate == Fate::NewTrack ? -1
                                                        : kDropped;
+  for (int m : matches) gnn_counts_.attached += m >= 0 ? 1 : 0;
+  if (gnn_options_.checks) check_gnn(matches, world);
   return matches;
+}
+
+void Tracker::check_gnn(std::vector<int>& matches, std::span<const WorldObservation> world) {
+  for (size_t k = 0; k < matches.size(); ++k)
+    if (matches[k] >= 0 && track_iou(store_.tracks()[size_t(matches[k])], world[k]) <= 0.0) {
+      matches[k] = -1;
+      --gnn_counts_.attached;
+      ++gnn_counts_.gate_refused;
+    }
+  std::vector<bool> joined(store_.size(), false);
+  for (int m : matches)
+    if (m >= 0) joined[size_t(m)] = true;
+  std::vector<size_t> free_tracks, left;
+  for (size_t i = 0; i < store_.size(); ++i)
+    if (!joined[i]) free_tracks.push_back(i);
+  std::vector<WorldObservation> left_dets;
+  for (size_t k = 0; k < matches.size(); ++k)
+    if (matches[k] < 0) {
+      left.push_back(k);
+      left_dets.push_back(world[k]);
+    }
+  const std::vector<int> fallback = iou_associate(store_.tracks(), free_tracks, left_dets, iou_);
+  for (size_t j = 0; j < left.size(); ++j)
+    if (fallback[j] >= 0) {
+      matches[left[j]] = fallback[j];
+      ++gnn_counts_.iou_attached;
+    }
 }
 
 std::vector<int> Tracker::associate_by_instance(const FrameInput& in, std::span<const size_t> kept) {

@@ -36,10 +36,28 @@ struct ByInstance {};
 using GnnAssociate = std::function<associator::LogAssignment(std::span<const associator::Track>,
                                                              std::span<const associator::Observation>)>;
 
+struct GnnOptions {
+  DecideOptions decide;
+  // Geometric checks around the GNN's decisions (not in the released code; docs/associator.md,
+  // "Geometric checks"). The gate: an attachment stands only where the detection has the track's
+  // class and overlaps its mean (3D IoU > 0); a refused detection is left unattached. The
+  // fallback: every detection the GNN left unattached (dropped, refused, or starting a track) is
+  // matched by the 3D-IoU baseline against the tracks that no detection joined in this frame; the
+  // ones it matches none of keep the GNN's fate (a refused one starts a track).
+  bool checks = false;
+};
+
+// What the GNN and its checks decided over a sequence, in detections.
+struct GnnCounts {
+  size_t attached = 0;      // the GNN's attachments that stood
+  size_t gate_refused = 0;  // the GNN's attachments that the gate refused
+  size_t iou_attached = 0;  // detections the GNN left unattached that the fallback attached
+};
+
 class Tracker {
  public:
   explicit Tracker(IouOptions iou = {}) : iou_(iou) {}
-  explicit Tracker(GnnAssociate gnn, DecideOptions decide = {}) : gnn_(std::move(gnn)), decide_(decide) {}
+  explicit Tracker(GnnAssociate gnn, GnnOptions options = {}) : gnn_(std::move(gnn)), gnn_options_(options) {}
   // Each detection joins the track of its instance, the first detection of an instance starts
   // it, and a second one of the same instance in a frame is dropped; a detection of no instance
   // starts a track of its own. Throws std::invalid_argument when a frame's instances do not
@@ -51,6 +69,7 @@ class Tracker {
   std::vector<int> step(const FrameInput& in);
 
   const TrackStore& store() const { return store_; }
+  const GnnCounts& gnn_counts() const { return gnn_counts_; }
 
   // The estimate the GNN's re-expression projects for track i (e.g. the back-end's online fit,
   // host/backend/online.h); without one, the track's detection mean.
@@ -58,7 +77,9 @@ class Tracker {
   void set_estimates(EstimateOf estimates) { estimates_ = std::move(estimates); }
 
  private:
-  std::vector<int> associate_gnn(const FrameInput& in, std::span<const size_t> kept);
+  std::vector<int> associate_gnn(const FrameInput& in, std::span<const size_t> kept,
+                                 std::span<const WorldObservation> world);
+  void check_gnn(std::vector<int>& matches, std::span<const WorldObservation> world);
   std::vector<int> associate_by_instance(const FrameInput& in, std::span<const size_t> kept);
 
   GnnAssociate gnn_;  // empty (and not by_instance_): the IoU baseline
@@ -66,7 +87,8 @@ class Tracker {
   std::map<int, size_t> instance_track_;  // by_instance_: the track of each instance seen
   EstimateOf estimates_;
   IouOptions iou_;
-  DecideOptions decide_;
+  GnnOptions gnn_options_;
+  GnnCounts gnn_counts_;
   TrackStore store_;
 };
 

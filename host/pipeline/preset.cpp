@@ -13,6 +13,7 @@ PipelineSettings preset_settings(Preset p) {
   s.preset = p;
   s.association = Association::Gnn;
   s.track_box = TrackBox::Mean;
+  s.gnn_checks = false;
   s.online_refits = false;
   s.fit.representation = backend::Representation::SuperQuadric;
   s.fit.loss = backend::LossKind::L1;
@@ -30,6 +31,7 @@ PipelineSettings preset_settings(Preset p) {
   if (p == Preset::Paper) return s;
   // odam's: each choice measured with the bundled models (docs/pipeline.md, "Presets").
   s.association = Association::Iou;
+  s.gnn_checks = true;
   s.fit.representation = backend::Representation::Cuboid;
   s.fit.loss = backend::LossKind::Robust;
   s.fit.anchor = backend::Anchor::Detections;
@@ -66,6 +68,7 @@ nlohmann::ordered_json settings_json(const PipelineSettings& s) {
   return {{"preset", name(s.preset)},
           {"association", name(s.association)},
           {"track_box", name(s.track_box)},
+          {"gnn_checks", s.gnn_checks},
           {"online_refits", s.online_refits},
           {"optimised", s.optimise},
           {"representation", backend::name(s.fit.representation)},

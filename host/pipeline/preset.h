@@ -33,6 +33,9 @@ struct PipelineSettings {
   Preset preset = Preset::Odam;
   Association association = Association::Iou;
   TrackBox track_box = TrackBox::Fit;
+  // The GNN's decisions checked by 3D IoU, with it as the fallback (host/mapping/tracker.h,
+  // GnnOptions::checks); odam's only.
+  bool gnn_checks = true;
   bool online_refits = true;  // refit every 50 new observations while the sequence runs (the paper)
   backend::FitOptions fit;  // representation, prior, loss, anchor, minimum views, ...; `iterations`: the final solve's
   bool optimise = true;     // false: no back-end fit at all, every object keeps its detector average

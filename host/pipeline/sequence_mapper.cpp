@@ -19,6 +19,15 @@ backend::FitOptions without_optimisation(backend::FitOptions o) {
 
 }  // namespace
 
+nlohmann::ordered_json map_meta(const PipelineSettings& s, const MapResult& r) {
+  nlohmann::ordered_json meta = settings_json(s);
+  meta["tracks"] = r.tracks;
+  if (r.gnn.attached + r.gnn.gate_refused + r.gnn.iou_attached > 0)
+    meta["gnn"] = {
+        {"attached", r.gnn.attached}, {"gate_refused", r.gnn.gate_refused}, {"iou_attached", r.gnn.iou_attached}};
+  return meta;
+}
+
 SequenceMapper::SequenceMapper(const CameraModel& camera, const backend::ScalePrior* prior, MapperOptions options,
                                RunProfile* profile)
     : camera_(camera), prior_(prior), options_(options), profile_(profile) {
@@ -28,10 +37,10 @@ SequenceMapper::SequenceMapper(const CameraModel& camera, const backend::ScalePr
   } else if (s.association == Association::Gnn) {
     associator::Associator* gnn = options_.gnn;
     if (!gnn) throw std::invalid_argument("SequenceMapper: GNN association without an associator");
-    tracker_ = std::make_unique<mapping::Tracker>(
-        [gnn](std::span<const associator::Track> t, std::span<const associator::Observation> d) {
-          return gnn->run(t, d);
-        });
+    tracker_ =
+        std::make_unique<mapping::Tracker>([gnn](std::span<const associator::Track> t,
+                                                 std::span<const associator::Observation> d) { return gnn->run(t, d); },
+                                           mapping::GnnOptions{.checks = s.gnn_checks});
   } else {
     tracker_ = std::make_unique<mapping::Tracker>();
   }
@@ -87,6 +96,7 @@ MapResult SequenceMapper::finish() {
   end.floor = s.floor;
   MapResult r;
   r.tracks = tracker_->store().size();
+  r.gnn = tracker_->gnn_counts();
   r.objects = backend::finish_sequence(tracker_->store(), online_ ? online_->poses() : poses_, camera_, prior_, end,
                                        online_.get());
   r.assignments = std::move(assignments_);

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <vector>
 
@@ -46,8 +47,13 @@ struct FrameAssignment {
 struct MapResult {
   std::vector<backend::MappedObject> objects;
   std::vector<FrameAssignment> assignments;
-  size_t tracks = 0;  // before merging
+  size_t tracks = 0;       // before merging
+  mapping::GnnCounts gnn;  // zero unless the GNN associated
 };
+
+// What map.json's meta says of a run: every setting, the tracks before merging and, where the
+// GNN associated, its counts ("gnn": attached, gate_refused, iou_attached).
+nlohmann::ordered_json map_meta(const PipelineSettings& s, const MapResult& r);
 
 class SequenceMapper {
  public:

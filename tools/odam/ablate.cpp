@@ -64,14 +64,15 @@ const Variant kVariants[] = {
     {.key = "paper", .name = "paper pipeline (--preset paper)", .preset = pipeline::Preset::Paper},
 };
 
-// "other association" rows say which one they use.
-std::string variant_name(const Variant& v, bool gnn) {
-  const std::string assoc = gnn ? "GNN" : "3D IoU";
-  const std::string other = gnn ? "3D IoU" : "GNN";
+// "other association" rows say which one they use, and whether the GNN's are checked by 3D IoU.
+std::string variant_name(const Variant& v, bool gnn, bool checks) {
+  const std::string checked = checks ? ", 3D-IoU checks" : "";
+  const std::string assoc = gnn ? "GNN" + checked : "3D IoU";
+  const std::string other = gnn ? "3D IoU association" : "GNN association" + checked;
   std::string name = v.name;
   if (v.by_instance || v.preset) return name;
   if (const auto at = name.find("other association"); at != std::string::npos)
-    return name.replace(at, std::string("other association").size(), other + " association");
+    return name.replace(at, std::string("other association").size(), other);
   return name + " (" + assoc + ")";
 }
 
@@ -188,6 +189,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
     models.load_detector(a);
   }
   const bool gnn = models.settings.association == pipeline::Association::Gnn;  // "other" rows swap it
+  const auto row_name = [&](const Variant& v) { return variant_name(v, gnn, models.settings.gnn_checks); };
   models.load_associator(a, true);
   std::vector<Pooled> pooled(rows.size());
   for (const std::string& dir : a.positional) {
@@ -238,9 +240,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       const io::DetectionsFile& dets = var.oracle ? oracle : detected;
       const auto run =
           pipeline::run_sequence(sequence, pipeline::file_source(sequence, dets, sequence.name()), mapper, nullptr);
-      nlohmann::ordered_json meta = {{"sequence", sequence.name()}, {"row", variant_name(var, gnn)}};
-      meta.update(pipeline::settings_json(s));
-      meta["tracks"] = run.map.tracks;
+      nlohmann::ordered_json meta = {{"sequence", sequence.name()}, {"row", row_name(var)}};
+      meta.update(pipeline::map_meta(s, run.map));
       pipeline::write_map_files(out / sequence.name() / var.key, run.map.objects, meta);
       for (auto& p : eval::predictions(run.map.objects, sequence.name())) pooled[v].pred.push_back(p);
       pooled[v].gt.insert(pooled[v].gt.end(), gt.begin(), gt.end());
@@ -251,8 +252,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
       if (const auto s = pipeline::score_identity(run.map.assignments)) pooled[v].identity.add(*s);
       eval::write_assignments(out / sequence.name() / var.key / "assignments.json",
                               pipeline::assigned_detections(run.map.assignments),
-                              {{"sequence", sequence.name()}, {"row", variant_name(var, gnn)}});
-      std::fprintf(stderr, "  %-44s %zu objects\n", variant_name(var, gnn).c_str(), run.map.objects.size());
+                              {{"sequence", sequence.name()}, {"row", row_name(var)}});
+      std::fprintf(stderr, "  %-44s %zu objects\n", row_name(var).c_str(), run.map.objects.size());
     }
   }
 
@@ -264,8 +265,8 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   std::vector<std::vector<eval::Evaluation>> scores;
   for (size_t v = 0; v < rows.size(); ++v) {
     const auto& e = scores.emplace_back(eval::score_boxes(pooled[v].pred, pooled[v].gt));
-    table += row(variant_name(rows[v], gnn), e, pooled[v]);
-    j["variants"].push_back({{"name", variant_name(rows[v], gnn)},
+    table += row(row_name(rows[v]), e, pooled[v]);
+    j["variants"].push_back({{"name", row_name(rows[v])},
                              {"scores", eval::results_json(e)},
                              {"association_correct", pooled[v].correct},
                              {"association_counted", pooled[v].counted},
@@ -274,7 +275,7 @@ int cmd_ablate(const std::vector<std::string>& argv) {
   // The first row (the full system unless --rows leaves it out) per class, as the paper's Table 1.
   std::string per_class;
   for (const auto& e : scores[0]) per_class += "\n" + eval::format_table(e, eval::Protocol::Released);
-  table += "\n" + variant_name(rows[0], gnn) + ", per class:\n```" + per_class + "```\n";
+  table += "\n" + row_name(rows[0]) + ", per class:\n```" + per_class + "```\n";
   std::printf("%zu sequence(s), pooled:\n\n%s", a.positional.size(), table.c_str());
   io::write_file_atomically(out / "ablation.md", table);
   io::write_file_atomically(out / "ablation.json", j.dump(1) + "\n");

@@ -109,8 +109,7 @@ int cmd_run(const std::vector<std::string>& argv) {
                                  {"sequence", sequence.name()},
                                  {"frames", sequence.size()},
                                  {"detections", external ? a.get("detections") : "detector"}};
-  meta.update(pipeline::settings_json(models.settings));
-  meta["tracks"] = run.map.tracks;
+  meta.update(pipeline::map_meta(models.settings, run.map));
   {
     pipeline::RunProfile::Scope s(profile, "outputs");
     pipeline::write_map_files(staged, run.map.objects, meta);

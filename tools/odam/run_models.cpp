@@ -17,7 +17,7 @@ const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights",
 const std::vector<std::string> kModelValued = {
     "preset", "detector",        "associator", "config",       "association", "representation", "prior",
     "loss",   "short-side",      "max-size",   "device",       "scale-prior", "min-frames",     "box-sigma",
-    "anchor", "anchor-size-rel", "floor",      "short-weight", "floor-slack"};
+    "anchor", "anchor-size-rel", "floor",      "short-weight", "floor-slack", "gnn-checks"};
 const char* const kModelOptionsHelp =
     "  --preset P            released, paper or odam (default): every setting of the pipeline at once\n"
     "                        (docs/pipeline.md, \"Presets\"); the options below override single settings\n"
@@ -25,8 +25,12 @@ const char* const kModelOptionsHelp =
     "  --associator W        associator checkpoint; default assets/associator.pth\n"
     "  --config YAML         associator config (layer lists, widths); default assets/associator.yaml when the\n"
     "                        associator is the bundled one, else the released defaults\n"
-    "  --association gnn|iou the association GNN (released, paper) or the 3D-IoU rule (odam: it maps better\n"
-    "                        with the bundled models, docs/pipeline.md)\n"
+    "  --association gnn|iou the association GNN (released, paper) or the 3D-IoU rule (odam: the same map\n"
+    "                        as the checked GNN with the bundled models, at a fraction of the cost;\n"
+    "                        docs/pipeline.md)\n"
+    "  --gnn-checks on|off   on (odam): a GNN attachment needs the track's class and an overlapping box, and\n"
+    "                        the detections the GNN leaves are matched by 3D IoU to the tracks it left free;\n"
+    "                        off (released, paper): the released decision rule alone (docs/associator.md)\n"
     "  --gnn-padded-windows  the GNN's fuser over the released padded windows (100 rows a track) instead of\n"
     "                        the packed ones: the same result to rounding, slower (docs/associator.md)\n"
     "  --representation R    superquadric (released, paper), cuboid (odam: an exact box, whose corners bound\n"
@@ -58,6 +62,11 @@ const char* const kModelOptionsHelp =
 pipeline::PipelineSettings pipeline_settings(const Args& a) {
   pipeline::PipelineSettings s = pipeline::preset_settings(pipeline::parse_preset(a.get("preset", "odam")));
   if (a.has("association")) s.association = pipeline::parse_association(a.get("association"));
+  if (a.has("gnn-checks")) {
+    const std::string v = a.get("gnn-checks");
+    if (v != "on" && v != "off") throw std::invalid_argument("--gnn-checks expects on or off, got '" + v + "'");
+    s.gnn_checks = v == "on";
+  }
   s.fit = fit_options(a, s.fit);
   if (a.has("no-optimization")) s.optimise = false;
   if (a.has("floor")) s.floor.prior = backend::parse_floor_prior(a.get("floor"));

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace odam::mapping {
 namespace {
 
@@ -33,6 +35,28 @@ TEST(IouAssoc, UsesTheTrackEstimate) {
   // Yaw: a unit box turned by 45 degrees overlaps its unturned twin by an octagon (IoU 0.71).
   const std::vector<MapTrack> turned{{0, {obs(1, 5, 0, 0.785398)}}};
   EXPECT_EQ(iou_associate(turned, std::vector<WorldObservation>{obs(1, 5)})[0], 0);
+}
+
+TEST(IouAssoc, CandidatesLimitTheTracksAndKeepTheirIndices) {
+  const std::vector<MapTrack> tracks{{0, {obs(1, 0)}}, {1, {obs(1, 0.5)}}, {2, {obs(2, 3)}}};
+  const std::vector<WorldObservation> dets{obs(1, 0.3), obs(1, -0.3), obs(2, 3.2)};
+  // Without track 1, det 0 (x 0.3) takes track 0 (IoU 0.7 / 1.3) and det 1 (x -0.3, the same IoU
+  // with track 0) is left new: a tie the solver breaks by the lower cost, equal here, so only
+  // one of the two may hold track 0.
+  const std::vector<size_t> without_1{0, 2};
+  const std::vector<int> m = iou_associate(tracks, without_1, dets);
+  EXPECT_EQ(std::count(m.begin(), m.begin() + 2, 0), 1);
+  EXPECT_EQ(std::count(m.begin(), m.begin() + 2, -1), 1);
+  EXPECT_EQ(m[2], 2);  // the index into `tracks`, not into the candidates
+  EXPECT_EQ(iou_associate(tracks, std::vector<size_t>{}, dets), (std::vector<int>{-1, -1, -1}));
+}
+
+TEST(IouAssoc, TrackIouIsZeroAcrossClasses) {
+  const MapTrack track{0, {obs(1, 0)}};
+  // Unit boxes 0.5 apart along x: IoU 0.5 / 1.5.
+  EXPECT_NEAR(track_iou(track, obs(1, 0.5)), 1.0 / 3.0, 1e-12);
+  EXPECT_EQ(track_iou(track, obs(2, 0.5)), 0.0);
+  EXPECT_EQ(track_iou(track, obs(1, 1.5)), 0.0);
 }
 
 }  // namespace

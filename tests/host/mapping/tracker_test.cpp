@@ -192,6 +192,65 @@ TEST(MappingSim, GnnCallbackDrivesTheDecisions) {
   EXPECT_EQ(calls, 1u);
 }
 
+// A stand-in GNN that gives detection j the fate fates[j]: a track index (p 0.9), kNew (dustbin
+// 0.9: a new track) or kDrop (dustbin 0.3, matched to nothing: dropped).
+constexpr int kNew = -1, kDrop = -2;
+GnnAssociate scripted_gnn(std::vector<int> fates) {
+  return [fates](std::span<const associator::Track> tracks, std::span<const associator::Observation> dets) {
+    const auto m = uint32_t(tracks.size()), n = uint32_t(dets.size());
+    associator::LogAssignment z{m, n, std::vector<float>(size_t(m + 1) * (n + 1), std::log(0.01f))};
+    for (uint32_t j = 0; j < n; ++j) {
+      if (fates[j] >= 0)
+        z.values[size_t(fates[j]) * (n + 1) + j] = std::log(0.9f);
+      else
+        z.values[size_t(m) * (n + 1) + j] = std::log(fates[j] == kNew ? 0.9f : 0.3f);
+    }
+    return z;
+  };
+}
+
+TEST(MappingSim, GnnChecksRefuseAttachmentsWithoutOverlapAndFallBackTo3dIou) {
+  const CameraModel cam = camera();
+  const Eigen::Matrix4d t_wc = look_at({0, -3, 1}, {0, 0, 1});
+  // Frame 0 starts tracks 0, 1 (class 0) and 2 (class 1), 0.3 m cubes 1.5 m apart.
+  std::vector<Detection> first = detections_in_a_row(3, 1.5);
+  first[2].class_id = 1;
+  // Frame 1: the same places plus a fourth 1.5 m further, all class 0. The GNN sends det 0 to
+  // track 1 (no overlap: refused; the fallback gives it track 0, which it covers), det 1 to a new
+  // track (the fallback gives it track 1), det 2 to track 2 (another class: refused, and no free
+  // class-0 track overlaps it, so it starts track 3), and drops det 3 (nothing overlaps it).
+  const std::vector<Detection> second = detections_in_a_row(4, 1.5);
+  const std::vector<int> fates{1, kNew, 2, kDrop};
+
+  Tracker checked(scripted_gnn(fates), {.checks = true});
+  checked.step({0, first, t_wc, cam});
+  EXPECT_EQ(checked.step({1, second, t_wc, cam}), (std::vector<int>{0, 1, 3, -1}));
+  EXPECT_EQ(checked.gnn_counts().attached, 0u);
+  EXPECT_EQ(checked.gnn_counts().gate_refused, 2u);
+  EXPECT_EQ(checked.gnn_counts().iou_attached, 2u);
+
+  // Unchecked, the released rule stands as the GNN said.
+  Tracker plain(scripted_gnn(fates));
+  plain.step({0, first, t_wc, cam});
+  EXPECT_EQ(plain.step({1, second, t_wc, cam}), (std::vector<int>{1, 3, 2, -1}));
+  EXPECT_EQ(plain.gnn_counts().attached, 2u);
+  EXPECT_EQ(plain.gnn_counts().gate_refused, 0u);
+  EXPECT_EQ(plain.gnn_counts().iou_attached, 0u);
+}
+
+TEST(MappingSim, GnnChecksKeepAnAttachmentThatOverlapsItsTrack) {
+  const CameraModel cam = camera();
+  const Eigen::Matrix4d t_wc = look_at({0, -3, 1}, {0, 0, 1});
+  const std::vector<Detection> first = detections_in_a_row(2, 0.2);  // 0.3 m cubes overlapping by a third
+  std::vector<Detection> second = first;
+  // The GNN swaps them: each still overlaps the other's track (IoU 0.1 / 0.5), so both stand.
+  Tracker checked(scripted_gnn({1, 0}), {.checks = true});
+  checked.step({0, first, t_wc, cam});
+  EXPECT_EQ(checked.step({1, second, t_wc, cam}), (std::vector<int>{1, 0}));
+  EXPECT_EQ(checked.gnn_counts().attached, 2u);
+  EXPECT_EQ(checked.gnn_counts().gate_refused, 0u);
+}
+
 TEST(MappingSim, ByInstanceFollowsTheGivenInstancesWhereverTheBoxesAre) {
   Tracker tracker{ByInstance{}};
   const CameraModel cam = camera();

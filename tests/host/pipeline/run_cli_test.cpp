@@ -79,6 +79,8 @@ TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
   const auto meta = json(out_dir / "map.json")["meta"];
   EXPECT_EQ(meta["preset"], "odam");
   EXPECT_EQ(meta["association"], "iou");
+  EXPECT_EQ(meta["gnn_checks"], true);  // used when --association gnn
+  EXPECT_FALSE(meta.contains("gnn"));   // the GNN's counts: none ran
   EXPECT_EQ(meta["representation"], "cuboid");
   EXPECT_EQ(meta["min_frames"], 30);
   EXPECT_EQ(meta["floor"], "estimate");
@@ -96,6 +98,11 @@ TEST_F(RunCli, ReleasedPresetRunsTheBundledSampleWithTheReleasedSettings) {
   EXPECT_EQ(meta["preset"], "released");
   EXPECT_EQ(meta["association"], "gnn");
   EXPECT_EQ(meta["track_box"], "released mean");
+  EXPECT_EQ(meta["gnn_checks"], false);
+  // The released rule alone: the GNN's own attachments, none refused or made by 3D IoU.
+  EXPECT_GT(meta["gnn"]["attached"].get<int>(), 0);
+  EXPECT_EQ(meta["gnn"]["gate_refused"], 0);
+  EXPECT_EQ(meta["gnn"]["iou_attached"], 0);
   EXPECT_EQ(meta["online_refits"], false);
   EXPECT_EQ(meta["representation"], "superquadric");
   EXPECT_EQ(meta["loss"], "l1");
@@ -109,6 +116,10 @@ TEST_F(RunCli, ReleasedPresetRunsTheBundledSampleWithTheReleasedSettings) {
     EXPECT_NE(out.find(line), std::string::npos) << line << out;
   ASSERT_EQ(odam("run --preset released --association iou --help"), 0) << err;
   EXPECT_NE(out.find("  association: iou\n"), std::string::npos) << out;
+  ASSERT_EQ(odam("run --preset released --gnn-checks on --help"), 0) << err;
+  EXPECT_NE(out.find("  gnn_checks: true\n"), std::string::npos) << out;
+  EXPECT_EQ(odam("run " + sample + " --gnn-checks maybe --out " + (dir() / "x").string()), 2);
+  EXPECT_NE(err.find("--gnn-checks expects on or off, got 'maybe'"), std::string::npos) << err;
   EXPECT_EQ(odam("run " + sample + " --preset authors --out " + (dir() / "x").string()), 2);
   EXPECT_NE(err.find("--preset expects released, paper or odam, got 'authors'"), std::string::npos) << err;
 }
