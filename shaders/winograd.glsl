@@ -12,7 +12,7 @@
 //   V[b][t][c] (input, C = CIN padded to 4),  M[b][t][c] (product, C = COUT padded to 4).
 // One invocation transforms 4 channels of one tile; every loop has a constant trip count
 // (llvmpipe's loop cap, docs/kernels.md).
-layout(constant_id = 3) const uint TILE_M = 4;  // output tile side m: 2 or 4
+layout(constant_id = 3) const uint TILE_M = 4;  // output tile side m: 2, 4 or 6
 layout(constant_id = 4) const uint SPEC_BATCH = 0;
 layout(constant_id = 5) const uint SPEC_H = 0;  // the input map (input stage) or output map (output stage)
 layout(constant_id = 6) const uint SPEC_W = 0;

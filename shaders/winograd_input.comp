@@ -34,7 +34,7 @@ void bt(inout vec4 x[8]) {
   if (TILE_M == 2u) {  // B^T = [1 0 -1 0; 0 1 1 0; 0 -1 1 0; 0 1 0 -1]
     const vec4 r0 = x[0] - x[2], r1 = x[1] + x[2], r2 = x[2] - x[1], r3 = x[1] - x[3];
     x[0] = r0, x[1] = r1, x[2] = r2, x[3] = r3;
-  } else {  // F(4,3), points 0, -1, 1, -2, 2, inf (Lavin & Gray)
+  } else if (TILE_M == 4u) {  // F(4,3), points 0, -1, 1, -2, 2, inf (Lavin & Gray)
     const vec4 r0 = 4.0 * x[0] - 5.0 * x[2] + x[4];
     const vec4 r1 = (x[3] + x[4]) - 4.0 * (x[1] + x[2]);
     const vec4 r2 = (x[4] - x[3]) + 4.0 * (x[1] - x[2]);
@@ -42,6 +42,14 @@ void bt(inout vec4 x[8]) {
     const vec4 r4 = (x[4] - x[2]) - 2.0 * (x[3] - x[1]);
     const vec4 r5 = 4.0 * x[1] - 5.0 * x[3] + x[5];
     x[0] = r0, x[1] = r1, x[2] = r2, x[3] = r3, x[4] = r4, x[5] = r5;
+  } else {  // F(6,3), points 0, 1, -1, 2, -2, 1/2, -1/2, inf
+    const vec4 e1 = x[2] + x[6] - 4.25 * x[4], o1 = x[1] + x[5] - 4.25 * x[3];
+    const vec4 e3 = 0.25 * x[2] - 1.25 * x[4] + x[6], o3 = 0.5 * x[1] - 2.5 * x[3] + 2.0 * x[5];
+    const vec4 e5 = 4.0 * x[2] - 5.0 * x[4] + x[6], o5 = 2.0 * x[1] - 2.5 * x[3] + 0.5 * x[5];
+    const vec4 r0 = (x[0] - x[6]) + 5.25 * (x[4] - x[2]);
+    const vec4 r7 = (x[7] - x[1]) + 5.25 * (x[3] - x[5]);
+    x[0] = r0, x[1] = e1 + o1, x[2] = e1 - o1, x[3] = e3 + o3, x[4] = e3 - o3, x[5] = e5 + o5, x[6] = e5 - o5;
+    x[7] = r7;
   }
 }
 

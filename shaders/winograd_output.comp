@@ -38,10 +38,17 @@ void at(inout vec4 x[8]) {
   if (TILE_M == 2u) {  // A^T = [1 1 1 0; 0 1 -1 -1]
     const vec4 o0 = x[0] + x[1] + x[2], o1 = x[1] - x[2] - x[3];
     x[0] = o0, x[1] = o1;
-  } else {  // A^T = [1 1 1 1 1 0; 0 1 -1 2 -2 0; 0 1 1 4 4 0; 0 1 -1 8 -8 1]
+  } else if (TILE_M == 4u) {  // A^T = [1 1 1 1 1 0; 0 1 -1 2 -2 0; 0 1 1 4 4 0; 0 1 -1 8 -8 1]
     const vec4 s12 = x[1] + x[2], d12 = x[1] - x[2], s34 = x[3] + x[4], d34 = x[3] - x[4];
     const vec4 o0 = x[0] + s12 + s34, o1 = d12 + 2.0 * d34, o2 = s12 + 4.0 * s34, o3 = d12 + 8.0 * d34 + x[5];
     x[0] = o0, x[1] = o1, x[2] = o2, x[3] = o3;
+  } else {  // A^T row i: 1 at x0 for i = 0; (+-1)^i at x1, x2; (+-2)^i at x3, x4; (+-1/2)^i at x5, x6; 1 at x7 for i = 5
+    const vec4 s12 = x[1] + x[2], d12 = x[1] - x[2], s34 = x[3] + x[4], d34 = x[3] - x[4];
+    const vec4 s56 = x[5] + x[6], d56 = x[5] - x[6];
+    const vec4 o0 = x[0] + s12 + s34 + s56, o1 = d12 + 2.0 * d34 + 0.5 * d56, o2 = s12 + 4.0 * s34 + 0.25 * s56;
+    const vec4 o3 = d12 + 8.0 * d34 + 0.125 * d56, o4 = s12 + 16.0 * s34 + 0.0625 * s56;
+    const vec4 o5 = d12 + 32.0 * d34 + 0.03125 * d56 + x[7];
+    x[0] = o0, x[1] = o1, x[2] = o2, x[3] = o3, x[4] = o4, x[5] = o5;
   }
 }
 
@@ -51,7 +58,7 @@ void main() {
   const uint OH = P_H, OW = P_W, C = P_C, dil = P_DIL;
   const uint C4 = (C + 3u) & ~3u, stride = P_BATCH * P_TILES_Y * P_TILES_X * (C4 >> 2);
   const uint in0 = tl.t * (C4 >> 2) + (tl.c0 >> 2);
-  vec4 r[8][4];  // r[xi][j] = (m A)[xi][j]
+  vec4 r[8][6];  // r[xi][j] = (m A)[xi][j]
   for (uint xi = 0u; xi < ALPHA; ++xi) {
     vec4 row[8];
     for (uint eta = 0u; eta < ALPHA; ++eta) row[eta] = m_at((xi * ALPHA + eta) * stride + in0);

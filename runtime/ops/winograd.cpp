@@ -25,11 +25,23 @@ constexpr std::array<std::array<double, 3>, 6> kG4 = {{{1.0 / 4, 0, 0},
                                                        {1.0 / 24, 1.0 / 12, 1.0 / 6},
                                                        {1.0 / 24, -1.0 / 12, 1.0 / 6},
                                                        {0, 0, 1}}};
+// F(6, 3) at points 0, 1, -1, 2, -2, 1/2, -1/2 and infinity.
+constexpr std::array<std::array<double, 3>, 8> kG6 = {{{1, 0, 0},
+                                                       {-2.0 / 9, -2.0 / 9, -2.0 / 9},
+                                                       {-2.0 / 9, 2.0 / 9, -2.0 / 9},
+                                                       {1.0 / 90, 1.0 / 45, 2.0 / 45},
+                                                       {1.0 / 90, -1.0 / 45, 2.0 / 45},
+                                                       {32.0 / 45, 16.0 / 45, 8.0 / 45},
+                                                       {32.0 / 45, -16.0 / 45, 8.0 / 45},
+                                                       {0, 0, 1}}};
 
-double g_at(uint32_t m, uint32_t row, uint32_t col) { return m == 2 ? kG2[row][col] : kG4[row][col]; }
+double g_at(uint32_t m, uint32_t row, uint32_t col) {
+  return m == 2 ? kG2[row][col] : m == 4 ? kG4[row][col] : kG6[row][col];
+}
 
 void expect_tile(uint32_t m, const char* who) {
-  if (m != 2 && m != 4) throw Error(std::string(who) + ": the Winograd tile must be 2 or 4, got " + std::to_string(m));
+  if (m != 2 && m != 4 && m != 6)
+    throw Error(std::string(who) + ": the Winograd tile must be 2, 4 or 6, got " + std::to_string(m));
 }
 
 }  // namespace
@@ -40,14 +52,16 @@ const char* conv_algorithm_name(ConvAlgorithm a) {
     case ConvAlgorithm::ImplicitGemm: return "gemm";
     case ConvAlgorithm::Winograd2: return "winograd2";
     case ConvAlgorithm::Winograd4: return "winograd4";
+    case ConvAlgorithm::Winograd6: return "winograd6";
   }
   return "?";
 }
 
 ConvAlgorithm parse_conv_algorithm(const std::string& name) {
-  for (auto a : {ConvAlgorithm::Auto, ConvAlgorithm::ImplicitGemm, ConvAlgorithm::Winograd2, ConvAlgorithm::Winograd4})
+  for (auto a : {ConvAlgorithm::Auto, ConvAlgorithm::ImplicitGemm, ConvAlgorithm::Winograd2, ConvAlgorithm::Winograd4,
+                 ConvAlgorithm::Winograd6})
     if (name == conv_algorithm_name(a)) return a;
-  throw Error("convolution algorithm '" + name + "', expected auto, gemm, winograd2 or winograd4");
+  throw Error("convolution algorithm '" + name + "', expected auto, gemm, winograd2, winograd4 or winograd6");
 }
 
 ConvAlgorithm conv_algorithm_from_env() {
@@ -73,7 +87,7 @@ ConvAlgorithm resolve_conv_algorithm(const Device& device, ConvAlgorithm request
 }
 
 uint32_t winograd_tile(ConvAlgorithm a) {
-  return a == ConvAlgorithm::Winograd2 ? 2 : a == ConvAlgorithm::Winograd4 ? 4 : 0;
+  return a == ConvAlgorithm::Winograd2 ? 2 : a == ConvAlgorithm::Winograd4 ? 4 : a == ConvAlgorithm::Winograd6 ? 6 : 0;
 }
 
 std::vector<float> winograd_weights(std::span<const float> nk, uint32_t cout, uint32_t cin, uint32_t m,

@@ -1,5 +1,5 @@
 #pragma once
-// Winograd F(m x m, 3 x 3) convolution (m = 2 or 4) for stride-1 3x3 convolutions, dilated or
+// Winograd F(m x m, 3 x 3) convolution (m = 2, 4 or 6) for stride-1 3x3 convolutions, dilated or
 // not, over NHWC maps: the weights transformed once on the host (U = G g G^T, in double), then
 // three dispatches: the input transform (V = B^T d B per tile and channel), ALPHA^2 batched
 // gemms M = V U^T (ops::gemm), and the output transform (Y = A^T M A) with conv2d's fused
@@ -15,9 +15,9 @@
 namespace odam::rt::ops {
 
 // How a convolution is computed. Auto: winograd_choice().
-enum class ConvAlgorithm { Auto, ImplicitGemm, Winograd2, Winograd4 };
+enum class ConvAlgorithm { Auto, ImplicitGemm, Winograd2, Winograd4, Winograd6 };
 
-// "auto", "gemm", "winograd2", "winograd4".
+// "auto", "gemm", "winograd2", "winograd4", "winograd6".
 const char* conv_algorithm_name(ConvAlgorithm a);
 // Parses those names; throws Error on anything else.
 ConvAlgorithm parse_conv_algorithm(const std::string& name);
@@ -33,7 +33,7 @@ bool winograd_applies(uint32_t kernel_h, uint32_t kernel_w, uint32_t stride);
 // implicit gemm. A forced Winograd that does not apply falls back to the implicit gemm.
 ConvAlgorithm resolve_conv_algorithm(const Device& device, ConvAlgorithm requested, uint32_t kernel_h,
                                      uint32_t kernel_w, uint32_t stride, DType weight_type = DType::F32);
-// Output tile side m of a Winograd algorithm (2 or 4); 0 for the implicit gemm.
+// Output tile side m of a Winograd algorithm (2, 4 or 6); 0 for the implicit gemm.
 uint32_t winograd_tile(ConvAlgorithm a);
 
 // U = G g G^T of conv weights `nk` [cout][3][3][cin] (conv2d's BLayout::NK), computed in double

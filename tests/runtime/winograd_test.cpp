@@ -1,4 +1,4 @@
-// Winograd F(2x2, 3x3) and F(4x4, 3x3) convolution (runtime/ops/winograd.h) against a direct
+// Winograd F(2x2, 3x3), F(4x4, 3x3) and F(6x6, 3x3) convolution (runtime/ops/winograd.h) against a direct
 // double-precision convolution written here, over both tiers and shape paths, dilations 1, 2
 // and 4, sizes that are not multiples of the tile, batch 2, bias, residual and relu; with the
 // error of the transform stated and bounded per output element (see error_bound below).
@@ -17,10 +17,11 @@ namespace {
 using rt::ops::BLayout;
 
 // The transform matrices, transcribed from Lavin & Gray ("Fast Algorithms for Convolutional
-// Neural Networks", 2016) independently of the code under test, as 8x8 arrays (alpha <= 6).
+// Neural Networks", 2016; F(6,3) at the points 0, 1, -1, 2, -2, 1/2, -1/2 and infinity, the
+// Toom-Cook construction's) independently of the code under test, as 8x8 arrays (alpha <= 8).
 struct Transform {
   uint32_t m, alpha;
-  double at[4][8];  // A^T: m x alpha
+  double at[6][8];  // A^T: m x alpha
   double g[8][3];   // G: alpha x 3
   double bt[8][8];  // B^T: alpha x alpha
 };
@@ -44,12 +45,37 @@ const Transform kF4 = {4,
                         {0, -2, -1, 2, 1, 0},
                         {0, 2, -1, -2, 1, 0},
                         {0, 4, 0, -5, 0, 1}}};
-const Transform& transform(uint32_t m) { return m == 2 ? kF2 : kF4; }
+const Transform kF6 = {6,
+                       8,
+                       {{1, 1, 1, 1, 1, 1, 1, 0},
+                        {0, 1, -1, 2, -2, 0.5, -0.5, 0},
+                        {0, 1, 1, 4, 4, 0.25, 0.25, 0},
+                        {0, 1, -1, 8, -8, 0.125, -0.125, 0},
+                        {0, 1, 1, 16, 16, 0.0625, 0.0625, 0},
+                        {0, 1, -1, 32, -32, 0.03125, -0.03125, 1}},
+                       {{1, 0, 0},
+                        {-2.0 / 9, -2.0 / 9, -2.0 / 9},
+                        {-2.0 / 9, 2.0 / 9, -2.0 / 9},
+                        {1.0 / 90, 1.0 / 45, 2.0 / 45},
+                        {1.0 / 90, -1.0 / 45, 2.0 / 45},
+                        {32.0 / 45, 16.0 / 45, 8.0 / 45},
+                        {32.0 / 45, -16.0 / 45, 8.0 / 45},
+                        {0, 0, 1}},
+                       {{1, 0, -21.0 / 4, 0, 21.0 / 4, 0, -1, 0},
+                        {0, 1, 1, -17.0 / 4, -17.0 / 4, 1, 1, 0},
+                        {0, -1, 1, 17.0 / 4, -17.0 / 4, -1, 1, 0},
+                        {0, 0.5, 0.25, -5.0 / 2, -5.0 / 4, 2, 1, 0},
+                        {0, -0.5, 0.25, 5.0 / 2, -5.0 / 4, -2, 1, 0},
+                        {0, 2, 4, -5.0 / 2, -5, 0.5, 1, 0},
+                        {0, -2, 4, 5.0 / 2, -5, -0.5, 1, 0},
+                        {0, -1, 0, 21.0 / 4, 0, -21.0 / 4, 0, 1}}};
+const Transform& transform(uint32_t m) { return m == 2 ? kF2 : m == 4 ? kF4 : kF6; }
 
 // gamma1(i, p, l) = sum_xi |A^T[i][xi]| |G[xi][p]| |B^T[xi][l]|: how much tap p and window
 // pixel l can contribute, in absolute value, to output i of a 1D tile. In exact arithmetic
 // sum_xi A^T G B^T is 1 where l = i + p and 0 elsewhere (the direct convolution); in absolute
-// value it is up to 10.7 for F(4,3) (2 for F(2,3)), and nonzero off that diagonal too.
+// value it is up to 14.3 for F(6,3), 10.7 for F(4,3) and 2 for F(2,3), and nonzero off that
+// diagonal too.
 double gamma1(const Transform& t, uint32_t i, uint32_t p, uint32_t l) {
   double s = 0;
   for (uint32_t xi = 0; xi < t.alpha; ++xi) s += std::abs(t.at[i][xi] * t.g[xi][p] * t.bt[xi][l]);
@@ -107,8 +133,9 @@ std::vector<double> direct(const Problem& p, const std::vector<float>& x, const 
 //   E = sum_c sum_{p,q,l,k} gamma1(i, p, l) gamma1(j, q, k) |g_c[p][q]| |d_c[l][k]|,
 // and relu, being 1-Lipschitz, keeps it. E is the transform's amplification of the direct
 // convolution's sum_c sum_{p,q} |g_c[p][q]| |x| (which it equals with gamma1 replaced by the
-// diagonal): summed over a 1D window, gamma1 weighs up to 48 against the direct 3 for F(4,3) (at
-// the tile's last output), 8 for F(2,3), so F(4,3)'s bound is up to 16^2 = 256 times the direct
+// diagonal): summed over a 1D window, gamma1 weighs up to 67.7 against the direct 3 for F(6,3)
+// and 48 for F(4,3) (at the tile's last output), 8 for F(2,3), so F(6,3)'s bound is up to
+// 22.6^2 = 509 times the direct convolution's, F(4,3)'s 16^2 = 256 times the direct
 // convolution's at the same n, F(2,3)'s 7.1 times.
 //
 // The tiling is the one winograd.glsl documents: output row oy lies in tile row ty with
@@ -119,7 +146,7 @@ std::vector<double> error_bound(const Problem& p, uint32_t m, const std::vector<
   const Transform& t = transform(m);
   const uint32_t span = m * p.dil, K = (p.cin + 3) / 4 * 4, n = K + 4 * t.alpha + 3;
   const double u = std::ldexp(1.0, -24), gamma_n = n * u / (1 - n * u);
-  double g1[4][3][8];
+  double g1[6][3][8];
   for (uint32_t i = 0; i < m; ++i)
     for (uint32_t q = 0; q < 3; ++q)
       for (uint32_t l = 0; l < t.alpha; ++l) g1[i][q][l] = gamma1(t, i, q, l);
@@ -237,8 +264,12 @@ TEST_P(WinogradTest, OddSizesPaddingAndDilationF4) {
   odd_sizes([&](const Problem& p, BLayout layout, uint32_t seed) { return check(p, 4, layout, seed + 1000); });
 }
 
+TEST_P(WinogradTest, OddSizesPaddingAndDilationF6) {
+  odd_sizes([&](const Problem& p, BLayout layout, uint32_t seed) { return check(p, 6, layout, seed + 2000); });
+}
+
 TEST_P(WinogradTest, BatchBiasResidualRelu) {
-  for (uint32_t m : {2u, 4u})
+  for (uint32_t m : {2u, 4u, 6u})
     for (uint32_t dil : {1u, 2u}) {
       Problem p;
       p.batch = 2, p.h = 9, p.w = 10, p.cin = 16, p.cout = 20, p.pad = dil, p.dil = dil;
@@ -253,7 +284,7 @@ TEST_P(WinogradTest, BandsOfTileRowsShareOneScratch) {
   // Scratch for one, two or three tile rows of both images: the bands' tiles must land on the
   // right rows of the right image, the last band's rows past the map must write nothing, and the
   // residual accumulated in place must be added once.
-  for (uint32_t m : {2u, 4u})
+  for (uint32_t m : {2u, 4u, 6u})
     for (uint32_t dil : {1u, 2u})
       for (uint32_t rows : {1u, 2u, 3u}) {
         Problem p;
@@ -272,7 +303,7 @@ TEST_P(WinogradTest, BandsOfTileRowsShareOneScratch) {
 
 TEST_P(WinogradTest, WideReductionAsInTheBackbone) {
   // 256 input channels (layer3's width): the gemm's share of the bound grows with K.
-  for (uint32_t m : {2u, 4u})
+  for (uint32_t m : {2u, 4u, 6u})
     for (uint32_t dil : {1u, 2u}) {
       Problem p;
       p.h = 10, p.w = 11, p.cin = 256, p.cout = 12, p.pad = dil, p.dil = dil, p.bias = p.relu = true;
@@ -312,7 +343,7 @@ INSTANTIATE_TEST_SUITE_P(Configs, WinogradTest, ::testing::ValuesIn(fp32_configs
 // The transform matrices of the test are a Winograd triple, and winograd_weights is G g G^T
 // with them (up to its one fp32 rounding), in both layouts.
 TEST(WinogradWeights, AreGgGtOfTheTestsMatrices) {
-  for (uint32_t m : {2u, 4u}) {
+  for (uint32_t m : {2u, 4u, 6u}) {
     const Transform& t = transform(m);
     const auto g = random_values(9, 7), d = random_values(t.alpha * t.alpha, 8);
     for (uint32_t i = 0; i < m; ++i)  // 2D: A^T [(G g G^T) . (B^T d B)] A against the direct sum
@@ -354,6 +385,7 @@ TEST(WinogradWeights, AreGgGtOfTheTestsMatrices) {
   }
   EXPECT_THROW(rt::ops::winograd_weights(std::vector<float>(10), 1, 1, 4, BLayout::NK), rt::Error);
   EXPECT_THROW(rt::ops::winograd_weights(std::vector<float>(9), 1, 1, 3, BLayout::NK), rt::Error);
+  EXPECT_THROW(rt::ops::winograd_weights(std::vector<float>(9), 1, 1, 8, BLayout::NK), rt::Error);
 }
 
 TEST(WinogradChoice, NamesAndApplicability) {
@@ -362,10 +394,11 @@ TEST(WinogradChoice, NamesAndApplicability) {
   EXPECT_FALSE(rt::ops::winograd_applies(1, 1, 1));
   EXPECT_FALSE(rt::ops::winograd_applies(7, 7, 1));
   for (auto a : {rt::ops::ConvAlgorithm::Auto, rt::ops::ConvAlgorithm::ImplicitGemm, rt::ops::ConvAlgorithm::Winograd2,
-                 rt::ops::ConvAlgorithm::Winograd4})
+                 rt::ops::ConvAlgorithm::Winograd4, rt::ops::ConvAlgorithm::Winograd6})
     EXPECT_EQ(rt::ops::parse_conv_algorithm(rt::ops::conv_algorithm_name(a)), a);
   EXPECT_THROW(rt::ops::parse_conv_algorithm("fft"), rt::Error);
   EXPECT_EQ(rt::ops::winograd_tile(rt::ops::ConvAlgorithm::Winograd2), 2u);
+  EXPECT_EQ(rt::ops::winograd_tile(rt::ops::ConvAlgorithm::Winograd6), 6u);
   EXPECT_EQ(rt::ops::winograd_tile(rt::ops::ConvAlgorithm::ImplicitGemm), 0u);
 }
 

@@ -123,8 +123,8 @@ void bench_conv(rt::Device& dev, const char* what, uint32_t H, uint32_t W, uint3
   row(what, 2.0 * oh * ow * cout * K, ms, gpu, eig, max_rel_err(to.download(), out.data(), out.size()));
 }
 
-// A stride-1 3x3 convolution ("same" padding) three ways: the implicit gemm, Winograd F(2x2, 3x3)
-// and F(4x4, 3x3) (fp32 storage only), beside Eigen's im2col + gemm. The four run in turn,
+// A stride-1 3x3 convolution ("same" padding) four ways: the implicit gemm, Winograd F(2x2, 3x3),
+// F(4x4, 3x3) and F(6x6, 3x3) (fp32 storage only), beside Eigen's im2col + gemm. The five run in turn,
 // round after round, and each reports its median, so a load that comes and goes on the machine
 // weighs on all of them alike. GFLOP/s count the direct convolution's 2 * OH * OW * COUT * 9 * CIN.
 void bench_conv3x3(rt::Device& dev, const std::string& what, uint32_t H, uint32_t W, uint32_t cin, uint32_t cout,
@@ -148,7 +148,7 @@ void bench_conv3x3(rt::Device& dev, const std::string& what, uint32_t H, uint32_
   methods.push_back({what + ", implicit gemm", std::make_unique<rt::Stream>(dev, rt::StreamOptions{true})});
   methods.back().out = std::make_unique<rt::Tensor>(dev, std::vector<int64_t>{1, oh, ow, cout}, dt);
   rt::ops::conv2d(*methods.back().stream, tx, tw, *methods.back().out, c, {}, "conv", rt::ops::BLayout::Packed4);
-  for (uint32_t m : {2u, 4u}) {
+  for (uint32_t m : {2u, 4u, 6u}) {
     if (dt != rt::DType::F32) break;
     const auto tiling = rt::ops::winograd_tiling(c, m);
     const auto u = rt::ops::winograd_weights(w, cout, cin, m, rt::ops::BLayout::Packed4);
