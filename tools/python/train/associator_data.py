@@ -11,14 +11,17 @@ track's estimate) and the ground truth is which track each detection belongs to,
 import json
 import math
 import os
+import sys
 
 import numpy as np
 import torch
 
 import labels as L
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from odam_associator import OBS_DIM, PAD, WINDOW, window_tracks  # noqa: E402
+
 EPSILON, ETA_STEPS, OMEGA_STEPS, MIN_DEPTH = 0.9, 24, 48, 1e-3
-WINDOW, OBS_DIM, PAD = 100, 79, -1.0
 
 
 def scene_labels(seq, box_mode="amodal"):
@@ -219,10 +222,7 @@ def sequence_problems(scene, rng, young=0.0, hide=0.0, split=0.0, from_zero=0.0)
                                    width, height) for key in keys if len(tracks[key]) >= 2 and rng.random() < split]
             det_rows = np.stack([detection_row(d, frame, width, height) for d in dets])
             target = [keys.index(d["instance"]) if d["instance"] in keys else -1 for d in dets]
-            window = np.full((len(rows), WINDOW, OBS_DIM), PAD, dtype=np.float32)
-            for i, r in enumerate(rows):
-                window[i, :len(r)] = r
-            problems.append((torch.from_numpy(window), torch.from_numpy(det_rows), torch.tensor(target)))
+            problems.append((window_tracks(rows), torch.from_numpy(det_rows), torch.tensor(target)))
         azimuth = L.camera_azimuth(t_wc)
         for j, d in enumerate(dets):
             if d["instance"] >= 0:

@@ -20,9 +20,9 @@ import associator_data as D
 import labels as L
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from odam_associator import decide_released, window_tracks  # noqa: E402
-
-MAX_DETECTIONS = 30  # host/associator/observations.h kMaxDetections, the tracker's per-frame limit
+# MAX_DETECTIONS: the associator's columns, which are also the tracker's per-frame limit
+# (host/mapping/decide.h kMaxDetections).
+from odam_associator import MAX_DETECTIONS, decide_released, window_tracks  # noqa: E402
 
 
 def kept_detections(dets):
