@@ -14,6 +14,15 @@ double mean_score(const mapping::MapTrack& track) {
   return sum / double(track.observations.size());
 }
 
+// Whether an object seen in `frames` frames is mapped (SequenceOptions::min_frames, min_seen_share).
+bool seen_enough(const mapping::MapTrack& merged, size_t frames, const FramePoses& poses, const CameraModel& camera,
+                 const SequenceOptions& options) {
+  if (frames >= options.min_frames) return true;
+  if (options.min_seen_share <= 0 || frames < kMinSeenFrames) return false;
+  const size_t in_view = frames_in_view(mapping::estimate(merged).t_wo, poses, camera);
+  return double(frames) >= options.min_seen_share * double(in_view);
+}
+
 }  // namespace
 
 std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, const FramePoses& poses,
@@ -35,7 +44,7 @@ std::vector<MappedObject> finish_sequence(const mapping::TrackStore& store, cons
   for (const std::vector<size_t>& group : merge_groups(tracks, boxes, options.merge)) {
     mapping::MapTrack merged = group.size() == 1 ? tracks[group[0]] : merge_tracks(tracks, group);
     std::vector<uint32_t> frames = mapping::frame_ids(merged);
-    if (frames.size() < options.min_frames) continue;
+    if (!seen_enough(merged, frames.size(), poses, camera, options)) continue;
     MappedObject o;
     o.id = uint32_t(map.size());
     o.class_id = majority_class(tracks, group);

@@ -14,12 +14,19 @@
 
 namespace odam::backend {
 
+// The fewest frames an object kept by SequenceOptions::min_seen_share is seen in.
+constexpr size_t kMinSeenFrames = 5;
+
 struct SequenceOptions {
   FitOptions fit;  // the full solve
   MergeOptions merge;
   // Merged objects seen in fewer frames are left out of the map. 1 keeps every object, as the
   // released code does; a weaker detector's one-off false positives make short tracks (docs/pipeline.md).
   size_t min_frames = 1;
+  // Above 0, an object seen in fewer than min_frames frames stays when it was seen in at least
+  // kMinSeenFrames frames and in at least this share of the frames that had its detection mean's
+  // centre in view (frames_in_view): an object in view only briefly but seen whenever it was.
+  double min_seen_share = 0;
   FloorOptions floor;  // none, as released
 };
 

@@ -80,7 +80,8 @@ nlohmann::ordered_json settings_json(const PipelineSettings& s) {
           {"min_views", s.fit.min_views},
           {"floor", backend::name(s.floor.prior)},
           {"floor_slack", std::isfinite(s.floor.slack) ? nlohmann::ordered_json(s.floor.slack) : "inf"},
-          {"min_frames", s.min_frames}};
+          {"min_frames", s.min_frames},
+          {"min_seen_share", s.min_seen_share}};
 }
 
 std::string describe(const PipelineSettings& s) {

@@ -93,6 +93,7 @@ MapResult SequenceMapper::finish() {
   const PipelineSettings& s = options_.settings;
   end.fit = s.optimise ? s.fit : without_optimisation(s.fit);
   end.min_frames = s.min_frames;
+  end.min_seen_share = s.min_seen_share;
   end.floor = s.floor;
   MapResult r;
   r.tracks = tracker_->store().size();

@@ -17,7 +17,7 @@ const std::vector<std::string> kModelFlags = {"no-optimization", "fp16-weights",
 const std::vector<std::string> kModelValued = {
     "preset", "detector",        "associator", "config",       "association", "representation", "prior",
     "loss",   "short-side",      "max-size",   "device",       "scale-prior", "min-frames",     "box-sigma",
-    "anchor", "anchor-size-rel", "floor",      "short-weight", "floor-slack", "gnn-checks"};
+    "anchor", "anchor-size-rel", "floor",      "short-weight", "floor-slack", "gnn-checks",     "min-seen-share"};
 const char* const kModelOptionsHelp =
     "  --preset P            released, paper or odam (default): every setting of the pipeline at once\n"
     "                        (docs/pipeline.md, \"Presets\"); the options below override single settings\n"
@@ -54,6 +54,9 @@ const char* const kModelOptionsHelp =
     "  --no-optimization     no back-end fit: every object keeps its detections' average\n"
     "  --min-frames N        leave objects seen in fewer than N frames out of the map (odam 30; released and\n"
     "                        paper 1, every object kept)\n"
+    "  --min-seen-share S    ... but keep one seen in at least 5 frames and in at least S (0..1) of the frames\n"
+    "                        that had it in view (default 0: off; 0.5 suits exact or modal detections,\n"
+    "                        docs/pipeline.md, \"Short objects\")\n"
     "  --short-side S, --max-size M   detector input size; default: the checkpoint's, else 800 / 1333\n"
     "  --fp16-weights        store the detector's gemm/conv weights as fp16\n"
     "  --scale-prior FILE    class scale prior; default assets/scale_prior.json\n"
@@ -75,6 +78,7 @@ pipeline::PipelineSettings pipeline_settings(const Args& a) {
                         ? std::numeric_limits<double>::infinity()
                         : a.get_real("floor-slack", 0, 0, 1e6, "a cost per view >= 0, or inf");
   s.min_frames = a.get_positive("min-frames", uint32_t(s.min_frames));
+  s.min_seen_share = a.get_real("min-seen-share", s.min_seen_share, 0, 1, "a share of frames in 0..1");
   return s;
 }
 

@@ -143,5 +143,35 @@ TEST(Merge, SequenceEndLeavesOutObjectsSeenInFewFrames) {
   EXPECT_EQ(both[1].frames.size(), 30u);
 }
 
+TEST(Merge, FramesInViewCountsThePosesThatSeeAPoint) {
+  // Every pose of the scan is 2.2-3.0 m from the chairs and aimed within 0.25 m of them, and the
+  // camera's half-angles are 29 and 22 degrees: chair B's centre, 0.3 m off the target, is in
+  // every view (at most 14 degrees off axis); a point 100 m above the target is in none.
+  const Scene s = two_chairs();
+  EXPECT_EQ(frames_in_view({0.0, 0.3, 0.45}, s.poses, camera()), 90u);
+  EXPECT_EQ(frames_in_view({0.0, 0.0, 100.0}, s.poses, camera()), 0u);
+  EXPECT_EQ(frames_in_view({0.0, 0.3, 0.45}, FramePoses{}, camera()), 0u);
+}
+
+TEST(Merge, SequenceEndKeepsAShortObjectSeenInEnoughOfTheFramesItWasInView) {
+  // Chair B seen in 30 of the 90 frames that had it in view (the test above), under a limit of 50
+  // frames: kept when the share asked for is at most 30 / 90, dropped above; and with only 4
+  // frames (fewer than kMinSeenFrames) dropped at any share.
+  const ScalePrior prior = read_scale_prior(io::asset_path("scale_prior.json"));
+  SequenceOptions o;
+  o.min_frames = 50;
+  auto objects = [&](size_t b_frames, double share) {  // chair B's first b_frames observations
+    Scene s = two_chairs();
+    s.tracks[2].observations.resize(b_frames);
+    o.min_seen_share = share;
+    return finish_sequence(store_of(s.tracks), s.poses, camera(), &prior, o).size();
+  };
+  EXPECT_EQ(objects(30, 0.0), 1u);
+  EXPECT_EQ(objects(30, 0.33), 2u);
+  EXPECT_EQ(objects(30, 0.34), 1u);
+  EXPECT_EQ(objects(kMinSeenFrames - 1, 0.01), 1u);
+  EXPECT_EQ(objects(kMinSeenFrames, 0.01), 2u);
+}
+
 }  // namespace
 }  // namespace odam::backend

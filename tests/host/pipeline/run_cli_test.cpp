@@ -83,6 +83,7 @@ TEST_F(RunCli, BundledModelsRunOnTheBundledSample) {
   EXPECT_FALSE(meta.contains("gnn"));   // the GNN's counts: none ran
   EXPECT_EQ(meta["representation"], "cuboid");
   EXPECT_EQ(meta["min_frames"], 30);
+  EXPECT_EQ(meta["min_seen_share"], 0.0);  // off
   EXPECT_EQ(meta["floor"], "estimate");
 }
 
@@ -134,6 +135,8 @@ TEST_F(RunCli, BadInputIsOneLineAndExitTwo) {
   EXPECT_NE(err.find("blob"), std::string::npos) << err;
   EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --floor wall"), 2);
   EXPECT_NE(err.find("--floor: 'wall', expected estimate or none"), std::string::npos) << err;
+  EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --min-seen-share 1.5"), 2);
+  EXPECT_NE(err.find("--min-seen-share expects a share of frames in 0..1, got '1.5'"), std::string::npos) << err;
   EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --gt x.json --no-gt"), 2);
   EXPECT_NE(err.find("--gt and --no-gt exclude each other"), std::string::npos) << err;
   EXPECT_EQ(odam("run " + seq.string() + dets + " --out " + (dir() / "o").string() + " --gt " +
