@@ -40,8 +40,8 @@ struct PipelineSettings {
   backend::FitOptions fit;  // representation, prior, loss, anchor, minimum views, ...; `iterations`: the final solve's
   bool optimise = true;     // false: no back-end fit at all, every object keeps its detector average
   size_t min_frames = 1;    // objects seen in fewer frames are left out of the map
-  double min_seen_share =
-      0;  // ... unless seen in this share of the frames they were in view (backend::SequenceOptions)
+  // ... unless seen in this share of the frames they were in view (backend::SequenceOptions)
+  double min_seen_share = 0;
   backend::FloorOptions floor;
 };
 
